@@ -1,0 +1,250 @@
+"""The model: pure, batched dynamics of the horizontal 2R arm with a passive elbow.
+
+Every function here is pure (no hidden state) and works on arrays shaped ``(..., 4)``
+(or scalars broadcast against them). The single env, the vector env, the reference
+controller and the tests all call these functions; nothing else in the project encodes
+the physics.
+
+State order
+-----------
+``state (..., 4): q1, q2, dq1, dq2`` [rad, rad, rad/s, rad/s], where ``q1`` is the
+actuated base joint (angle of link 1 from the x axis) and ``q2`` the passive elbow
+(angle of link 2 relative to link 1). The paper (Sect. 4) orders the same quantities as
+``Q = (dq1, q1, dq2, q2)``; :func:`state_to_paper` and :func:`paper_to_state` convert.
+
+Reduced model (paper, Sect. 4, after the partial feedback linearization of Sect. 2.1)
+----------------------------------------------------------------------------------
+    ddq1 = u
+    ddq2 = -K sin(q2) dq1^2 - (1 + K cos q2) u
+
+with ``u`` [rad/s^2] the auxiliary input (the base joint's acceleration).
+
+Full model (paper, Sect. 2.1): ``B(q) ddq + h(q, dq) = (tau, 0)`` with joint 2 passive;
+:func:`linearizing_torque` is the torque that turns it into the reduced model.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from underactuated_env.params import ArmParameters
+
+__all__ = [
+    "STATE_DIM",
+    "full_rhs",
+    "h_vector",
+    "inertia_matrix",
+    "kinetic_energy",
+    "linearizing_torque",
+    "paper_to_state",
+    "passive_acceleration",
+    "reduced_rhs",
+    "angular_momentum",
+    "state_to_paper",
+    "step",
+    "substeps_for",
+    "wrap_angle",
+]
+
+STATE_DIM = 4
+FloatArray = NDArray[np.float64]
+
+
+def wrap_angle(angle: ArrayLike) -> FloatArray:
+    """Wrap angles [rad] to ``[-pi, pi)``; any shape."""
+    a = np.asarray(angle, dtype=np.float64)
+    return np.mod(a + np.pi, 2.0 * np.pi) - np.pi
+
+
+def state_to_paper(state: ArrayLike) -> FloatArray:
+    """``(..., 4)`` project order ``(q1, q2, dq1, dq2)`` -> paper order ``Q = (dq1, q1, dq2, q2)``."""
+    s = np.asarray(state, dtype=np.float64)
+    return s[..., [2, 0, 3, 1]]
+
+
+def paper_to_state(Q: ArrayLike) -> FloatArray:
+    """Paper order ``Q = (dq1, q1, dq2, q2)`` ``(..., 4)`` -> project order ``(q1, q2, dq1, dq2)``."""
+    q = np.asarray(Q, dtype=np.float64)
+    return q[..., [1, 3, 0, 2]]
+
+
+# --------------------------------------------------------------------------- reduced model
+
+
+def passive_acceleration(q2: ArrayLike, dq1: ArrayLike, u: ArrayLike, K: ArrayLike) -> FloatArray:
+    """``ddq2 = -K sin(q2) dq1^2 - (1 + K cos q2) u`` [rad/s^2]; arguments broadcast."""
+    q2 = np.asarray(q2, dtype=np.float64)
+    dq1 = np.asarray(dq1, dtype=np.float64)
+    return -K * np.sin(q2) * dq1 * dq1 - (1.0 + K * np.cos(q2)) * u
+
+
+def reduced_rhs(state: ArrayLike, u: ArrayLike, K: ArrayLike) -> FloatArray:
+    """Time derivative of the reduced model.
+
+    Args:
+        state: ``(..., 4)``: q1, q2, dq1, dq2 [rad, rad, rad/s, rad/s].
+        u: ``(...)`` base joint acceleration [rad/s^2], broadcast against ``state[..., 0]``.
+        K: coupling constant (scalar or broadcastable to ``state[..., 0]``).
+
+    Returns:
+        ``(..., 4)``: dq1, dq2, ddq1, ddq2.
+    """
+    s = np.asarray(state, dtype=np.float64)
+    u_arr = np.broadcast_to(np.asarray(u, dtype=np.float64), s.shape[:-1])
+    out = np.empty(np.broadcast_shapes(s.shape, (*u_arr.shape, 4)))
+    out[..., 0] = s[..., 2]
+    out[..., 1] = s[..., 3]
+    out[..., 2] = u_arr
+    out[..., 3] = passive_acceleration(s[..., 1], s[..., 2], u_arr, K)
+    return out
+
+
+# --------------------------------------------------------------------------- integration
+
+
+def substeps_for(speed: float, u_abs: float, dt: float) -> int:
+    """Number of substeps :func:`step` uses for a control period.
+
+    ``speed`` is the largest joint speed [rad/s] seen over the period and ``u_abs`` the
+    largest ``|u|`` [rad/s^2]. Chosen so that each substep advances the fastest phase of
+    the q2 dynamics by at most 0.1 rad, which keeps the per-step error under 1e-9 rad
+    (tested up to 10 rad/s with |u| <= 10 rad/s^2 and dt = 0.025 s, see tests).
+    """
+    omega = speed + 2.0 * math.sqrt(u_abs)
+    return max(1, math.ceil(dt * omega / 0.125))
+
+
+def _rkn4(
+    q2: FloatArray, dq2: FloatArray, dq1: FloatArray, u: FloatArray, K: ArrayLike, h: float
+) -> tuple[FloatArray, FloatArray]:
+    """One classical 4th-order Runge-Kutta-Nystrom step of ``ddq2 = F(t, q2)``.
+
+    ``F`` does not depend on dq2, which is what lets RKN use three evaluations; the base
+    velocity is the exact ``dq1 + u t`` of the double integrator.
+    """
+    k1 = passive_acceleration(q2, dq1, u, K)
+    k2 = passive_acceleration(q2 + 0.5 * h * dq2 + (h * h / 8.0) * k1, dq1 + 0.5 * h * u, u, K)
+    k3 = passive_acceleration(q2 + h * dq2 + (h * h / 2.0) * k2, dq1 + h * u, u, K)
+    return (
+        q2 + h * dq2 + (h * h / 6.0) * (k1 + 2.0 * k2),
+        dq2 + (h / 6.0) * (k1 + 4.0 * k2 + k3),
+    )
+
+
+def step(state: ArrayLike, u: ArrayLike, K: ArrayLike, dt: float) -> FloatArray:
+    """Advance the reduced model by one control period with ``u`` held constant (ZOH).
+
+    The base joint is a double integrator and is integrated exactly:
+    ``q1 += dq1 dt + u dt^2 / 2``, ``dq1 += u dt``. The passive joint is integrated with
+    Richardson-extrapolated 4th-order Runge-Kutta-Nystrom steps (6th order overall), the
+    number of substeps set by :func:`substeps_for` from the batch's largest speed.
+
+    Args:
+        state: ``(..., 4)``: q1, q2, dq1, dq2 [rad, rad, rad/s, rad/s].
+        u: ``(...)`` [rad/s^2], held constant over ``dt``.
+        K: coupling constant, scalar or broadcastable to ``state[..., 0]``.
+        dt: control period [s] (> 0).
+
+    Returns:
+        ``(..., 4)`` next state (angles are not wrapped).
+    """
+    s = np.asarray(state, dtype=np.float64)
+    u_arr = np.broadcast_to(np.asarray(u, dtype=np.float64), s.shape[:-1])
+    q1, q2, dq1, dq2 = s[..., 0], s[..., 1], s[..., 2], s[..., 3]
+    speed = float(np.max(np.abs(dq1) + np.abs(u_arr) * dt, initial=0.0))
+    speed = max(speed, float(np.max(np.abs(dq2), initial=0.0)))
+    n = substeps_for(speed, float(np.max(np.abs(u_arr), initial=0.0)), dt)
+    h = dt / n
+    for i in range(n):
+        w = dq1 + (i * h) * u_arr
+        coarse_q2, coarse_dq2 = _rkn4(q2, dq2, w, u_arr, K, h)
+        half_q2, half_dq2 = _rkn4(q2, dq2, w, u_arr, K, 0.5 * h)
+        half_q2, half_dq2 = _rkn4(half_q2, half_dq2, w + 0.5 * h * u_arr, u_arr, K, 0.5 * h)
+        q2 = half_q2 + (half_q2 - coarse_q2) / 15.0
+        dq2 = half_dq2 + (half_dq2 - coarse_dq2) / 15.0
+    out = np.empty(np.broadcast_shapes(s.shape, (*u_arr.shape, 4)))
+    out[..., 0] = q1 + dq1 * dt + 0.5 * u_arr * dt * dt
+    out[..., 1] = q2
+    out[..., 2] = dq1 + u_arr * dt
+    out[..., 3] = dq2
+    return out
+
+
+# --------------------------------------------------------------------------- full model
+
+
+def inertia_matrix(q2: ArrayLike, params: ArmParameters) -> FloatArray:
+    """Inertia matrix ``B(q)`` ``(..., 2, 2)`` [kg m^2] of the horizontal 2R arm.
+
+    Depends on the elbow angle ``q2`` [rad] only.
+    """
+    p = params
+    c2 = np.cos(np.asarray(q2, dtype=np.float64))
+    b22 = p.I2 + p.m2 * p.d2**2
+    b12 = b22 + p.m2 * p.l1 * p.d2 * c2
+    b11 = p.I1 + p.m1 * p.d1**2 + b22 + p.m2 * p.l1**2 + 2.0 * p.m2 * p.l1 * p.d2 * c2
+    B = np.empty((*c2.shape, 2, 2))
+    B[..., 0, 0] = b11
+    B[..., 0, 1] = b12
+    B[..., 1, 0] = b12
+    B[..., 1, 1] = b22
+    return B
+
+
+def h_vector(state: ArrayLike, params: ArmParameters) -> FloatArray:
+    """Centrifugal and Coriolis terms ``h(q, dq)`` ``(..., 2)`` [N m]; no gravity (horizontal plane).
+
+    ``state (..., 4)``: q1, q2, dq1, dq2 [rad, rad/s].
+    """
+    s = np.asarray(state, dtype=np.float64)
+    a = params.m2 * params.l1 * params.d2 * np.sin(s[..., 1])
+    dq1, dq2 = s[..., 2], s[..., 3]
+    h = np.empty((*s.shape[:-1], 2))
+    h[..., 0] = -a * (2.0 * dq1 * dq2 + dq2 * dq2)
+    h[..., 1] = a * dq1 * dq1
+    return h
+
+
+def full_rhs(state: ArrayLike, tau: ArrayLike, params: ArmParameters) -> FloatArray:
+    """Time derivative ``(..., 4)`` of the full model ``B ddq + h = (tau, 0)``.
+
+    ``tau (...)`` is the base joint torque [N m]; the elbow is passive and frictionless.
+    """
+    s = np.asarray(state, dtype=np.float64)
+    B = inertia_matrix(s[..., 1], params)
+    h = h_vector(s, params)
+    tau_arr = np.broadcast_to(np.asarray(tau, dtype=np.float64), s.shape[:-1])
+    rhs = np.stack([tau_arr - h[..., 0], -h[..., 1]], axis=-1)
+    ddq = np.linalg.solve(B, rhs[..., None])[..., 0]
+    return np.concatenate([s[..., 2:4], ddq], axis=-1)
+
+
+def linearizing_torque(state: ArrayLike, u: ArrayLike, params: ArmParameters) -> FloatArray:
+    """Partially linearizing torque of Sect. 2.1 [N m]: with it the full model gives ``ddq1 = u``.
+
+    Solving the passive row for ``ddq2 = -(B12 u + h2) / B22`` and substituting in the
+    active row gives ``tau = (B11 - B12^2 / B22) u + h1 - B12 h2 / B22``.
+    """
+    s = np.asarray(state, dtype=np.float64)
+    B = inertia_matrix(s[..., 1], params)
+    h = h_vector(s, params)
+    b11, b12, b22 = B[..., 0, 0], B[..., 0, 1], B[..., 1, 1]
+    return (b11 - b12 * b12 / b22) * u + h[..., 0] - b12 * h[..., 1] / b22
+
+
+def kinetic_energy(state: ArrayLike, params: ArmParameters) -> FloatArray:
+    """Kinetic energy ``dq^T B(q) dq / 2`` [J] ``(...)``; the total energy, as the arm is horizontal."""
+    s = np.asarray(state, dtype=np.float64)
+    B = inertia_matrix(s[..., 1], params)
+    dq = s[..., 2:4]
+    return 0.5 * np.einsum("...i,...ij,...j->...", dq, B, dq)
+
+
+def angular_momentum(state: ArrayLike, params: ArmParameters) -> FloatArray:
+    """Total angular momentum about the base axis ``B11 dq1 + B12 dq2`` [kg m^2/s] ``(...)``."""
+    s = np.asarray(state, dtype=np.float64)
+    B = inertia_matrix(s[..., 1], params)
+    return B[..., 0, 0] * s[..., 2] + B[..., 0, 1] * s[..., 3]

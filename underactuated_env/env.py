@@ -1,0 +1,352 @@
+"""The Underactuated2R Gymnasium environment (a thin layer over :mod:`.dynamics`)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any, SupportsFloat
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import ArrayLike, NDArray
+
+from underactuated_env import dynamics
+from underactuated_env.observation import OBS_DIM, state_to_obs
+from underactuated_env.params import DEFAULT_K, ArmParameters
+from underactuated_env.rendering import ArmRenderer
+
+__all__ = ["DEFAULT_DT", "DEFAULT_MAX_VELOCITY", "DEFAULT_U_MAX", "Underactuated2REnv", "action_to_u"]
+
+DEFAULT_DT = 0.025
+"""Control period [s] (40 Hz); a multiple of 1/8 s divides the paper's T2 = 1 s cycle evenly."""
+DEFAULT_U_MAX = 10.0
+"""Largest base joint acceleration |u| [rad/s^2]; action 1.0 maps to it."""
+DEFAULT_MAX_VELOCITY = 10.0
+"""Joint speed bound [rad/s]: beyond it an episode ends (``info["velocity_limit_exceeded"]``)."""
+
+
+def action_to_u(action: ArrayLike, u_max: float) -> NDArray[np.float64]:
+    """Map normalized actions ``(..., 1)`` in [-1, 1] to ``u = clip(a, -1, 1) * u_max`` [rad/s^2] ``(...)``.
+
+    The one place the action scaling lives: the env, the vector env and every controller use it.
+    """
+    a = np.asarray(action, dtype=np.float64)
+    return np.clip(a[..., 0], -1.0, 1.0) * u_max
+
+
+def _positive_finite(name: str, value: Any) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}") from None
+    if not math.isfinite(v) or v <= 0:
+        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    return v
+
+
+def _nonnegative_finite(name: str, value: Any) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}") from None
+    if not math.isfinite(v) or v < 0:
+        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+    return v
+
+
+def _vector(name: str, value: Any, length: int) -> NDArray[np.float64]:
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be {length} finite numbers, got {value!r}") from None
+    if arr.shape != (length,):
+        raise ValueError(f"{name} must have shape ({length},), got shape {arr.shape}: {value!r}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr}")
+    return arr.copy()
+
+
+class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
+    r"""
+    ## Description
+
+    A planar two-link (2R) arm moving in the **horizontal** plane (no gravity) with a single
+    actuator at the base joint and a **passive, frictionless elbow**. The task is to bring
+    both joints to a goal configuration at rest. The system is a second-order nonholonomic
+    one: it is not controllable in the first approximation (its linearization at any
+    equilibrium has rank-2 controllability matrix) and, by Brockett's theorem, no smooth
+    time-invariant feedback stabilizes it; yet it is controllable (De Luca, Mattone and
+    Oriolo, 1996).
+
+    The env simulates the partially feedback-linearized model of the paper (Sect. 4), in
+    which the action sets the base joint's acceleration:
+
+    ```
+    ddq1 = u
+    ddq2 = -K sin(q2) dq1^2 - (1 + K cos q2) u
+    ```
+
+    `K = m2 l1 d2 / (I2 + m2 d2^2)` collects the arm's inertial parameters
+    (`underactuated_env.ArmParameters`); the torque that realizes `u` on the full Lagrangian
+    model is `underactuated_env.dynamics.linearizing_torque`, reported in `info["tau"]`.
+    `u` is held constant over each control period `dt` (zero-order hold); the base joint is
+    integrated exactly, the elbow to better than 1e-9 rad per step.
+
+    ## Action Space
+
+    `Box(-1, 1, (1,), float32)`.
+
+    | Num | Action | Min | Max | Unit |
+    |-----|--------|-----|-----|------|
+    | 0 | normalized base acceleration `a`, `u = a * u_max` | -1 | 1 | (u in rad/s^2) |
+
+    Finite actions outside [-1, 1] are clipped to it. NaN/inf or a wrong shape raise `ValueError`.
+
+    ## Observation Space
+
+    `Box(low, high, (10,), float32)`; `underactuated_env.obs_to_state(obs)` recovers
+    `(state, goal)`.
+
+    | Num | Observation | Min | Max | Unit |
+    |-----|-------------|-----|-----|------|
+    | 0 | cos q1 | -1 | 1 | - |
+    | 1 | sin q1 | -1 | 1 | - |
+    | 2 | cos q2 | -1 | 1 | - |
+    | 3 | sin q2 | -1 | 1 | - |
+    | 4 | dq1 | -max_velocity | max_velocity | rad/s |
+    | 5 | dq2 | -max_velocity | max_velocity | rad/s |
+    | 6 | cos q1_goal | -1 | 1 | - |
+    | 7 | sin q1_goal | -1 | 1 | - |
+    | 8 | cos q2_goal | -1 | 1 | - |
+    | 9 | sin q2_goal | -1 | 1 | - |
+
+    `q1` is the angle of link 1 from the x axis, `q2` the elbow angle (link 2 relative to
+    link 1), both in rad.
+
+    ## Rewards
+
+    Dense, every step, from the state reached and the action taken:
+
+    `r = -(angle_weight * (e1^2 + e2^2) + velocity_weight * (dq1^2 + dq2^2) + action_weight * a^2)`
+
+    with `e_i = wrap(q_i - q_i_goal)` in [-pi, pi) [rad], velocities in rad/s and `a` the
+    normalized (clipped) action.
+
+    ## Starting State
+
+    Unless fixed by `reset(options=...)` or the `goal` kwarg, drawn from `self.np_random`:
+    `q1, q2 ~ U[-pi, pi)` rad, `dq1, dq2 ~ U[-init_velocity_range, init_velocity_range]`
+    rad/s, and the goal `q1_goal, q2_goal ~ U[-pi, pi)` rad (goal velocities are zero).
+    `options={"state": [q1, q2, dq1, dq2], "goal": [q1_goal, q2_goal]}` fixes either.
+
+    ## Episode End
+
+    * Termination (success): with `terminate_on_success=True` (default), when
+      `|e1|, |e2| < angle_tolerance` and `|dq1|, |dq2| < velocity_tolerance`.
+      `info["is_success"]` reports the same test every step.
+    * Termination (velocity limit): when `|dq1|` or `|dq2|` would exceed `max_velocity`;
+      the step is still taken, `info["velocity_limit_exceeded"] = True` and the velocities
+      in the observation are clipped to the bound. No NaN ever leaves `step()`.
+    * Truncation: only through `max_episode_steps` at registration (2400 steps = 60 s at
+      the default `dt`).
+
+    ## Arguments
+
+    | Argument | Default | Unit | Meaning |
+    |----------|---------|------|---------|
+    | `K` | 0.5 | - | coupling constant; ignored if `params` is given |
+    | `params` | None | - | `ArmParameters` of the full model (K derived from it) |
+    | `dt` | 0.025 | s | control period (zero-order hold on u) |
+    | `u_max` | 10.0 | rad/s^2 | base acceleration for action 1.0 |
+    | `max_velocity` | 10.0 | rad/s | joint speed bound (observation bound, episode end) |
+    | `init_velocity_range` | 0.5 | rad/s | half-width of the initial velocity distribution |
+    | `goal` | None | rad | fixed `(q1_goal, q2_goal)` for every episode |
+    | `angle_tolerance` | 1e-3 | rad | success tolerance on both angle errors |
+    | `velocity_tolerance` | 1e-3 | rad/s | success tolerance on both velocities |
+    | `terminate_on_success` | True | - | end the episode on success |
+    | `angle_weight` | 1.0 | 1/rad^2 | reward weight of squared angle errors |
+    | `velocity_weight` | 0.1 | s^2/rad^2 | reward weight of squared velocities |
+    | `action_weight` | 0.01 | - | reward weight of the squared normalized action |
+    | `render_mode` | None | - | `"rgb_array"` or `"human"` |
+
+    ```python
+    import gymnasium as gym
+    import underactuated_env
+    env = gym.make("Underactuated2R-v0", K=0.5, render_mode="rgb_array")
+    ```
+
+    ## Version History
+
+    * v0: initial release.
+    """
+
+    metadata: dict[str, Any] = {"render_modes": ["human", "rgb_array"], "render_fps": 40}
+
+    def __init__(
+        self,
+        K: float | None = None,
+        params: ArmParameters | None = None,
+        dt: float = DEFAULT_DT,
+        u_max: float = DEFAULT_U_MAX,
+        max_velocity: float = DEFAULT_MAX_VELOCITY,
+        init_velocity_range: float = 0.5,
+        goal: Sequence[float] | NDArray[np.floating[Any]] | None = None,
+        angle_tolerance: float = 1e-3,
+        velocity_tolerance: float = 1e-3,
+        terminate_on_success: bool = True,
+        angle_weight: float = 1.0,
+        velocity_weight: float = 0.1,
+        action_weight: float = 0.01,
+        render_mode: str | None = None,
+    ) -> None:
+        if params is not None:
+            if not isinstance(params, ArmParameters):
+                raise ValueError(f"params must be an ArmParameters, got {type(params).__name__}")
+            self.params = params
+        else:
+            self.params = ArmParameters.from_K(DEFAULT_K if K is None else _positive_finite("K", K))
+        self.K = self.params.K
+        self.dt = _positive_finite("dt", dt)
+        self.u_max = _positive_finite("u_max", u_max)
+        self.max_velocity = _positive_finite("max_velocity", max_velocity)
+        self.init_velocity_range = _nonnegative_finite("init_velocity_range", init_velocity_range)
+        if self.init_velocity_range > self.max_velocity:
+            raise ValueError(
+                f"init_velocity_range ({init_velocity_range}) must not exceed max_velocity ({max_velocity})"
+            )
+        self._fixed_goal = None if goal is None else _vector("goal", goal, 2)
+        self.angle_tolerance = _positive_finite("angle_tolerance", angle_tolerance)
+        self.velocity_tolerance = _positive_finite("velocity_tolerance", velocity_tolerance)
+        self.terminate_on_success = bool(terminate_on_success)
+        self.angle_weight = _nonnegative_finite("angle_weight", angle_weight)
+        self.velocity_weight = _nonnegative_finite("velocity_weight", velocity_weight)
+        self.action_weight = _nonnegative_finite("action_weight", action_weight)
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
+        self.render_mode = render_mode
+        self.metadata = {**self.metadata, "render_fps": max(1, round(1.0 / self.dt))}
+
+        self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
+        high = np.ones(OBS_DIM, dtype=np.float32)
+        high[4:6] = self.max_velocity
+        self.observation_space = spaces.Box(-high, high, dtype=np.float32)
+
+        self.state = np.zeros(4)
+        self.goal = np.zeros(2) if self._fixed_goal is None else self._fixed_goal.copy()
+        self._renderer: ArmRenderer | None = None
+
+    # ------------------------------------------------------------------ helpers
+    def _obs(self) -> NDArray[np.float32]:
+        obs = state_to_obs(self.state, self.goal)
+        np.clip(obs, self.observation_space.low, self.observation_space.high, out=obs)
+        return obs
+
+    def errors(self) -> NDArray[np.float64]:
+        """``(4,)``: wrapped angle errors e1, e2 [rad] and velocities dq1, dq2 [rad/s]."""
+        e = np.empty(4)
+        e[:2] = dynamics.wrap_angle(self.state[:2] - self.goal)
+        e[2:] = self.state[2:]
+        return e
+
+    def _info(self, errors: NDArray[np.float64], u: float, limit: bool) -> dict[str, Any]:
+        return {
+            "is_success": self._success(errors),
+            "state": self.state.copy(),
+            "goal": self.goal.copy(),
+            "errors": errors,
+            "u": u,
+            "tau": float(dynamics.linearizing_torque(self.state, u, self.params)),
+            "velocity_limit_exceeded": limit,
+        }
+
+    def _success(self, errors: NDArray[np.float64]) -> bool:
+        return bool(
+            abs(errors[0]) < self.angle_tolerance
+            and abs(errors[1]) < self.angle_tolerance
+            and abs(errors[2]) < self.velocity_tolerance
+            and abs(errors[3]) < self.velocity_tolerance
+        )
+
+    # ------------------------------------------------------------------ API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        super().reset(seed=seed)
+        options = {} if options is None else options
+        if not isinstance(options, dict):
+            raise ValueError(f"options must be a dict, got {type(options).__name__}")
+        unknown = set(options) - {"state", "goal"}
+        if unknown:
+            raise ValueError(f"unknown reset options {sorted(unknown)}; expected 'state' and/or 'goal'")
+        state = _vector("options['state']", options["state"], 4) if "state" in options else None
+        goal = _vector("options['goal']", options["goal"], 2) if "goal" in options else None
+        if state is not None and np.any(np.abs(state[2:]) > self.max_velocity):
+            raise ValueError(f"options['state'] velocities {state[2:]} exceed max_velocity={self.max_velocity}")
+
+        rng = self.np_random
+        if state is None:
+            state = np.concatenate(
+                [
+                    rng.uniform(-np.pi, np.pi, size=2),
+                    rng.uniform(-self.init_velocity_range, self.init_velocity_range, size=2),
+                ]
+            )
+        if goal is None:
+            goal = self._fixed_goal.copy() if self._fixed_goal is not None else rng.uniform(-np.pi, np.pi, size=2)
+        self.state = state
+        self.state[:2] = dynamics.wrap_angle(self.state[:2])
+        self.goal = dynamics.wrap_angle(goal)
+        if self.render_mode == "human":
+            self.render()
+        return self._obs(), self._info(self.errors(), 0.0, False)
+
+    def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
+        a = np.asarray(action, dtype=np.float64)
+        if a.shape != (1,):
+            raise ValueError(f"action must have shape (1,), got shape {a.shape}: {action!r}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"action contains NaN or inf: {a}")
+        a_clipped = float(np.clip(a[0], -1.0, 1.0))
+        u = float(action_to_u(a, self.u_max))
+
+        tau = float(dynamics.linearizing_torque(self.state, u, self.params))
+        nxt = dynamics.step(self.state, u, self.K, self.dt)
+        limit = bool(not np.all(np.isfinite(nxt)) or np.any(np.abs(nxt[2:]) > self.max_velocity))
+        if np.all(np.isfinite(nxt)):
+            nxt[:2] = dynamics.wrap_angle(nxt[:2])
+            self.state = nxt
+        # else: keep the last finite state; the episode ends on the limit flag below.
+
+        errors = self.errors()
+        reward = -(
+            self.angle_weight * (errors[0] ** 2 + errors[1] ** 2)
+            + self.velocity_weight * (errors[2] ** 2 + errors[3] ** 2)
+            + self.action_weight * a_clipped**2
+        )
+        info = self._info(errors, u, limit)
+        info["tau"] = tau
+        terminated = limit or (self.terminate_on_success and info["is_success"])
+        if self.render_mode == "human":
+            self.render()
+        return self._obs(), float(reward), bool(terminated), False, info
+
+    def render(self) -> NDArray[np.uint8] | None:
+        if self.render_mode is None:
+            gym.logger.warn(
+                "You are calling render method without specifying any render mode. "
+                'Set render_mode at initialization, e.g. gym.make("Underactuated2R-v0", render_mode="rgb_array")'
+            )
+            return None
+        if self._renderer is None:
+            self._renderer = ArmRenderer(self.params)
+        frame = self._renderer.draw(self.state, self.goal)
+        if self.render_mode == "human":
+            self._renderer.show(frame, self.metadata["render_fps"])
+            return None
+        return frame
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None

@@ -1,0 +1,64 @@
+"""Observation layout shared by the env, the vector env and every policy.
+
+``obs (..., 10)`` float32, in this order::
+
+    0 cos q1     1 sin q1     2 cos q2     3 sin q2     4 dq1 [rad/s]   5 dq2 [rad/s]
+    6 cos q1_goal  7 sin q1_goal  8 cos q2_goal  9 sin q2_goal
+
+Angles enter as (cos, sin) so the observation is continuous on the torus; the goal is a
+rest configuration (zero goal velocities). :func:`obs_to_state` inverts the encoding, so
+a policy that sees only observations has the full state and goal.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["OBS_DIM", "obs_to_state", "state_to_obs"]
+
+OBS_DIM = 10
+
+
+def state_to_obs(state: ArrayLike, goal: ArrayLike) -> NDArray[np.float32]:
+    """Encode ``state (..., 4)`` (q1, q2, dq1, dq2) and ``goal (..., 2)`` (q1, q2) as ``(..., 10)`` float32."""
+    s = np.asarray(state, dtype=np.float64)
+    g = np.asarray(goal, dtype=np.float64)
+    shape = np.broadcast_shapes(s.shape[:-1], g.shape[:-1])
+    obs = np.empty((*shape, OBS_DIM), dtype=np.float32)
+    obs[..., 0] = np.cos(s[..., 0])
+    obs[..., 1] = np.sin(s[..., 0])
+    obs[..., 2] = np.cos(s[..., 1])
+    obs[..., 3] = np.sin(s[..., 1])
+    obs[..., 4] = s[..., 2]
+    obs[..., 5] = s[..., 3]
+    obs[..., 6] = np.cos(g[..., 0])
+    obs[..., 7] = np.sin(g[..., 0])
+    obs[..., 8] = np.cos(g[..., 1])
+    obs[..., 9] = np.sin(g[..., 1])
+    return obs
+
+
+def obs_to_state(obs: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Decode observations into ``(state (..., 4), goal (..., 2))``, float64.
+
+    Angles come back in ``[-pi, pi]``. Works on a single observation ``(10,)`` or any
+    batch ``(..., 10)``.
+
+    Raises:
+        ValueError: if the last axis is not of length 10.
+    """
+    o = np.asarray(obs, dtype=np.float64)
+    if o.ndim == 0 or o.shape[-1] != OBS_DIM:
+        raise ValueError(f"observation must have shape (..., {OBS_DIM}), got {o.shape}")
+    state = np.stack(
+        [
+            np.arctan2(o[..., 1], o[..., 0]),
+            np.arctan2(o[..., 3], o[..., 2]),
+            o[..., 4],
+            o[..., 5],
+        ],
+        axis=-1,
+    )
+    goal = np.stack([np.arctan2(o[..., 7], o[..., 6]), np.arctan2(o[..., 9], o[..., 8])], axis=-1)
+    return state, goal
