@@ -34,6 +34,7 @@ from underactuated_env.params import ArmParameters
 
 __all__ = [
     "STATE_DIM",
+    "angular_momentum",
     "full_rhs",
     "h_vector",
     "inertia_matrix",
@@ -42,7 +43,6 @@ __all__ = [
     "paper_to_state",
     "passive_acceleration",
     "reduced_rhs",
-    "angular_momentum",
     "state_to_paper",
     "step",
     "substeps_for",
@@ -51,12 +51,15 @@ __all__ = [
 
 STATE_DIM = 4
 FloatArray = NDArray[np.float64]
+KLike = float | NDArray[np.float64]
+"""A coupling constant: a scalar, or an array broadcastable to ``state[..., 0]`` (one K per state)."""
 
 
 def wrap_angle(angle: ArrayLike) -> FloatArray:
-    """Wrap angles [rad] to ``[-pi, pi)``; any shape."""
+    """Wrap angles [rad] to ``[-pi, pi)``; any shape. Angles already in range are returned unchanged."""
     a = np.asarray(angle, dtype=np.float64)
-    return np.mod(a + np.pi, 2.0 * np.pi) - np.pi
+    inside = (a >= -np.pi) & (a < np.pi)
+    return np.where(inside, a, np.mod(a + np.pi, 2.0 * np.pi) - np.pi)
 
 
 def state_to_paper(state: ArrayLike) -> FloatArray:
@@ -74,14 +77,14 @@ def paper_to_state(Q: ArrayLike) -> FloatArray:
 # --------------------------------------------------------------------------- reduced model
 
 
-def passive_acceleration(q2: ArrayLike, dq1: ArrayLike, u: ArrayLike, K: ArrayLike) -> FloatArray:
+def passive_acceleration(q2: ArrayLike, dq1: ArrayLike, u: ArrayLike, K: KLike) -> FloatArray:
     """``ddq2 = -K sin(q2) dq1^2 - (1 + K cos q2) u`` [rad/s^2]; arguments broadcast."""
     q2 = np.asarray(q2, dtype=np.float64)
     dq1 = np.asarray(dq1, dtype=np.float64)
     return -K * np.sin(q2) * dq1 * dq1 - (1.0 + K * np.cos(q2)) * u
 
 
-def reduced_rhs(state: ArrayLike, u: ArrayLike, K: ArrayLike) -> FloatArray:
+def reduced_rhs(state: ArrayLike, u: ArrayLike, K: KLike) -> FloatArray:
     """Time derivative of the reduced model.
 
     Args:
@@ -118,7 +121,7 @@ def substeps_for(speed: float, u_abs: float, dt: float) -> int:
 
 
 def _rkn4(
-    q2: FloatArray, dq2: FloatArray, dq1: FloatArray, u: FloatArray, K: ArrayLike, h: float
+    q2: FloatArray, dq2: FloatArray, dq1: FloatArray, u: FloatArray, K: KLike, h: float
 ) -> tuple[FloatArray, FloatArray]:
     """One classical 4th-order Runge-Kutta-Nystrom step of ``ddq2 = F(t, q2)``.
 
@@ -134,19 +137,22 @@ def _rkn4(
     )
 
 
-def step(state: ArrayLike, u: ArrayLike, K: ArrayLike, dt: float) -> FloatArray:
+def step(state: ArrayLike, u: ArrayLike, K: KLike, dt: float, substeps: int | None = None) -> FloatArray:
     """Advance the reduced model by one control period with ``u`` held constant (ZOH).
 
     The base joint is a double integrator and is integrated exactly:
     ``q1 += dq1 dt + u dt^2 / 2``, ``dq1 += u dt``. The passive joint is integrated with
     Richardson-extrapolated 4th-order Runge-Kutta-Nystrom steps (6th order overall), the
-    number of substeps set by :func:`substeps_for` from the batch's largest speed.
+    number of substeps set by :func:`substeps_for` from the batch's largest speed unless
+    ``substeps`` fixes it (the envs fix it from their velocity and input bounds, so a
+    state's update never depends on the rest of its batch).
 
     Args:
         state: ``(..., 4)``: q1, q2, dq1, dq2 [rad, rad, rad/s, rad/s].
         u: ``(...)`` [rad/s^2], held constant over ``dt``.
         K: coupling constant, scalar or broadcastable to ``state[..., 0]``.
         dt: control period [s] (> 0).
+        substeps: number of substeps (>= 1); None chooses it from the batch.
 
     Returns:
         ``(..., 4)`` next state (angles are not wrapped).
@@ -154,9 +160,14 @@ def step(state: ArrayLike, u: ArrayLike, K: ArrayLike, dt: float) -> FloatArray:
     s = np.asarray(state, dtype=np.float64)
     u_arr = np.broadcast_to(np.asarray(u, dtype=np.float64), s.shape[:-1])
     q1, q2, dq1, dq2 = s[..., 0], s[..., 1], s[..., 2], s[..., 3]
-    speed = float(np.max(np.abs(dq1) + np.abs(u_arr) * dt, initial=0.0))
-    speed = max(speed, float(np.max(np.abs(dq2), initial=0.0)))
-    n = substeps_for(speed, float(np.max(np.abs(u_arr), initial=0.0)), dt)
+    if substeps is None:
+        speed = float(np.max(np.abs(dq1) + np.abs(u_arr) * dt, initial=0.0))
+        speed = max(speed, float(np.max(np.abs(dq2), initial=0.0)))
+        n = substeps_for(speed, float(np.max(np.abs(u_arr), initial=0.0)), dt)
+    else:
+        n = int(substeps)
+        if n < 1:
+            raise ValueError(f"substeps must be >= 1, got {substeps}")
     h = dt / n
     for i in range(n):
         w = dq1 + (i * h) * u_arr
@@ -232,7 +243,8 @@ def linearizing_torque(state: ArrayLike, u: ArrayLike, params: ArmParameters) ->
     B = inertia_matrix(s[..., 1], params)
     h = h_vector(s, params)
     b11, b12, b22 = B[..., 0, 0], B[..., 0, 1], B[..., 1, 1]
-    return (b11 - b12 * b12 / b22) * u + h[..., 0] - b12 * h[..., 1] / b22
+    u_arr = np.asarray(u, dtype=np.float64)
+    return (b11 - b12 * b12 / b22) * u_arr + h[..., 0] - b12 * h[..., 1] / b22
 
 
 def kinetic_energy(state: ArrayLike, params: ArmParameters) -> FloatArray:

@@ -181,7 +181,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     * v0: initial release.
     """
 
-    metadata: dict[str, Any] = {"render_modes": ["human", "rgb_array"], "render_fps": 40}
+    metadata: dict[str, Any] = {"render_modes": ["human", "rgb_array"], "render_fps": 40}  # noqa: RUF012 (Gymnasium API)
 
     def __init__(
         self,
@@ -227,10 +227,13 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": max(1, round(1.0 / self.dt))}
 
+        # Fixed from the bounds, so a state's update never depends on anything but itself.
+        self._substeps = dynamics.substeps_for(self.max_velocity + self.u_max * self.dt, self.u_max, self.dt)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         high = np.ones(OBS_DIM, dtype=np.float32)
         high[4:6] = self.max_velocity
         self.observation_space = spaces.Box(-high, high, dtype=np.float32)
+        self._obs_low, self._obs_high = -high, high
 
         self.state = np.zeros(4)
         self.goal = np.zeros(2) if self._fixed_goal is None else self._fixed_goal.copy()
@@ -239,7 +242,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     # ------------------------------------------------------------------ helpers
     def _obs(self) -> NDArray[np.float32]:
         obs = state_to_obs(self.state, self.goal)
-        np.clip(obs, self.observation_space.low, self.observation_space.high, out=obs)
+        np.clip(obs, self._obs_low, self._obs_high, out=obs)
         return obs
 
     def errors(self) -> NDArray[np.float64]:
@@ -311,7 +314,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         u = float(action_to_u(a, self.u_max))
 
         tau = float(dynamics.linearizing_torque(self.state, u, self.params))
-        nxt = dynamics.step(self.state, u, self.K, self.dt)
+        nxt = dynamics.step(self.state, u, self.K, self.dt, self._substeps)
         limit = bool(not np.all(np.isfinite(nxt)) or np.any(np.abs(nxt[2:]) > self.max_velocity))
         if np.all(np.isfinite(nxt)):
             nxt[:2] = dynamics.wrap_angle(nxt[:2])

@@ -142,8 +142,9 @@ def save_gif(
     fd, tmp = tempfile.mkstemp(suffix=".gif", dir=directory)
     os.close(fd)
     try:
-        images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
-                       duration=max(1, round(1000.0 / fps)), loop=0)
+        images[0].save(
+            tmp, format="GIF", save_all=True, append_images=images[1:], duration=max(1, round(1000.0 / fps)), loop=0
+        )
         os.replace(tmp, target)
     except BaseException:
         os.unlink(tmp)

@@ -1,0 +1,6 @@
+"""Shared fixtures. Rendering runs headless."""
+
+import os
+
+os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
