@@ -1,0 +1,579 @@
+"""The paper's three-phase steering controller as a stable-baselines3-style policy.
+
+De Luca, Mattone and Oriolo (1996), Sects. 2.3 and 4.2. At every decision point the
+controller reads the state from the observation (:func:`underactuated_env.obs_to_state`)
+and plans one open-loop segment, which it then plays out step by step (sampled feedback
+across segments, open loop within one):
+
+1. **alignment** (Sect. 2.3, phase 1): bring ``q1`` to its goal at rest
+   (:mod:`controllers.alignment`).
+2. **transition** (Sect. 4.2): coasting (``u = 0`` keeps ``dq2`` constant) and
+   velocity-shaping cycles until the contraction conditions hold.
+3. **contraction** (Sect. 4.2): iterative steering with the cyclic input of Fig. 2, its
+   duration ``T2`` from eq. (7) and its amplitude ``A`` from eq. (9), so that
+   ``|e2'| <= eta1 |e2|`` (10) and ``|dq2'| <= eta2 |dq2|`` (11). ``q1`` returns to its
+   goal at the end of every cycle.
+
+Contraction conditions for every quadrant (generalizing eq. 12): eq. (9) says one cycle at
+``q2`` changes ``dq2`` only with the sign of ``sin 2 q2``. To brake, ``dq2`` must have the
+opposite sign; to approach the goal, ``dq2`` must point at it. So with
+``sigma = sign(sin 2 q2_goal)`` the goal must be approached from the side ``sigma`` (from
+above in Q1/Q3, from below in Q2/Q4), through the part of the goal's quadrant on that side,
+with ``sign(dq2) = -sigma``. For a goal on a singular line ``q2 = k pi/2`` either side will
+do; the controller takes the side its velocity already points from.
+
+Two planners choose ``A`` (and ``T2``) for each cycle:
+
+* ``"nilpotent"``: eqs. (7) and (9) in closed form, as in the paper;
+* ``"model"``: the same targets met on the true reduced model, by simulating candidate
+  cycles in one batch (:func:`underactuated_env.dynamics.step`) and taking the best.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field, replace
+from typing import Any, Literal
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+from controllers.alignment import bang_bang_alignment, paper_terminal_law
+from controllers.nilpotent import EIGHT_SEGMENT_SIGNS, FOUR_SEGMENT_SIGNS
+from underactuated_env import dynamics, obs_to_state
+from underactuated_env.observation import OBS_DIM
+
+__all__ = ["ControllerConfig", "PhaseRecord", "ThreePhaseController"]
+
+HALF_PI = 0.5 * math.pi
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Tuning of :class:`ThreePhaseController`; every field has a unit and a default."""
+
+    T2_min: float = 0.4
+    """Shortest contraction cycle [s] chosen from eq. (7) (shorter only to avoid overshoot)."""
+    T2_max: float = 2.0
+    """Longest contraction cycle [s]. T2_min = T2_max = 1 is the paper's constant T2 = 1 s."""
+    eta: float = 0.5
+    """Target contraction rate per cycle for both |e2| and |dq2| (eta1 = eta2 < 1)."""
+    eta1_min: float = 0.25
+    """The drift of one cycle may remove at most (1 - eta1_min) of the q2 error (no overshoot)."""
+    eta2_min: float = 0.1
+    """A cycle may remove at most (1 - eta2_min) of |dq2| (no velocity reversal)."""
+    eta2_max: float = 0.9
+    """A contraction cycle removes at least (1 - eta2_max) of |dq2| (when the input bound allows)."""
+    amplitude_fraction: float = 0.95
+    """Cycle amplitudes stay below this fraction of u_max [-]."""
+    planner: Literal["nilpotent", "model"] = "model"
+    """How A and T2 are chosen: eqs. (7), (9) in closed form, or on the true reduced model."""
+    use_four_segment: bool = True
+    """Model planner: also try cycles with int z3 != 0 (the dq2^2 term of eq. 8)."""
+    alignment: Literal["bang_bang", "paper"] = "bang_bang"
+    """Alignment law: exact discrete time-optimal, or the paper's terminal law then exact finish."""
+    gamma: float = 0.5
+    """Gain of the paper's terminal law [rad/s^2] (clipped to u_max)."""
+    shape_speed: bool = True
+    """Transition also speeds the arm up toward the cruise speed and slows it down before the
+    last quadrants; False coasts between reversals, as the paper describes."""
+    transit_T2: float = 1.5
+    """Duration of velocity-shaping cycles in the transition [s]."""
+    cruise_speed: float = 0.5
+    """Largest |dq2| [rad/s] the transition aims for while travelling to the contraction region."""
+    min_speed: float = 0.05
+    """Below this |dq2| [rad/s] coasting is too slow: the transition pushes instead."""
+    entry_safety: float = 1.5
+    """Braking capacity of a contraction cycle relative to eq. (9), used to set the entry speed
+    (the true model brakes more than eq. 9 predicts at full amplitude, see the tests)."""
+    max_coast: float = 4.0
+    """Longest coasting segment before re-planning [s]."""
+    align_tolerance: float = 1e-6
+    """q1 counts as aligned when |e1| [rad] and |dq1| [rad/s] are below this."""
+    settle_angle: float = 1e-4
+    """Once |e2| [rad] is below this, cycles only brake dq2 (by settle_eta per cycle) ..."""
+    settle_eta: float = 0.1
+    """... keeping this fraction of |dq2| per cycle [-] ..."""
+    hold_velocity: float = 1e-7
+    """... until |dq2| [rad/s] is below this; then the arm holds still (u = 0): the drift left
+    moves q2 by 1e-5 rad in 100 s."""
+    hold_angle: float = 5e-4
+    """The hold lasts while |e2| [rad] stays below this."""
+
+    def __post_init__(self) -> None:
+        if self.T2_min > self.T2_max:
+            raise ValueError(f"ControllerConfig.T2_min ({self.T2_min}) must not exceed T2_max ({self.T2_max})")
+        for name in ("T2_min", "T2_max", "transit_T2", "cruise_speed", "min_speed", "max_coast", "gamma"):
+            value = getattr(self, name)
+            if not math.isfinite(value) or value <= 0:
+                raise ValueError(f"ControllerConfig.{name} must be finite and > 0, got {value!r}")
+        if not math.isfinite(self.entry_safety) or self.entry_safety <= 0:
+            raise ValueError(f"ControllerConfig.entry_safety must be finite and > 0, got {self.entry_safety!r}")
+        for name in ("eta", "eta1_min", "eta2_min", "eta2_max", "amplitude_fraction"):
+            value = getattr(self, name)
+            if not 0 < value < 1 and not (name == "amplitude_fraction" and value == 1):
+                raise ValueError(f"ControllerConfig.{name} must lie in (0, 1), got {value!r}")
+        if self.planner not in ("nilpotent", "model"):
+            raise ValueError(f"ControllerConfig.planner must be 'nilpotent' or 'model', got {self.planner!r}")
+        if self.alignment not in ("bang_bang", "paper"):
+            raise ValueError(f"ControllerConfig.alignment must be 'bang_bang' or 'paper', got {self.alignment!r}")
+
+
+@dataclass
+class PhaseRecord:
+    """One planned segment: when it started [s from episode start], its phase and the state then."""
+
+    time: float
+    phase: str
+    detail: str
+    state: NDArray[np.float64]
+    goal: NDArray[np.float64]
+    duration: float
+
+
+@dataclass
+class _Episode:
+    plan: deque[float] = field(default_factory=deque)
+    steps: int = 0
+    phase: str = "start"
+    history: list[PhaseRecord] = field(default_factory=list)
+    aligning: bool = False
+
+
+def _quadrant_bounds(q2: float) -> tuple[float, float]:
+    """The singular lines k pi/2 just below and above ``q2`` [rad] (unwrapped)."""
+    k = math.floor(q2 / HALF_PI)
+    return k * HALF_PI, (k + 1) * HALF_PI
+
+
+def _distance_to_line(q2: float, v: float) -> float:
+    """Distance [rad] from ``q2`` to the next singular line in the direction of ``v``."""
+    low, high = _quadrant_bounds(q2)
+    return (high - q2) if v > 0 else (q2 - low)
+
+
+def _quadrant_index(q2: float) -> int:
+    """0..3 for Q1..Q4 (Q1 = [0, pi/2), Q2 = [pi/2, pi), Q3 = [-pi, -pi/2), Q4 = [-pi/2, 0))."""
+    return math.floor(float(dynamics.wrap_angle(q2)) / HALF_PI) % 4
+
+
+def _quadrant_role(q2: float, q2_goal: float, d: int) -> str:
+    """Role of q2's quadrant for an approach along d: "R-quad", "Qa", "Qb" or "Qc".
+
+    R-quad holds the contraction region (on the -d side of the goal); moving along d the
+    quadrants come in the order Qc, Qb, Qa, R-quad.
+    """
+    region = _quadrant_index(q2_goal - d * 1e-9)
+    offset = (_quadrant_index(q2) - region) * d % 4
+    return ("R-quad", "Qc", "Qb", "Qa")[offset]
+
+
+def _region_depth(q2_goal: float, d: int) -> float:
+    """Width [rad] of the contraction region: from the goal to the singular line on the side -d.
+
+    The arm approaches from that side, so the region is the part of the goal's quadrant
+    there; a goal on a singular line has a whole quadrant.
+    """
+    tiny = 1e-12
+    if d > 0:
+        low = math.floor((q2_goal - tiny) / HALF_PI) * HALF_PI
+        return q2_goal - low
+    high = (math.floor((q2_goal + tiny) / HALF_PI) + 1) * HALF_PI
+    return high - q2_goal
+
+
+class ThreePhaseController:
+    """Reference policy: alignment, transition, contraction (iterative steering).
+
+    Implements stable-baselines3's ``predict`` on observations alone, single ``(10,)`` or
+    batched ``(n_envs, 10)``; one plan is kept per env index. Actions are ``u / u_max`` and
+    every planned ``|u|`` is at most ``amplitude_fraction * u_max``.
+
+    Args:
+        K: coupling constant the controller assumes [-].
+        dt: control period of the env [s].
+        u_max: input bound of the env [rad/s^2] (action 1.0).
+        config: tuning, :class:`ControllerConfig`.
+    """
+
+    def __init__(self, K: float, dt: float, u_max: float, config: ControllerConfig | None = None) -> None:
+        for name, value in (("K", K), ("dt", dt), ("u_max", u_max)):
+            if not math.isfinite(value) or value <= 0:
+                raise ValueError(f"{name} must be finite and > 0, got {value!r}")
+        self.K = float(K)
+        self.dt = float(dt)
+        self.u_max = float(u_max)
+        self.config = config or ControllerConfig()
+        self.a_max = self.config.amplitude_fraction * self.u_max
+        self._substeps = dynamics.substeps_for(10.0 + self.u_max * self.dt, self.u_max, self.dt)
+        self._episodes: list[_Episode] = []
+        self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
+
+    @classmethod
+    def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
+        """Build from an env's ``K``, ``dt`` and ``u_max`` (read from ``env.unwrapped``)."""
+        base = env.unwrapped
+        for name in ("K", "dt", "u_max"):
+            if not hasattr(base, name):
+                raise ValueError(f"env has no attribute {name!r}; expected an Underactuated2R env")
+        return cls(base.K, base.dt, base.u_max, ControllerConfig(**config))  # type: ignore[attr-defined]
+
+    def with_config(self, **changes: Any) -> ThreePhaseController:
+        """A new controller with some config fields changed."""
+        return ThreePhaseController(self.K, self.dt, self.u_max, replace(self.config, **changes))
+
+    # ------------------------------------------------------------------ policy API
+    def reset(self) -> None:
+        """Forget every plan (start of new episodes)."""
+        self._episodes = []
+
+    @property
+    def history(self) -> list[PhaseRecord]:
+        """Planned segments of env 0's current episode."""
+        return self._episodes[0].history if self._episodes else []
+
+    @property
+    def phase(self) -> str:
+        """Phase of env 0's current segment."""
+        return self._episodes[0].phase if self._episodes else "start"
+
+    def predict(
+        self,
+        observation: NDArray[Any],
+        state: tuple[NDArray[Any], ...] | None = None,
+        episode_start: NDArray[Any] | None = None,
+        deterministic: bool = False,
+    ) -> tuple[NDArray[np.float32], tuple[NDArray[Any], ...] | None]:
+        """Actions ``(1,)`` or ``(n_envs, 1)`` float32 in [-1, 1] for observations ``(10,)`` or ``(n_envs, 10)``.
+
+        ``state`` is passed through (the controller keeps its plans itself); ``episode_start``
+        ``(n_envs,)`` clears the plan of each env where it is True. ``deterministic`` is ignored:
+        the controller is deterministic.
+        """
+        obs = np.asarray(observation, dtype=np.float64)
+        single = obs.ndim == 1
+        batch = obs.reshape(1, -1) if single else obs
+        if batch.ndim != 2 or batch.shape[1] != OBS_DIM:
+            raise ValueError(f"observation must have shape ({OBS_DIM},) or (n_envs, {OBS_DIM}), got {obs.shape}")
+        if not np.all(np.isfinite(batch)):
+            raise ValueError("observation contains NaN or inf")
+        n = batch.shape[0]
+        if len(self._episodes) != n:
+            self._episodes = [_Episode() for _ in range(n)]
+        if episode_start is not None:
+            starts = np.asarray(episode_start, dtype=bool).reshape(-1)
+            for i in np.flatnonzero(starts):
+                self._episodes[i] = _Episode()
+        states, goals = obs_to_state(batch)
+        u = np.array([self._next_input(self._episodes[i], states[i], goals[i]) for i in range(n)])
+        actions = np.clip(u / self.u_max, -1.0, 1.0).astype(np.float32).reshape(n, 1)
+        return (actions[0] if single else actions), state
+
+    # ------------------------------------------------------------------ planning
+    def _next_input(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
+        if not ep.plan:
+            phase, detail, inputs = self._plan(ep, state, goal)
+            ep.plan.extend(float(x) for x in inputs)
+            ep.phase = phase
+            ep.history.append(
+                PhaseRecord(ep.steps * self.dt, phase, detail, state.copy(), goal.copy(), len(inputs) * self.dt)
+            )
+        ep.steps += 1
+        return ep.plan.popleft()
+
+    def _plan(
+        self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]
+    ) -> tuple[str, str, NDArray[np.float64]]:
+        cfg = self.config
+        e1 = float(dynamics.wrap_angle(state[0] - goal[0]))
+        w = float(state[2])
+        if abs(e1) > cfg.align_tolerance or abs(w) > cfg.align_tolerance:
+            return "alignment", cfg.alignment, self._alignment(e1, w)
+        q2, v = float(state[1]), float(state[3])
+        e2 = float(dynamics.wrap_angle(q2 - goal[1]))
+        if abs(e2) < cfg.hold_angle and abs(v) < cfg.hold_velocity:
+            return "hold", "converged", np.zeros(8)
+        return self._phase_two(q2, v, float(goal[1]))
+
+    def _alignment(self, e1: float, w: float) -> NDArray[np.float64]:
+        if self.config.alignment == "bang_bang":
+            return bang_bang_alignment(e1, w, self.a_max, self.dt)
+        gamma = min(self.config.gamma, self.a_max)
+        # The paper's law, sampled, until it chatters in a band about the goal; then an exact finish.
+        if abs(e1) > 2.0 * gamma * self.dt**2 or abs(w) > 2.0 * gamma * self.dt:
+            return np.array([paper_terminal_law(e1, w, gamma)])
+        return bang_bang_alignment(e1, w, self.a_max, self.dt)
+
+    # -- phase two: transition and contraction ---------------------------------------
+    def _approach_side(self, q2_goal: float, v: float) -> int:
+        """+1: approach the goal from below (dq2 > 0); -1: from above (dq2 < 0)."""
+        s = math.sin(2.0 * q2_goal)
+        if abs(s) > 1e-9:
+            return -1 if s > 0 else 1
+        return 1 if v > 0 else -1
+
+    def _phase_two(self, q2: float, v: float, q2_goal: float) -> tuple[str, str, NDArray[np.float64]]:
+        d = self._approach_side(q2_goal, v)
+        gap = _region_depth(q2_goal, d)
+        # p: distance still to travel towards the goal along d (> 0: goal ahead) [rad]
+        p = -d * float(dynamics.wrap_angle(q2 - q2_goal))
+        if 0.0 < p < gap and d * v > 0.0:
+            depth = self._entry_depth(q2_goal, d, gap, abs(v))
+            if p > depth + 0.01 * gap:
+                # slower than the contraction's target line: coasting gets there sooner
+                return self._coast((p - depth) / abs(v), "into the contraction region")
+            return self._contraction(q2, v, p, d)
+        return self._transition(q2, v, p, d, gap, q2_goal)
+
+    def _contraction(self, q2: float, v: float, p: float, d: int) -> tuple[str, str, NDArray[np.float64]]:
+        """One cycle of iterative steering: T2 from eq. (7), A from eq. (9), so that (10), (11) hold."""
+        cfg = self.config
+        speed = abs(v)
+        cycle = 8 * self.dt
+        # (10) with eq. (7): the cycle moves q2 by dq2 T2; aim at p' = eta p, never below eta1_min p
+        t_safe = (1.0 - cfg.eta1_min) * p / speed
+        T2 = min(max((1.0 - cfg.eta) * p / speed, cfg.T2_min), cfg.T2_max, t_safe)
+        T2 = max(cycle, math.floor(T2 / cycle + 1e-9) * cycle)
+        if p < cfg.settle_angle:
+            # end game: q2 is well inside the tolerance; brake dq2 to (almost) zero
+            inputs, label, _ = self._cycle_for_velocity(q2, v, T2, cfg.settle_eta * v, allow_reversal=False)
+            return "contraction", f"settle T2={T2:.3f}s {label}", inputs
+        # (11): aim at the speed that puts the next cycle on p / |dq2| = T2' / (1 - eta), with T2'
+        # the shortest cycle that can brake by (1 - eta) using half the amplitude (eq. 9), so
+        # the cycles shorten (and convergence speeds up in time) as the velocity falls
+        p_next = p - speed * T2
+        v_target = self._contraction_speed_target(q2 + v * T2, speed, p_next)
+        inputs, label, reached = self._cycle_for_velocity(q2, v, T2, d * v_target, allow_reversal=False)
+        longest = max(cycle, math.floor(min(cfg.T2_max, t_safe) / cycle + 1e-9) * cycle)
+        if not reached and longest > T2 + 1e-9:
+            # not enough braking at full amplitude: a longer cycle brakes more (eq. 9 grows as T2^3)
+            T2 = longest
+            v_target = self._contraction_speed_target(q2 + v * T2, speed, p - speed * T2)
+            inputs, label, _ = self._cycle_for_velocity(q2, v, T2, d * v_target, allow_reversal=False)
+        return "contraction", f"T2={T2:.3f}s {label}", inputs
+
+    def _contraction_speed_target(self, q2: float, speed: float, p_next: float) -> float:
+        """|dq2| [rad/s] to aim at after a contraction cycle that leaves p_next [rad] to go."""
+        cfg = self.config
+        authority = 0.5 * self.K**2 * max(abs(math.sin(2.0 * q2)), 1e-6) * self.a_max**2 / 384.0
+        target = cfg.eta2_max * speed
+        for _ in range(3):
+            t_next = min(max((1.0 - cfg.eta) * target / authority, 0.0) ** (1.0 / 3.0), cfg.T2_max)
+            t_next = max(t_next, cfg.T2_min)
+            target = (1.0 - cfg.eta) * max(p_next, 0.0) / t_next
+        return min(max(target, cfg.eta2_min * speed), cfg.eta2_max * speed)
+
+    def _transition(
+        self, q2: float, v: float, p: float, d: int, gap: float, q2_goal: float
+    ) -> tuple[str, str, NDArray[np.float64]]:
+        """Coasting and velocity-shaping cycles that lead into the contraction region (Sect. 4.2).
+
+        Quadrants are named by their place relative to the region's quadrant R-quad along the
+        approach direction d: ``Qa`` (just before it), ``Qb`` (two before), ``Qc`` (just after).
+        A cycle brakes motion along d in R-quad and Qb and accelerates it in Qa and Qc (eq. 9),
+        and the other way round for motion against d.
+        """
+        cfg = self.config
+        v_entry = self._entry_speed(q2_goal, d, gap)
+        v_back = min(cfg.cruise_speed, 2.0 * v_entry)
+        role = _quadrant_role(q2, q2_goal, d)
+        sin2 = math.sin(2.0 * q2)
+        if abs(v) < min(cfg.min_speed, 0.5 * v_entry):
+            # nearly at rest: a cycle changes dq2 with the sign of sin 2q2, whatever we wish
+            push = 1.0 if sin2 > 0 else -1.0
+            if push * d > 0:
+                target = v_entry if role == "Qa" else cfg.cruise_speed
+            else:
+                target = v_back if role == "R-quad" else cfg.cruise_speed
+            return self._shaping_cycle(q2, v, push * target, "push")
+        to_line = _distance_to_line(q2, v)
+        if d * v > 0:
+            if role == "R-quad":  # past the goal: reverse here and come back through the region
+                return self._shaping_cycle(q2, v, -d * v_back, "reverse past the goal")
+            if role == "Qc":
+                if cfg.shape_speed and abs(v) < 0.8 * cfg.cruise_speed:
+                    return self._shaping_cycle(q2, v, d * cfg.cruise_speed, "speed up")
+                return self._coast(to_line / abs(v), "to the last braking quadrant")
+            if role == "Qb":
+                return self._brake_late(q2, v, v_entry, d)
+            # Qa: nothing can brake this motion any more; coast into the region
+            if cfg.shape_speed and abs(v) < 0.7 * v_entry:
+                return self._shaping_cycle(q2, v, d * v_entry, "speed up to entry speed")
+            distance = (p - self._entry_depth(q2_goal, d, gap, abs(v))) % (2.0 * math.pi)
+            return self._coast(distance / abs(v), "into the contraction region")
+        # motion against d: reverse in Qa (next to the region), elsewhere prepare for it
+        if role == "Qa":
+            return self._shaping_cycle(q2, v, d * v_entry, "reverse")
+        if cfg.shape_speed and role == "Qc" and abs(v) > 1.05 * v_back:
+            return self._shaping_cycle(q2, v, -d * v_back, "brake before reversal")
+        if cfg.shape_speed and role == "R-quad" and abs(v) < 0.7 * v_back:
+            return self._shaping_cycle(q2, v, -d * v_back, "speed up toward reversal")
+        return self._coast(to_line / abs(v), "toward the reversal quadrant")
+
+    def _ratio(self) -> float:
+        """``p / |dq2|`` [s] on the contraction's target line (both contract by eta per cycle)."""
+        return self.config.T2_max / (1.0 - self.config.eta)
+
+    def _brake_late(self, q2: float, v: float, v_entry: float, d: int) -> tuple[str, str, NDArray[np.float64]]:
+        """In the last quadrant that can brake the approach, coast first and brake just in time.
+
+        Braking capacity from eq. (9) with cycles of duration T: ``d(v^2)/dq2 = 2 G |sin 2q2|``,
+        ``G = entry_safety K^2 T^2 A_max^2 / 384``; from x rad into the quadrant to its end that
+        is ``G (1 + cos 2x)``.
+        """
+        cfg = self.config
+        to_line = _distance_to_line(q2, v)
+        if abs(v) <= 1.05 * v_entry:
+            return self._coast(to_line / abs(v), "at entry speed")
+        G = cfg.entry_safety * self.K**2 * cfg.transit_T2**2 * self.a_max**2 / 384.0
+        need = 1.5 * (v * v - v_entry * v_entry)
+        x_now = HALF_PI - to_line
+        x_start = 0.5 * math.acos(min(1.0, max(-1.0, need / G - 1.0)))
+        if x_start - x_now > 0.05:
+            return self._coast((x_start - x_now) / abs(v), "before braking to entry speed")
+        return self._shaping_cycle(q2, v, d * v_entry, "brake to entry speed")
+
+    def _braking_profile(self, q2_goal: float, d: int, gap: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``(p, v_cap)``: the largest speed [rad/s] at distance p [rad] from the goal that can be braked.
+
+        Along p a contraction cycle of duration T brakes by
+        ``entry_safety * K^2 |sin 2q2| T^3 A_max^2 / 384`` (eq. 9) while q2 moves by
+        ``|dq2| T``, with ``T = min(T2_max, (1 - eta1_min) p / |dq2|)``; integrating
+        ``d(v^2)/dp = 2 entry_safety K^2 |sin 2q2| T^2 A_max^2 / 384`` outward from the goal at
+        rest gives v_cap.
+        """
+        cfg = self.config
+        key = (round(q2_goal, 12), d)
+        cached = self._entry_cache.get(key)
+        if cached is not None:
+            return cached
+        ps = np.linspace(0.0, 0.98 * gap, 400)
+        sin2 = np.abs(np.sin(2.0 * (q2_goal - d * ps)))
+        gain = 2.0 * cfg.entry_safety * self.K**2 * self.a_max**2 / 384.0
+        v2 = np.zeros_like(ps)
+        for k in range(len(ps) - 1):
+            speed = math.sqrt(v2[k])
+            T = cfg.T2_max if speed == 0.0 else min(cfg.T2_max, (1.0 - cfg.eta1_min) * ps[k] / speed)
+            v2[k + 1] = v2[k] + gain * sin2[k] * T * T * (ps[k + 1] - ps[k])
+        profile = (ps, np.sqrt(v2))
+        self._entry_cache[key] = profile
+        return profile
+
+    def _entry_speed(self, q2_goal: float, d: int, gap: float) -> float:
+        """Speed [rad/s] at which the arm may enter the contraction region at its edge."""
+        cfg = self.config
+        v_cap = self._braking_profile(q2_goal, d, gap)[1]
+        return float(np.clip(v_cap[-1], 0.2 * cfg.min_speed, cfg.cruise_speed))
+
+    def _entry_depth(self, q2_goal: float, d: int, gap: float, speed: float) -> float:
+        """Distance p [rad] from the goal at which to start contracting when arriving at ``speed``.
+
+        As deep as the contraction's target line ``p = T2_max / (1 - eta) |dq2|`` asks, but no
+        deeper than where ``speed`` can still be braked.
+        """
+        ps, v_cap = self._braking_profile(q2_goal, d, gap)
+        brakeable = ps[np.searchsorted(v_cap, min(speed, v_cap[-1]))] if speed < v_cap[-1] else ps[-1]
+        return float(min(ps[-1], max(self._ratio() * speed, brakeable)))
+
+    def _coast(self, duration: float, label: str) -> tuple[str, str, NDArray[np.float64]]:
+        duration = min(duration + 1e-3, self.config.max_coast)
+        steps = max(1, math.ceil(duration / self.dt - 1e-9))
+        return "transition", f"coast {steps * self.dt:.3f}s ({label})", np.zeros(steps)
+
+    def _shaping_cycle(self, q2: float, v: float, v_target: float, label: str) -> tuple[str, str, NDArray[np.float64]]:
+        """A velocity-shaping cycle that keeps q2 inside its quadrant (eq. 9 holds there with one sign)."""
+        cfg = self.config
+        room = _distance_to_line(q2, v)
+        cycle = 8 * self.dt
+        t_fit = 0.85 * room / max(abs(v), 1e-9)
+        T2 = math.floor(min(cfg.transit_T2, t_fit) / cycle) * cycle
+        if T2 < cycle:
+            return self._coast(room / max(abs(v), 1e-9), f"to next quadrant before {label}")
+        inputs, detail, _ = self._cycle_for_velocity(q2, v, T2, v_target, allow_reversal=True)
+        return "transition", f"{label} T2={T2:.3f}s {detail}", inputs
+
+    # -- cycle design ----------------------------------------------------------------
+    def _cycle_inputs(self, T2: float, a8: float, a4: float = 0.0) -> NDArray[np.float64]:
+        m = round(T2 / (8 * self.dt))
+        eight = np.repeat(np.asarray(EIGHT_SEGMENT_SIGNS, dtype=np.float64), m)
+        four = np.repeat(np.asarray(FOUR_SEGMENT_SIGNS, dtype=np.float64), 2 * m)
+        return a8 * eight + a4 * four
+
+    def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
+        """End states ``(M, 4)`` of candidate input sequences ``(M, n)`` from ``(0, q2, 0, v)`` on the true model."""
+        s = np.zeros((inputs.shape[0], 4))
+        s[:, 1] = q2
+        s[:, 3] = v
+        for k in range(inputs.shape[1]):
+            s = dynamics.step(s, inputs[:, k], self.K, self.dt, self._substeps)
+        return s
+
+    def _cycle_for_velocity(
+        self, q2: float, v: float, T2: float, v_target: float, allow_reversal: bool
+    ) -> tuple[NDArray[np.float64], str, bool]:
+        """One cycle of duration T2 bringing dq2 from ``v`` as close as possible to ``v_target``.
+
+        Returns the inputs, a label, and whether the target is met (to within 10% of the
+        change asked for) by the planner's own prediction.
+        """
+        cfg = self.config
+        n = round(T2 / self.dt)
+        wanted = v_target - v
+        if cfg.planner == "nilpotent":
+            # eq. (9): dq2' - dq2 = T2^3 K^2 s2 c2 A^2 / 192
+            s2c2 = math.sin(q2) * math.cos(q2)
+            if s2c2 * wanted <= 0 or abs(s2c2) < 1e-12:
+                return np.zeros(n), "A=0 (eq. 9 has the wrong sign here)", False
+            amplitude = math.sqrt(192.0 * wanted / (T2**3 * self.K**2 * s2c2))
+            reached = amplitude <= self.a_max
+            amplitude = min(amplitude, self.a_max)
+            return self._cycle_inputs(T2, amplitude), f"A={amplitude:.4g} (eq. 9)", reached
+        # model planner: candidate cycles simulated on the true model, best match of the target
+        magnitudes = np.concatenate([[0.0], self.a_max * np.logspace(-4.0, 0.0, 49)])
+        cands = [(a, 0.0) for a in magnitudes] + [(-a, 0.0) for a in magnitudes[1:]]
+        if cfg.use_four_segment and abs(v) > 0.05:
+            for frac in (0.25, 0.5, 0.75, 1.0):
+                for sign in (1.0, -1.0):
+                    a4 = sign * frac * self.a_max
+                    cands.extend((a, a4) for a in np.linspace(-(self.a_max - abs(a4)), self.a_max - abs(a4), 7))
+        inputs = np.stack([self._cycle_inputs(T2, a, b) for a, b in cands])
+        v_end = self._simulate(q2, v, inputs)[:, 3]
+        cost = np.abs(v_end - v_target)
+        if not allow_reversal:
+            cost = np.where(v_end * v > 0, cost, np.inf)
+        best = int(np.argmin(cost))
+        if not np.isfinite(cost[best]):
+            return np.zeros(n), "A=0 (no safe cycle)", False
+        reached = bool(cost[best] <= 0.1 * abs(wanted))
+        a, b = cands[best]
+        if b == 0.0 and a != 0.0:
+            a = self._refine_amplitude(q2, v, T2, a, v_target, allow_reversal)
+            return self._cycle_inputs(T2, a), f"A={a:.4g} (model)", reached
+        return self._cycle_inputs(T2, a, b), f"A8={a:.3f} A4={b:.3f} (model)", reached
+
+    def _refine_amplitude(
+        self, q2: float, v: float, T2: float, a0: float, v_target: float, allow_reversal: bool
+    ) -> float:
+        """Refine an eight-segment amplitude so the simulated dq2' meets the target (two rounds)."""
+        sign = 1.0 if a0 > 0 else -1.0
+        lo, hi = abs(a0) / 1.21, min(abs(a0) * 1.21, self.a_max)
+        best = abs(a0)
+        for _ in range(2):
+            grid = np.linspace(lo, hi, 17)
+            v_end = self._simulate(q2, v, np.stack([self._cycle_inputs(T2, sign * a) for a in grid]))[:, 3]
+            err = v_end - v_target
+            if not allow_reversal:
+                err = np.where(v_end * v > 0, err, np.inf)
+            k = int(np.argmin(np.abs(err)))
+            best = float(grid[k])
+            for j in (k - 1, k):
+                if 0 <= j < len(grid) - 1 and np.isfinite(err[j] + err[j + 1]) and err[j] * err[j + 1] <= 0:
+                    if err[j] != err[j + 1]:
+                        best = float(grid[j] + err[j] / (err[j] - err[j + 1]) * (grid[j + 1] - grid[j]))
+                    lo, hi = float(grid[j]), float(grid[j + 1])
+                    break
+            else:
+                break
+        return sign * best
