@@ -30,7 +30,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-import underactuated_env  # noqa: F401  (registers the envs)
+import underactuated_env
 from controllers.three_phase import ControllerConfig, ThreePhaseController
 from underactuated_env import ArmRenderer, save_gif
 from underactuated_env.evaluation import Trajectory, rollout, settling_time

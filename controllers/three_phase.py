@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
@@ -62,7 +63,7 @@ class ControllerConfig:
     """Target contraction rate per cycle for both |e2| and |dq2| (eta1 = eta2 < 1)."""
     eta1_min: float = 0.25
     """The drift of one cycle may remove at most (1 - eta1_min) of the q2 error (no overshoot)."""
-    eta2_min: float = 0.1
+    eta2_min: float = 0.3
     """A cycle may remove at most (1 - eta2_min) of |dq2| (no velocity reversal)."""
     eta2_max: float = 0.9
     """A contraction cycle removes at least (1 - eta2_max) of |dq2| (when the input bound allows)."""
@@ -85,27 +86,40 @@ class ControllerConfig:
     """Largest |dq2| [rad/s] the transition aims for while travelling to the contraction region."""
     min_speed: float = 0.05
     """Below this |dq2| [rad/s] coasting is too slow: the transition pushes instead."""
-    entry_safety: float = 1.5
-    """Braking capacity of a contraction cycle relative to eq. (9), used to set the entry speed
-    (the true model brakes more than eq. 9 predicts at full amplitude, see the tests)."""
+    braking_T2: float = 1.0
+    """Cycle duration [s] assumed when estimating how much the arm can be braked (eq. 9 is
+    trusted only for moderate cycles)."""
+    entry_safety: float = 0.8
+    """Fraction of the estimated braking capacity of the contraction region used to set the
+    speed at which the arm enters it [-]."""
     max_coast: float = 4.0
     """Longest coasting segment before re-planning [s]."""
+    max_slow_coast: float = 25.0
+    """Inside the region, a coast longer than this [s] is replaced by going out and back in."""
     align_tolerance: float = 1e-6
     """q1 counts as aligned when |e1| [rad] and |dq1| [rad/s] are below this."""
-    settle_angle: float = 1e-4
-    """Once |e2| [rad] is below this, cycles only brake dq2 (by settle_eta per cycle) ..."""
-    settle_eta: float = 0.1
-    """... keeping this fraction of |dq2| per cycle [-] ..."""
+    hold_angle: float = 3e-4
+    """End game: once |e2| [rad] is below this, cycles only brake dq2 (by settle_eta per cycle) ..."""
+    settle_eta: float = 0.3
+    """... keeping this fraction of |dq2| per cycle [-] (0.3 leaves room for a 20% model error) ..."""
     hold_velocity: float = 1e-7
     """... until |dq2| [rad/s] is below this; then the arm holds still (u = 0): the drift left
     moves q2 by 1e-5 rad in 100 s."""
-    hold_angle: float = 5e-4
-    """The hold lasts while |e2| [rad] stays below this."""
 
     def __post_init__(self) -> None:
         if self.T2_min > self.T2_max:
             raise ValueError(f"ControllerConfig.T2_min ({self.T2_min}) must not exceed T2_max ({self.T2_max})")
-        for name in ("T2_min", "T2_max", "transit_T2", "cruise_speed", "min_speed", "max_coast", "gamma"):
+        for name in (
+            "T2_min",
+            "T2_max",
+            "braking_T2",
+            "transit_T2",
+            "max_slow_coast",
+            "cruise_speed",
+            "min_speed",
+            "max_coast",
+            "gamma",
+        ):
             value = getattr(self, name)
             if not math.isfinite(value) or value <= 0:
                 raise ValueError(f"ControllerConfig.{name} must be finite and > 0, got {value!r}")
@@ -293,9 +307,35 @@ class ThreePhaseController:
             return "alignment", cfg.alignment, self._alignment(e1, w)
         q2, v = float(state[1]), float(state[3])
         e2 = float(dynamics.wrap_angle(q2 - goal[1]))
-        if abs(e2) < cfg.hold_angle and abs(v) < cfg.hold_velocity:
-            return "hold", "converged", np.zeros(8)
+        if abs(e2) < cfg.hold_angle:
+            return self._end_game(q2, v, e2)
         return self._phase_two(q2, v, float(goal[1]))
+
+    def _end_game(self, q2: float, v: float, e2: float) -> tuple[str, str, NDArray[np.float64]]:
+        """Inside the hold band |e2| < hold_angle: brake what can be braked, else let it drift.
+
+        A cycle at q2 brakes dq2 only if ``sin(2 q2) dq2 < 0`` (eq. 9). A velocity of the other
+        sign cannot be removed near the goal (the system is not small-time locally
+        controllable there); the arm then drifts until it leaves the band and the transition
+        brings it back.
+        """
+        cfg = self.config
+        if abs(v) < cfg.hold_velocity:
+            return "hold", "converged", np.zeros(8)
+        cycle = 8 * self.dt
+        toward = e2 * v < 0
+        if math.sin(2.0 * q2) * v < 0:
+            if toward:  # never carry q2 past the goal
+                T2 = max(cycle, math.floor(min(cfg.T2_max, 0.5 * abs(e2) / abs(v)) / cycle + 1e-9) * cycle)
+                inputs, label, _ = self._cycle_for_velocity(
+                    q2, v, T2, cfg.settle_eta * v, False, q2 - e2, 1 if v > 0 else -1
+                )
+            else:
+                T2 = cfg.T2_min
+                inputs, label, _ = self._cycle_for_velocity(q2, v, T2, cfg.settle_eta * v, False)
+            return "contraction", f"settle T2={T2:.3f}s {label}", inputs
+        drift = (cfg.hold_angle + abs(e2) if toward else cfg.hold_angle - abs(e2)) / abs(v)
+        return "hold", "drifting (cannot be braked here)", np.zeros(max(8, min(round(drift / self.dt) + 1, 400)))
 
     def _alignment(self, e1: float, w: float) -> NDArray[np.float64]:
         if self.config.alignment == "bang_bang":
@@ -321,6 +361,10 @@ class ThreePhaseController:
         p = -d * float(dynamics.wrap_angle(q2 - q2_goal))
         if 0.0 < p < gap and d * v > 0.0:
             depth = self._entry_depth(q2_goal, d, gap, abs(v))
+            if p / abs(v) > self.config.max_slow_coast and p > 3.0 * self.config.hold_angle:
+                # far too slow, and nothing speeds this motion up here: go out to Qa and back
+                v_back = min(self.config.cruise_speed, 2.0 * self._entry_speed(q2_goal, d, gap))
+                return self._shaping_cycle(q2, v, -d * v_back, "reverse (too slow to coast in)")
             if p > depth + 0.01 * gap:
                 # slower than the contraction's target line: coasting gets there sooner
                 return self._coast((p - depth) / abs(v), "into the contraction region")
@@ -332,30 +376,48 @@ class ThreePhaseController:
         cfg = self.config
         speed = abs(v)
         cycle = 8 * self.dt
+        q2_goal = q2 + d * p
         # (10) with eq. (7): the cycle moves q2 by dq2 T2; aim at p' = eta p, never below eta1_min p
         t_safe = (1.0 - cfg.eta1_min) * p / speed
         T2 = min(max((1.0 - cfg.eta) * p / speed, cfg.T2_min), cfg.T2_max, t_safe)
         T2 = max(cycle, math.floor(T2 / cycle + 1e-9) * cycle)
-        if p < cfg.settle_angle:
-            # end game: q2 is well inside the tolerance; brake dq2 to (almost) zero
-            inputs, label, _ = self._cycle_for_velocity(q2, v, T2, cfg.settle_eta * v, allow_reversal=False)
-            return "contraction", f"settle T2={T2:.3f}s {label}", inputs
+        longest = max(cycle, math.floor(min(cfg.T2_max, t_safe) / cycle + 1e-9) * cycle)
         # (11): aim at the speed that puts the next cycle on p / |dq2| = T2' / (1 - eta), with T2'
         # the shortest cycle that can brake by (1 - eta) using half the amplitude (eq. 9), so
         # the cycles shorten (and convergence speeds up in time) as the velocity falls
-        p_next = p - speed * T2
-        v_target = self._contraction_speed_target(q2 + v * T2, speed, p_next)
-        inputs, label, reached = self._cycle_for_velocity(q2, v, T2, d * v_target, allow_reversal=False)
-        longest = max(cycle, math.floor(min(cfg.T2_max, t_safe) / cycle + 1e-9) * cycle)
-        if not reached and longest > T2 + 1e-9:
-            # not enough braking at full amplitude: a longer cycle brakes more (eq. 9 grows as T2^3)
-            T2 = longest
-            v_target = self._contraction_speed_target(q2 + v * T2, speed, p - speed * T2)
-            inputs, label, _ = self._cycle_for_velocity(q2, v, T2, d * v_target, allow_reversal=False)
-        return "contraction", f"T2={T2:.3f}s {label}", inputs
+        v_target, t_next = self._contraction_speed_target(q2 + v * T2, speed, p - speed * T2)
+        if cfg.planner == "nilpotent":
+            inputs, label, reached = self._cycle_for_velocity(q2, v, T2, d * v_target, False)
+            if not reached and longest > T2 + 1e-9:
+                # not enough braking at full amplitude: a longer cycle brakes more (eq. 9 grows as T2^3)
+                T2 = longest
+                v_target, _ = self._contraction_speed_target(q2 + v * T2, speed, p - speed * T2)
+                inputs, label, _ = self._cycle_for_velocity(q2, v, T2, d * v_target, False)
+            return "contraction", f"T2={T2:.3f}s {label}", inputs
+        # model planner: on the true model, minimize max(p', r |dq2'|), r = T2' / (1 - eta), the
+        # distance to go measured along the target line, without overshoot, reversal or speed-up
+        ratio = t_next / (1.0 - cfg.eta)
 
-    def _contraction_speed_target(self, q2: float, speed: float, p_next: float) -> float:
-        """|dq2| [rad/s] to aim at after a contraction cycle that leaves p_next [rad] to go."""
+        def cost(end: NDArray[np.float64]) -> NDArray[np.float64]:
+            p_end = -d * dynamics.wrap_angle(end[:, 1] - q2_goal)
+            ok = (p_end > 0) & (end[:, 3] * v > 0) & (np.abs(end[:, 3]) <= speed)
+            along = ratio * np.abs(end[:, 3])
+            # the worse of the two, and a penalty for leaving the line on either side
+            return np.where(ok, np.maximum(p_end, along) + 0.5 * np.abs(p_end - along), np.inf)
+
+        best: tuple[float, float, NDArray[np.float64], str] | None = None
+        for T in sorted({T2, longest}):
+            inputs, label, value = self._best_cycle(q2, v, T, cost)
+            if best is None or value < best[0]:
+                best = (value, T, inputs, label)
+        assert best is not None
+        if not math.isfinite(best[0]):
+            inputs, label, _ = self._cycle_for_velocity(q2, v, T2, 0.0, False)
+            return "contraction", f"T2={T2:.3f}s {label} (no cycle avoids overshoot: hardest braking)", inputs
+        return "contraction", f"T2={best[1]:.3f}s {best[3]}", best[2]
+
+    def _contraction_speed_target(self, q2: float, speed: float, p_next: float) -> tuple[float, float]:
+        """``(|dq2| [rad/s], T2' [s])`` to aim at after a cycle leaving p_next [rad] to go."""
         cfg = self.config
         authority = 0.5 * self.K**2 * max(abs(math.sin(2.0 * q2)), 1e-6) * self.a_max**2 / 384.0
         target = cfg.eta2_max * speed
@@ -363,7 +425,7 @@ class ThreePhaseController:
             t_next = min(max((1.0 - cfg.eta) * target / authority, 0.0) ** (1.0 / 3.0), cfg.T2_max)
             t_next = max(t_next, cfg.T2_min)
             target = (1.0 - cfg.eta) * max(p_next, 0.0) / t_next
-        return min(max(target, cfg.eta2_min * speed), cfg.eta2_max * speed)
+        return min(max(target, cfg.eta2_min * speed), cfg.eta2_max * speed), t_next
 
     def _transition(
         self, q2: float, v: float, p: float, d: int, gap: float, q2_goal: float
@@ -427,7 +489,7 @@ class ThreePhaseController:
         to_line = _distance_to_line(q2, v)
         if abs(v) <= 1.05 * v_entry:
             return self._coast(to_line / abs(v), "at entry speed")
-        G = cfg.entry_safety * self.K**2 * cfg.transit_T2**2 * self.a_max**2 / 384.0
+        G = cfg.entry_safety * self.K**2 * cfg.braking_T2**2 * self.a_max**2 / 384.0
         need = 1.5 * (v * v - v_entry * v_entry)
         x_now = HALF_PI - to_line
         x_start = 0.5 * math.acos(min(1.0, max(-1.0, need / G - 1.0)))
@@ -438,25 +500,35 @@ class ThreePhaseController:
     def _braking_profile(self, q2_goal: float, d: int, gap: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``(p, v_cap)``: the largest speed [rad/s] at distance p [rad] from the goal that can be braked.
 
-        Along p a contraction cycle of duration T brakes by
-        ``entry_safety * K^2 |sin 2q2| T^3 A_max^2 / 384`` (eq. 9) while q2 moves by
-        ``|dq2| T``, with ``T = min(T2_max, (1 - eta1_min) p / |dq2|)``; integrating
-        ``d(v^2)/dp = 2 entry_safety K^2 |sin 2q2| T^2 A_max^2 / 384`` outward from the goal at
-        rest gives v_cap.
+        ``b(p)``, the braking of one full-amplitude cycle of duration ``braking_T2`` at
+        ``q2 = q2_goal - d p``, is eq. (9) for the nilpotent planner and a simulation on the
+        true model for the model planner (near singular lines the true model brakes less than
+        eq. 9 says). A cycle of duration T brakes about ``b (T / braking_T2)^3`` while q2 moves
+        by ``|dq2| T``, with ``T = min(braking_T2, (1 - eta1_min) p / |dq2|)``; integrating
+        ``d(v^2)/dp = 2 entry_safety b (T / braking_T2)^3 / T`` outward from the goal at rest
+        gives v_cap.
         """
         cfg = self.config
         key = (round(q2_goal, 12), d)
         cached = self._entry_cache.get(key)
         if cached is not None:
             return cached
-        ps = np.linspace(0.0, 0.98 * gap, 400)
-        sin2 = np.abs(np.sin(2.0 * (q2_goal - d * ps)))
-        gain = 2.0 * cfg.entry_safety * self.K**2 * self.a_max**2 / 384.0
+        ps = np.linspace(0.0, 0.98 * gap, 200)
+        qs = q2_goal - d * ps
+        Tb = cfg.braking_T2
+        if cfg.planner == "nilpotent":
+            brake = np.abs(np.sin(2.0 * qs)) * self.K**2 * Tb**3 * self.a_max**2 / 384.0
+        else:
+            probe = 0.05 * d
+            inputs = self._cycle_inputs(Tb, self.a_max)
+            ends = [self._simulate_batch(qs, probe, sign * inputs) for sign in (1.0, -1.0)]
+            brake = np.maximum(0.0, np.maximum(*(-d * (end[:, 3] - probe) for end in ends)))
         v2 = np.zeros_like(ps)
         for k in range(len(ps) - 1):
             speed = math.sqrt(v2[k])
-            T = cfg.T2_max if speed == 0.0 else min(cfg.T2_max, (1.0 - cfg.eta1_min) * ps[k] / speed)
-            v2[k + 1] = v2[k] + gain * sin2[k] * T * T * (ps[k + 1] - ps[k])
+            T = Tb if speed == 0.0 else min(Tb, (1.0 - cfg.eta1_min) * ps[k] / speed)
+            T = max(T, 8 * self.dt)
+            v2[k + 1] = v2[k] + 2.0 * cfg.entry_safety * brake[k] * (T / Tb) ** 3 / T * (ps[k + 1] - ps[k])
         profile = (ps, np.sqrt(v2))
         self._entry_cache[key] = profile
         return profile
@@ -501,6 +573,15 @@ class ThreePhaseController:
         four = np.repeat(np.asarray(FOUR_SEGMENT_SIGNS, dtype=np.float64), 2 * m)
         return a8 * eight + a4 * four
 
+    def _simulate_batch(self, q2s: NDArray[np.float64], v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
+        """End states ``(M, 4)`` of one input sequence ``(n,)`` from ``(0, q2s[i], 0, v)``, true model."""
+        s = np.zeros((len(q2s), 4))
+        s[:, 1] = q2s
+        s[:, 3] = v
+        for u in inputs:
+            s = dynamics.step(s, u, self.K, self.dt, self._substeps)
+        return s
+
     def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of candidate input sequences ``(M, n)`` from ``(0, q2, 0, v)`` on the true model."""
         s = np.zeros((inputs.shape[0], 4))
@@ -511,17 +592,24 @@ class ThreePhaseController:
         return s
 
     def _cycle_for_velocity(
-        self, q2: float, v: float, T2: float, v_target: float, allow_reversal: bool
+        self,
+        q2: float,
+        v: float,
+        T2: float,
+        v_target: float,
+        allow_reversal: bool,
+        q2_goal: float | None = None,
+        d: int = 0,
     ) -> tuple[NDArray[np.float64], str, bool]:
         """One cycle of duration T2 bringing dq2 from ``v`` as close as possible to ``v_target``.
 
+        With ``q2_goal`` the model planner rejects cycles that would carry q2 past it along d.
         Returns the inputs, a label, and whether the target is met (to within 10% of the
         change asked for) by the planner's own prediction.
         """
-        cfg = self.config
         n = round(T2 / self.dt)
         wanted = v_target - v
-        if cfg.planner == "nilpotent":
+        if self.config.planner == "nilpotent":
             # eq. (9): dq2' - dq2 = T2^3 K^2 s2 c2 A^2 / 192
             s2c2 = math.sin(q2) * math.cos(q2)
             if s2c2 * wanted <= 0 or abs(s2c2) < 1e-12:
@@ -530,50 +618,50 @@ class ThreePhaseController:
             reached = amplitude <= self.a_max
             amplitude = min(amplitude, self.a_max)
             return self._cycle_inputs(T2, amplitude), f"A={amplitude:.4g} (eq. 9)", reached
-        # model planner: candidate cycles simulated on the true model, best match of the target
+
+        def cost(end: NDArray[np.float64]) -> NDArray[np.float64]:
+            c = np.abs(end[:, 3] - v_target)
+            if not allow_reversal:
+                c = np.where(end[:, 3] * v > 0, c, np.inf)
+            if q2_goal is not None:
+                c = np.where(-d * dynamics.wrap_angle(end[:, 1] - q2_goal) > 0, c, np.inf)
+            return c
+
+        inputs, label, value = self._best_cycle(q2, v, T2, cost)
+        if not math.isfinite(value):
+            return np.zeros(n), "A=0 (no admissible cycle)", False
+        return inputs, label, bool(value <= 0.1 * abs(wanted))
+
+    def _best_cycle(
+        self, q2: float, v: float, T2: float, cost: Callable[[NDArray[np.float64]], NDArray[np.float64]]
+    ) -> tuple[NDArray[np.float64], str, float]:
+        """Model planner: the candidate cycle of duration T2 whose simulated end state costs least.
+
+        Candidates: the eight-segment profile at 49 log-spaced amplitudes of each sign and, when
+        ``use_four_segment`` and |dq2| > 0.05 rad/s, mixtures with the four-segment profile
+        (``int z3 != 0``, the dq2^2 term of eq. 8). A chosen eight-segment amplitude is refined
+        on two zooming grids. ``cost`` maps end states ``(M, 4)`` to ``(M,)`` (inf = inadmissible).
+        """
         magnitudes = np.concatenate([[0.0], self.a_max * np.logspace(-4.0, 0.0, 49)])
         cands = [(a, 0.0) for a in magnitudes] + [(-a, 0.0) for a in magnitudes[1:]]
-        if cfg.use_four_segment and abs(v) > 0.05:
+        if self.config.use_four_segment and abs(v) > 0.05:
             for frac in (0.25, 0.5, 0.75, 1.0):
                 for sign in (1.0, -1.0):
                     a4 = sign * frac * self.a_max
                     cands.extend((a, a4) for a in np.linspace(-(self.a_max - abs(a4)), self.a_max - abs(a4), 7))
-        inputs = np.stack([self._cycle_inputs(T2, a, b) for a, b in cands])
-        v_end = self._simulate(q2, v, inputs)[:, 3]
-        cost = np.abs(v_end - v_target)
-        if not allow_reversal:
-            cost = np.where(v_end * v > 0, cost, np.inf)
-        best = int(np.argmin(cost))
-        if not np.isfinite(cost[best]):
-            return np.zeros(n), "A=0 (no safe cycle)", False
-        reached = bool(cost[best] <= 0.1 * abs(wanted))
+        values = cost(self._simulate(q2, v, np.stack([self._cycle_inputs(T2, a, b) for a, b in cands])))
+        best = int(np.argmin(values))
         a, b = cands[best]
-        if b == 0.0 and a != 0.0:
-            a = self._refine_amplitude(q2, v, T2, a, v_target, allow_reversal)
-            return self._cycle_inputs(T2, a), f"A={a:.4g} (model)", reached
-        return self._cycle_inputs(T2, a, b), f"A8={a:.3f} A4={b:.3f} (model)", reached
-
-    def _refine_amplitude(
-        self, q2: float, v: float, T2: float, a0: float, v_target: float, allow_reversal: bool
-    ) -> float:
-        """Refine an eight-segment amplitude so the simulated dq2' meets the target (two rounds)."""
-        sign = 1.0 if a0 > 0 else -1.0
-        lo, hi = abs(a0) / 1.21, min(abs(a0) * 1.21, self.a_max)
-        best = abs(a0)
-        for _ in range(2):
-            grid = np.linspace(lo, hi, 17)
-            v_end = self._simulate(q2, v, np.stack([self._cycle_inputs(T2, sign * a) for a in grid]))[:, 3]
-            err = v_end - v_target
-            if not allow_reversal:
-                err = np.where(v_end * v > 0, err, np.inf)
-            k = int(np.argmin(np.abs(err)))
-            best = float(grid[k])
-            for j in (k - 1, k):
-                if 0 <= j < len(grid) - 1 and np.isfinite(err[j] + err[j + 1]) and err[j] * err[j + 1] <= 0:
-                    if err[j] != err[j + 1]:
-                        best = float(grid[j] + err[j] / (err[j] - err[j + 1]) * (grid[j + 1] - grid[j]))
-                    lo, hi = float(grid[j]), float(grid[j + 1])
-                    break
-            else:
-                break
-        return sign * best
+        value = float(values[best])
+        if b == 0.0 and a != 0.0 and math.isfinite(value):
+            sign, lo, hi = math.copysign(1.0, a), abs(a) / 1.21, min(abs(a) * 1.21, self.a_max)
+            for _ in range(2):
+                grid = np.linspace(lo, hi, 17)
+                refined = cost(self._simulate(q2, v, np.stack([self._cycle_inputs(T2, sign * g) for g in grid])))
+                k = int(np.argmin(refined))
+                if refined[k] <= value:
+                    a, value = sign * float(grid[k]), float(refined[k])
+                step = grid[1] - grid[0]
+                lo, hi = max(0.0, float(grid[k]) - step), min(self.a_max, float(grid[k]) + step)
+            return self._cycle_inputs(T2, a), f"A={a:.4g} (model)", value
+        return self._cycle_inputs(T2, a, b), f"A8={a:.3f} A4={b:.3f} (model)", value

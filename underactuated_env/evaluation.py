@@ -7,6 +7,7 @@ state (from ``info["state"]``), not only the observations.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -15,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from underactuated_env.dynamics import wrap_angle
+from underactuated_env.observation import state_to_obs
 
 __all__ = ["Policy", "Trajectory", "goal_errors", "rollout", "settling_time"]
 
@@ -85,8 +87,14 @@ def rollout(
     options: dict[str, Any] | None = None,
     max_steps: int | None = None,
     deterministic: bool = True,
+    perturb: Callable[[int, NDArray[np.float64]], None] | None = None,
 ) -> Trajectory:
-    """Run one episode of ``policy`` on a single ``env`` until it ends (or ``max_steps``)."""
+    """Run one episode of ``policy`` on a single ``env`` until it ends (or ``max_steps``).
+
+    ``perturb(step, state)``, if given, is called after every step with the plant's state
+    ``(4,)`` and may change it in place (an impulse, process noise); the policy then sees
+    the perturbed state. It is a testing hook on ``env.unwrapped.state``.
+    """
     obs, info = env.reset(seed=seed, options=options)
     dt = float(env.unwrapped.dt)  # type: ignore[attr-defined]
     states = [np.asarray(info["state"], dtype=np.float64)]
@@ -102,6 +110,11 @@ def rollout(
         start = np.zeros(1, dtype=bool)
         action = np.asarray(action, dtype=np.float32).reshape(1)
         obs, reward, terminated, truncated, info = env.step(action)
+        if perturb is not None:
+            plant = env.unwrapped.state  # type: ignore[attr-defined]
+            perturb(steps, plant)
+            info["state"] = plant.copy()
+            obs = state_to_obs(plant, env.unwrapped.goal)  # type: ignore[attr-defined]
         states.append(np.asarray(info["state"], dtype=np.float64))
         actions.append(float(action[0]))
         us.append(float(info["u"]))
@@ -111,7 +124,7 @@ def rollout(
         if terminated or truncated:
             break
     return Trajectory(
-        times=dt * np.arange(len(states)),
+        times=dt * np.arange(len(states), dtype=np.float64),
         states=np.array(states),
         goal=np.asarray(info["goal"], dtype=np.float64),
         actions=np.array(actions),

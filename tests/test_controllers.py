@@ -1,0 +1,295 @@
+"""The three-phase reference controller: interface, alignment, the paper's case, global use, robustness."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+
+import underactuated_env
+from controllers import ControllerConfig, ThreePhaseController, bang_bang_alignment
+from controllers.alignment import continuous_minimum_time
+from controllers.paper_case import PAPER_CONFIG, PAPER_START
+from controllers.paper_case import run as run_paper_case
+from underactuated_env.evaluation import goal_errors, rollout, settling_time
+
+DT = underactuated_env.DEFAULT_DT
+
+
+def run_episode(
+    seed: int,
+    seconds: float,
+    options: dict[str, object] | None = None,
+    env_kwargs: dict[str, object] | None = None,
+    controller_K: float | None = None,
+    perturb: Callable[[int, np.ndarray], None] | None = None,
+    **config: object,
+) -> tuple[np.ndarray, np.ndarray, ThreePhaseController]:
+    """Closed loop on Underactuated2R-v0; ``perturb(step, state)`` may edit the plant state in place."""
+    env = gym.make(
+        "Underactuated2R-v0", terminate_on_success=False, max_episode_steps=round(seconds / DT), **(env_kwargs or {})
+    )
+    ctrl = ThreePhaseController.from_env(env, **config)
+    if controller_K is not None:
+        ctrl = ThreePhaseController(controller_K, ctrl.dt, ctrl.u_max, ctrl.config)
+    obs, info = env.reset(seed=seed, options=options)
+    states, episode_start = [info["state"]], np.ones(1, dtype=bool)
+    for k in range(round(seconds / DT)):
+        action, _ = ctrl.predict(obs, episode_start=episode_start)
+        episode_start[:] = False
+        obs, _, terminated, truncated, info = env.step(action)
+        if perturb is not None:
+            perturb(k, env.unwrapped.state)
+            obs = underactuated_env.state_to_obs(env.unwrapped.state, env.unwrapped.goal)
+        states.append(info["state"] if perturb is None else env.unwrapped.state.copy())
+        if terminated or truncated:
+            break
+    return np.array(states), np.asarray(info["goal"]), ctrl
+
+
+def settle(states: np.ndarray, goal: np.ndarray) -> float | None:
+    return settling_time(DT * np.arange(len(states)), goal_errors(states, goal))
+
+
+# --------------------------------------------------------------------------- alignment
+
+
+def test_bang_bang_alignment_is_exact_and_time_optimal() -> None:
+    rng = np.random.default_rng(0)
+    u_max = 9.5
+    for _ in range(40):
+        e, w = rng.uniform(-np.pi, np.pi), rng.uniform(-2, 2)
+        u = bang_bang_alignment(e, w, u_max, DT)
+        q, v = e, w
+        for uk in u:  # the env's exact ZOH double integrator
+            q, v = q + v * DT + 0.5 * uk * DT * DT, v + uk * DT
+        assert abs(q) < 1e-12 and abs(v) < 1e-12
+        assert np.max(np.abs(u)) <= u_max
+        # one step fewer is infeasible: an independent LP finds no input sequence
+        n = len(u) - 1
+        if n >= 1:
+            c = n - np.arange(n) - 0.5
+            A_eq = np.vstack([np.ones(n) * DT, c * DT * DT])
+            b_eq = np.array([-w, -(e + n * DT * w)])
+            res = linprog(np.zeros(n), A_eq=A_eq, b_eq=b_eq, bounds=[(-u_max, u_max)] * n, method="highs")
+            assert res.status == 2  # infeasible
+        assert len(u) * DT >= continuous_minimum_time(e, w, u_max) - 1e-9
+
+
+@pytest.mark.parametrize("alignment", ["bang_bang", "paper"])
+def test_alignment_lands_q1_on_goal_without_drift(alignment: str) -> None:
+    """Both alignment laws end with q1 on its goal at rest, then q1 stays there between cycles."""
+    states, goal, ctrl = run_episode(
+        3, 12.0, options={"state": [2.0, 0.5, 0.4, 0.0], "goal": [-1.0, 0.7]}, alignment=alignment
+    )
+    records = [r for r in ctrl.history if r.phase != "alignment"]
+    assert records, "alignment never finished"
+    first = round(records[0].time / DT)
+    e = goal_errors(states, goal)
+    assert abs(e[first, 0]) < 1e-6 and abs(e[first, 2]) < 1e-6
+    if alignment == "bang_bang":
+        aligned = next(r for r in ctrl.history if r.phase == "alignment")
+        # a single planned segment: no chattering
+        assert aligned.duration == pytest.approx(
+            len(bang_bang_alignment(float(e[0, 0]), float(e[0, 2]), ctrl.a_max, DT)) * DT
+        )
+
+
+# --------------------------------------------------------------------------- interface
+
+
+def test_predict_single_and_batched_match_independent_controllers() -> None:
+    envs = [gym.make("Underactuated2R-v0") for _ in range(3)]
+    obs = np.stack([env.reset(seed=s)[0] for s, env in enumerate(envs)])
+    batched = ThreePhaseController.from_env(envs[0])
+    singles = [ThreePhaseController.from_env(envs[0]) for _ in envs]
+    for _ in range(120):
+        a_batch, state = batched.predict(obs, deterministic=True)
+        assert a_batch.shape == (3, 1) and a_batch.dtype == np.float32 and state is None
+        a_single = np.stack([c.predict(o)[0] for c, o in zip(singles, obs, strict=True)])
+        assert a_single.shape == (3, 1)
+        np.testing.assert_array_equal(a_batch, a_single)
+        obs = np.stack([env.step(a)[0] for env, a in zip(envs, a_batch, strict=True)])
+
+
+def test_predict_acts_on_observations_only_and_episode_start_clears_plan() -> None:
+    ctrl = ThreePhaseController(0.5, DT, 10.0)  # no env at all
+    obs = underactuated_env.state_to_obs([0.0, 0.3, 0.0, 0.2], [0.0, math.pi / 4])
+    a1, _ = ctrl.predict(obs)
+    assert a1.shape == (1,) and -1 <= a1[0] <= 1
+    assert len(ctrl._episodes[0].plan) > 0  # holds its plan between calls
+    ctrl.predict(obs, episode_start=np.array([True]))
+    assert len(ctrl.history) == 1  # cleared, then re-planned from scratch
+    ctrl.reset()
+    assert ctrl.history == []
+
+
+def test_predict_rejects_bad_observations() -> None:
+    ctrl = ThreePhaseController(0.5, DT, 10.0)
+    with pytest.raises(ValueError, match="shape"):
+        ctrl.predict(np.zeros(9))
+    with pytest.raises(ValueError, match="NaN"):
+        ctrl.predict(np.full(10, np.nan))
+
+
+@pytest.mark.parametrize("bad", [{"eta": 1.0}, {"T2_min": 3.0}, {"planner": "lqr"}, {"cruise_speed": -1.0}])
+def test_config_validation(bad: dict[str, object]) -> None:
+    with pytest.raises(ValueError, match=next(iter(bad))):
+        ControllerConfig(**bad)  # type: ignore[arg-type]
+
+
+def test_evaluate_policy_accepts_the_controller() -> None:
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.evaluation import evaluate_policy
+
+    venv = make_vec_env("Underactuated2RPaper-v0", n_envs=2, seed=0)
+    ctrl = ThreePhaseController.from_env(venv.envs[0])  # type: ignore[attr-defined]
+    mean, std = evaluate_policy(ctrl, venv, n_eval_episodes=2, deterministic=True)  # type: ignore[arg-type]
+    assert math.isfinite(mean) and math.isfinite(std)
+
+
+def test_actions_planned_within_bounds_and_q1_returns_every_cycle() -> None:
+    states, goal, ctrl = run_episode(5, 60.0)
+    e = goal_errors(states, goal)
+    cycles = [r for r in ctrl.history if r.phase in ("contraction", "transition")]
+    assert len(cycles) > 5
+    for r in cycles:
+        k = round(r.time / DT)
+        assert abs(e[k, 0]) < 1e-6 and abs(e[k, 2]) < 1e-6  # q1 on goal at rest at every cycle start
+    # |u| <= amplitude_fraction * u_max is planned, never clipped
+    env = gym.make("Underactuated2R-v0")
+    traj = rollout(env, ThreePhaseController.from_env(env), seed=5, max_steps=800)
+    assert np.max(np.abs(traj.actions)) <= ctrl.config.amplitude_fraction + 1e-6
+
+
+# --------------------------------------------------------------------------- the paper's case
+
+
+@pytest.fixture(scope="module")
+def paper_runs() -> dict[str, object]:
+    paper, paper_ctrl = run_paper_case(PAPER_CONFIG, horizon=70.0)
+    improved, _ = run_paper_case(ControllerConfig(), horizon=70.0)
+    return {"paper": paper, "paper_ctrl": paper_ctrl, "improved": improved}
+
+
+def test_paper_case_transition_coasts_into_Q2_and_reverses_there(paper_runs: dict[str, object]) -> None:
+    ctrl = paper_runs["paper_ctrl"]
+    assert isinstance(ctrl, ThreePhaseController)
+    first = ctrl.history[0]
+    assert first.phase == "transition" and "coast" in first.detail
+    np.testing.assert_allclose(first.state, PAPER_START, atol=1e-6)
+    reversals = [r for r in ctrl.history if "reverse" in r.detail]
+    assert reversals and all(math.pi / 2 <= r.state[1] < math.pi for r in reversals)  # in Q2
+    contraction = [r for r in ctrl.history if r.phase == "contraction"]
+    c0 = contraction[0].state
+    # eq. (12): q2 in Q1 above the goal, dq2 < 0 when contraction takes over
+    assert 0 < c0[1] < math.pi / 2 and c0[1] > math.pi / 4 and c0[3] < 0
+    assert all(r.duration == pytest.approx(1.0) for r in contraction)  # constant T2 = 1 s
+
+
+def test_paper_case_contracts_exponentially_and_settles(paper_runs: dict[str, object]) -> None:
+    ctrl, traj = paper_runs["paper_ctrl"], paper_runs["paper"]
+    assert isinstance(ctrl, ThreePhaseController)
+    samples = [r for r in ctrl.history if r.phase == "contraction" and "settle" not in r.detail]
+    e2 = np.array([abs(math.remainder(r.state[1] - r.goal[1], 2 * math.pi)) for r in samples])
+    v = np.array([abs(r.state[3]) for r in samples])
+    assert len(e2) >= 8
+    assert np.all(np.diff(e2) < 0) and np.all(np.diff(v) < 0)  # (10), (11) every cycle
+    late = e2[len(e2) // 2 :]
+    assert np.max(late[1:] / late[:-1]) < 0.8  # geometric decay: eta1 < 1
+    t = settling_time(traj.times, traj.errors)  # type: ignore[attr-defined]
+    assert t is not None and t < 60.0
+
+
+def test_improved_controller_settles_faster_on_the_paper_case(paper_runs: dict[str, object]) -> None:
+    t_paper = settling_time(paper_runs["paper"].times, paper_runs["paper"].errors)  # type: ignore[attr-defined]
+    t_improved = settling_time(paper_runs["improved"].times, paper_runs["improved"].errors)  # type: ignore[attr-defined]
+    assert t_paper is not None and t_improved is not None
+    assert t_improved < 0.7 * t_paper
+
+
+# --------------------------------------------------------------------------- global use
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3, 4, 5])
+def test_random_start_and_goal_settles(seed: int) -> None:
+    states, goal, _ = run_episode(seed, 150.0, env_kwargs={"init_velocity_range": 0.5})
+    t = settle(states, goal)
+    assert t is not None and t < 140.0
+
+
+@pytest.mark.parametrize("q2_goal", [0.02, -0.02, math.pi - 0.02, math.pi / 2 - 0.1, -math.pi / 2 + 0.1])
+def test_goals_near_singular_lines_settle(q2_goal: float) -> None:
+    states, goal, _ = run_episode(11, 150.0, options={"goal": [0.5, q2_goal], "state": [0.0, -2.0, 0.0, 0.1]})
+    t = settle(states, goal)
+    assert t is not None and t < 140.0
+
+
+@pytest.mark.parametrize("q2_goal", [0.0, math.pi / 2])
+def test_goal_exactly_on_singular_line_stays_bounded(q2_goal: float) -> None:
+    """Exactly on q2 = k pi/2 eq. (9)'s braking vanishes at the goal (on +-pi/2 no contraction
+    region exists at all): the controller is not claimed to settle there, but it must stay
+    bounded and never run into the velocity limit (documented in the README)."""
+    states, _, _ = run_episode(11, 100.0, options={"goal": [0.5, q2_goal], "state": [0.0, -2.0, 0.0, 0.1]})
+    assert len(states) == round(100.0 / DT) + 1  # no early termination
+    assert np.max(np.abs(states[:, 2:])) < 5.0
+
+
+# --------------------------------------------------------------------------- robustness (Sect. 2.3)
+
+
+def test_recovers_from_an_impulse_on_dq2() -> None:
+    def impulse(k: int, state: np.ndarray) -> None:
+        if k == round(20.0 / DT):
+            state[3] += 0.05
+
+    states, goal, _ = run_episode(
+        0, 150.0, options={"state": list(PAPER_START), "goal": [0.0, math.pi / 4]}, perturb=impulse
+    )
+    e = goal_errors(states, goal)
+    assert np.max(np.abs(e[round(20.5 / DT) :, 3])) > 0.01  # the impulse really hit
+    t = settle(states, goal)
+    assert t is not None and t > 20.0
+
+
+@pytest.mark.parametrize("plant_K", [0.45, 0.55])
+def test_converges_under_10_percent_model_mismatch(plant_K: float) -> None:
+    states, goal, _ = run_episode(
+        2,
+        150.0,
+        options={"state": list(PAPER_START), "goal": [0.0, math.pi / 4]},
+        env_kwargs={"K": plant_K},
+        controller_K=0.5,
+    )
+    t = settle(states, goal)
+    assert t is not None and t < 140.0
+
+
+def test_ultimately_bounded_under_persistent_noise() -> None:
+    """Persistent kicks on dq2: the state stays bounded and keeps coming back to the goal.
+
+    The bound is the size of the recovery manoeuvre, not of the noise: a kick that leaves
+    dq2 pointing away from the goal cannot be braked near it (eq. 9 has the wrong sign
+    there), so the arm goes out to the next quadrant, reverses and comes back.
+    """
+    rng = np.random.default_rng(0)
+
+    def noise(k: int, state: np.ndarray) -> None:
+        state[3] += rng.normal(0.0, 2e-5)
+
+    states, goal, _ = run_episode(
+        0, 160.0, options={"state": list(PAPER_START), "goal": [0.0, math.pi / 4]}, perturb=noise
+    )
+    assert len(states) == round(160.0 / DT) + 1  # never hit the velocity limit
+    e = np.abs(goal_errors(states, goal))
+    t = DT * np.arange(len(e))
+    assert np.max(e[:, 2:]) < 5.0
+    first, second = e[(t >= 40) & (t < 100)], e[t >= 100]
+    assert np.max(second[:, 1]) <= 1.5 * np.max(first[:, 1]) + 1e-3  # the bound does not grow
+    for start in range(40, 160, 40):
+        window = e[(t >= start) & (t < start + 40), 1]
+        assert window.min() < 1e-3  # and the arm returns to the goal in every 40 s

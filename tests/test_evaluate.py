@@ -1,0 +1,102 @@
+"""The evaluation harness: seeded determinism, success on the reference, clear errors, atomic output."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from training.evaluate import EvalConfig, evaluate, main, parse_key_values
+
+
+def test_reference_succeeds_on_paper_env_episodes() -> None:
+    summary, records = evaluate(EvalConfig(policy="reference", env_id="Underactuated2RPaper-v0", episodes=3, seed=0))
+    assert summary["success_rate"] == 1.0
+    for r in records:
+        assert r.success and r.settling_time is not None and r.settling_time < 140.0
+        assert np.all(np.abs(r.final_errors) < 1e-3)
+        assert 0 < r.max_abs_u <= 10.0 and r.control_effort > 0
+
+
+def test_trivial_baselines_fail_and_are_reported() -> None:
+    summary, records = evaluate(EvalConfig(policy="zero", episodes=3, seed=0, horizon=20.0))
+    assert summary["success_rate"] == 0.0
+    assert summary["settling_time_median"] is None
+    assert all(r.control_effort == 0.0 and r.max_abs_u == 0.0 for r in records)
+
+
+@pytest.mark.parametrize("policy", ["random", "reference"])
+def test_evaluation_is_seeded_and_deterministic(policy: str) -> None:
+    cfg = EvalConfig(policy=policy, episodes=2, seed=7, horizon=15.0, hold=1.0)
+    a = evaluate(cfg)
+    b = evaluate(cfg)
+    assert a == b
+    other = evaluate(EvalConfig(policy=policy, episodes=2, seed=8, horizon=15.0, hold=1.0))
+    assert [r.goal for r in other[1]] != [r.goal for r in a[1]]
+
+
+def test_same_episodes_for_every_policy() -> None:
+    starts = {
+        p: [(r.start, r.goal) for r in evaluate(EvalConfig(policy=p, episodes=3, seed=3, horizon=5.0, hold=1.0))[1]]
+        for p in ("zero", "random", "reference")
+    }
+    assert starts["zero"] == starts["random"] == starts["reference"]
+
+
+def test_cli_writes_json_and_csv_atomically(tmp_path: Path) -> None:
+    out = tmp_path / "sub" / "zero.json"
+    assert main(["--policy", "zero", "--episodes", "2", "--horizon", "5", "--hold", "1", "--out", str(out)]) == 0
+    payload = json.loads(out.read_text())
+    assert payload["summary"]["episodes"] == 2 and len(payload["episodes"]) == 2
+    assert payload["config"]["policy"] == "zero"
+    csv_lines = out.with_suffix(".csv").read_text().splitlines()
+    assert len(csv_lines) == 3 and csv_lines[0].startswith("episode,seed,success")
+    assert sorted(p.name for p in out.parent.iterdir()) == ["zero.csv", "zero.json"]  # no temp files left
+
+
+def _save_ppo(path: Path, env_id: str) -> None:
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    PPO("MlpPolicy", gym.make(env_id), n_steps=64, batch_size=32, seed=0, device="cpu").save(str(path))
+
+
+@pytest.mark.parametrize(
+    ("make", "match"),
+    [
+        (lambda p: None, "does not exist"),
+        (lambda p: p.write_bytes(b"not a zip at all"), "not a stable-baselines3 zip"),
+        (lambda p: _save_ppo(p, "Underactuated2R-v0"), "as a SAC model"),
+        (lambda p: _save_ppo(p, "Pendulum-v1"), "observations of shape"),
+    ],
+)
+def test_bad_model_files_fail_before_any_episode(tmp_path: Path, make, match: str, capsys) -> None:  # type: ignore[no-untyped-def]
+    model = tmp_path / "model.zip"
+    make(model)
+    algo = "sac" if match == "as a SAC model" else "ppo"
+    out = tmp_path / "out.json"
+    code = main(["--policy", f"{algo}:{model}", "--episodes", "1", "--out", str(out)])
+    assert code == 2
+    assert match in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_unknown_policy_and_bad_arguments(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["--policy", "lqr", "--out", str(tmp_path / "x.json")]) == 2
+    assert "unknown policy" in capsys.readouterr().err
+    assert main(["--policy", "zero", "--episodes", "0", "--out", str(tmp_path / "x.json")]) == 2
+    assert main(["--policy", "zero", "--env-kwargs", "K=-1", "--out", str(tmp_path / "x.json")]) == 2
+    assert "K must be" in capsys.readouterr().err
+    assert not (tmp_path / "x.json").exists()
+
+
+def test_parse_key_values() -> None:
+    assert parse_key_values(["K=0.6", "goal=[0, 1]", "render_mode=rgb_array"]) == {
+        "K": 0.6,
+        "goal": [0, 1],
+        "render_mode": "rgb_array",
+    }
+    with pytest.raises(ValueError, match="key=value"):
+        parse_key_values(["K"])

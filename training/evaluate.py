@@ -1,0 +1,247 @@
+"""One evaluation harness for every policy, on the same seeded episodes.
+
+    python -m training.evaluate --policy reference --env-id Underactuated2R-v0 \\
+        --episodes 200 --seed 0 --out results/eval/reference.json
+
+Episode ``i`` resets the env with ``seed + i``, so every policy meets the same starts and
+goals. Episodes run for ``--horizon`` seconds without stopping at the first success
+(``terminate_on_success=False``) so that "staying there" can be checked: an episode
+succeeds when all four errors are inside the tolerances (default 1e-3 rad, 1e-3 rad/s)
+from its settling time to its end, and it settled at least ``--hold`` seconds before the
+end. Writes ``FILE.json`` (``summary`` and one record per episode) and ``FILE.csv``,
+atomically.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import os
+import sys
+import tempfile
+import time
+from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+import underactuated_env
+from training.policies import load_policy
+from underactuated_env.evaluation import rollout, settling_time
+
+__all__ = ["EpisodeRecord", "evaluate", "main", "summarize"]
+
+
+@dataclass
+class EpisodeRecord:
+    """Outcome of one episode. Angles in rad, velocities in rad/s, times in s, u in rad/s^2."""
+
+    episode: int
+    seed: int
+    start: list[float]
+    goal: list[float]
+    success: bool
+    settling_time: float | None
+    final_errors: list[float]
+    control_effort: float
+    """Integral of u^2 over the episode [rad^2/s^3]."""
+    max_abs_u: float
+    episode_return: float
+    steps: int
+    velocity_limit_exceeded: bool
+
+
+@dataclass
+class EvalConfig:
+    """What :func:`evaluate` runs; stored with the results."""
+
+    policy: str
+    env_id: str = "Underactuated2R-v0"
+    episodes: int = 200
+    seed: int = 0
+    horizon: float = 150.0
+    hold: float = 10.0
+    angle_tolerance: float = 1e-3
+    velocity_tolerance: float = 1e-3
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+
+
+def _make_env(cfg: EvalConfig) -> gym.Env[Any, Any]:
+    dt = float(cfg.env_kwargs.get("dt", underactuated_env.DEFAULT_DT))
+    return gym.make(cfg.env_id, terminate_on_success=False, max_episode_steps=round(cfg.horizon / dt), **cfg.env_kwargs)
+
+
+def _run_episodes(cfg: EvalConfig, episodes: Sequence[int]) -> list[EpisodeRecord]:
+    env = _make_env(cfg)
+    records = []
+    for i in episodes:
+        seed = cfg.seed + i
+        policy = load_policy(cfg.policy, env, seed=seed)
+        traj = rollout(env, policy, seed=seed)
+        errors = traj.errors
+        t_settle = settling_time(traj.times, errors, cfg.angle_tolerance, cfg.velocity_tolerance)
+        end = float(traj.times[-1])
+        dt = float(traj.times[1] - traj.times[0]) if len(traj.times) > 1 else 0.0
+        records.append(
+            EpisodeRecord(
+                episode=i,
+                seed=seed,
+                start=traj.states[0].tolist(),
+                goal=traj.goal.tolist(),
+                success=t_settle is not None and t_settle <= end - cfg.hold and not traj.velocity_limit_exceeded,
+                settling_time=t_settle,
+                final_errors=errors[-1].tolist(),
+                control_effort=float(np.sum(traj.u**2) * dt),
+                max_abs_u=float(np.max(np.abs(traj.u), initial=0.0)),
+                episode_return=float(np.sum(traj.rewards)),
+                steps=len(traj.u),
+                velocity_limit_exceeded=traj.velocity_limit_exceeded,
+            )
+        )
+    env.close()
+    return records
+
+
+def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
+    """Aggregate figures; settling-time statistics over successful episodes only."""
+    n = len(records)
+    ok = [r for r in records if r.success]
+    times = np.array([r.settling_time for r in ok], dtype=float)
+
+    def stat(values: np.ndarray, q: float) -> float | None:
+        return float(np.percentile(values, q)) if len(values) else None
+
+    finals = np.abs(np.array([r.final_errors for r in records])) if n else np.zeros((0, 4))
+    return {
+        "episodes": n,
+        "successes": len(ok),
+        "success_rate": len(ok) / n if n else 0.0,
+        "settling_time_median": stat(times, 50),
+        "settling_time_p90": stat(times, 90),
+        "settling_time_max": float(times.max()) if len(times) else None,
+        "final_abs_error_median": np.median(finals, axis=0).tolist() if n else None,
+        "control_effort_median": float(np.median([r.control_effort for r in records])) if n else None,
+        "max_abs_u": float(max(r.max_abs_u for r in records)) if n else None,
+        "return_mean": float(np.mean([r.episode_return for r in records])) if n else None,
+        "velocity_limit_episodes": sum(r.velocity_limit_exceeded for r in records),
+    }
+
+
+def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[EpisodeRecord]]:
+    """Run ``cfg.episodes`` seeded episodes (split over ``workers`` processes)."""
+    # fail fast, before any rollout: the policy spec, the model file, the env id and kwargs
+    env = _make_env(cfg)
+    load_policy(cfg.policy, env, seed=cfg.seed)
+    env.close()
+    indices = list(range(cfg.episodes))
+    if workers <= 1 or cfg.episodes < 2:
+        records = _run_episodes(cfg, indices)
+    else:
+        chunks = [indices[w::workers] for w in range(workers)]
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            parts = list(pool.map(_run_episodes, [cfg] * workers, chunks))
+        records = sorted((r for part in parts for r in part), key=lambda r: r.episode)
+    return summarize(records), records
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records: Sequence[EpisodeRecord]) -> None:
+    """``path`` (.json) and the same name with .csv, each written atomically."""
+    payload = {"config": asdict(cfg), "summary": summary, "episodes": [asdict(r) for r in records]}
+    _atomic_write(path, json.dumps(payload, indent=1) + "\n")
+    buf = io.StringIO()
+    writer = csv.writer(buf)
+    writer.writerow(
+        ["episode", "seed", "success", "settling_time", "control_effort", "max_abs_u", "return", "steps"]
+        + [f"goal_{k}" for k in ("q1", "q2")]
+        + [f"final_{k}" for k in ("e1", "e2", "dq1", "dq2")]
+    )
+    for r in records:
+        writer.writerow(
+            [r.episode, r.seed, int(r.success), "" if r.settling_time is None else f"{r.settling_time:.3f}"]
+            + [f"{r.control_effort:.6g}", f"{r.max_abs_u:.6g}", f"{r.episode_return:.6g}", r.steps]
+            + [f"{g:.6f}" for g in r.goal]
+            + [f"{e:.3e}" for e in r.final_errors]
+        )
+    _atomic_write(path.with_suffix(".csv"), buf.getvalue())
+
+
+def parse_key_values(items: Sequence[str]) -> dict[str, Any]:
+    """``["K=0.5", "goal=[0,1]"]`` -> ``{"K": 0.5, "goal": [0, 1]}`` (values parsed as JSON when possible)."""
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ValueError(f"expected key=value, got {item!r}")
+        try:
+            out[key] = json.loads(value)
+        except json.JSONDecodeError:
+            out[key] = value
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--policy", required=True, help="reference, paper, zero, random or ALGO:PATH")
+    parser.add_argument("--env-id", default="Underactuated2R-v0")
+    parser.add_argument("--episodes", type=int, default=200)
+    parser.add_argument("--seed", type=int, default=0, help="episode i resets with seed + i")
+    parser.add_argument("--out", type=Path, required=True, help="results file (.json; a .csv is written beside it)")
+    parser.add_argument("--horizon", type=float, default=150.0, help="episode length [s]")
+    parser.add_argument(
+        "--hold", type=float, default=10.0, help="a success must have settled this long before the end [s]"
+    )
+    parser.add_argument("--angle-tolerance", type=float, default=1e-3, help="[rad]")
+    parser.add_argument("--velocity-tolerance", type=float, default=1e-3, help="[rad/s]")
+    parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument("--workers", type=int, default=1, help="processes")
+    args = parser.parse_args(argv)
+    try:
+        if args.episodes < 1:
+            raise ValueError(f"--episodes must be >= 1, got {args.episodes}")
+        if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
+            raise ValueError(f"need horizon > hold >= 0, got horizon={args.horizon}, hold={args.hold}")
+        cfg = EvalConfig(
+            policy=args.policy,
+            env_id=args.env_id,
+            episodes=args.episodes,
+            seed=args.seed,
+            horizon=args.horizon,
+            hold=args.hold,
+            angle_tolerance=args.angle_tolerance,
+            velocity_tolerance=args.velocity_tolerance,
+            env_kwargs=parse_key_values(args.env_kwargs),
+        )
+        t0 = time.perf_counter()
+        summary, records = evaluate(cfg, workers=args.workers)
+    except (ValueError, gym.error.Error) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    write_results(args.out, cfg, summary, records)
+    print(json.dumps(summary, indent=1))
+    elapsed = time.perf_counter() - t0
+    print(f"{len(records)} episodes in {elapsed:.0f} s; wrote {args.out} and {args.out.with_suffix('.csv')}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

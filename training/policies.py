@@ -1,0 +1,104 @@
+"""Policies the harness can evaluate, all behind stable-baselines3's ``predict``.
+
+Spec strings: ``reference`` (the three-phase controller, improved planner), ``paper`` (the
+paper's design: eqs. 7 and 9, constant T2 = 1 s), ``zero`` (u = 0), ``random`` (uniform
+actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
+``a2c``, ``ddpg``).
+"""
+
+from __future__ import annotations
+
+import zipfile
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+from controllers import ControllerConfig, ThreePhaseController
+from controllers.paper_case import PAPER_CONFIG
+
+__all__ = ["SB3_ALGOS", "ConstantPolicy", "RandomPolicy", "load_policy"]
+
+SB3_ALGOS = ("ppo", "sac", "td3", "a2c", "ddpg")
+
+
+class ConstantPolicy:
+    """Always the same normalized action (``zero``: u = 0, the arm coasts)."""
+
+    def __init__(self, value: float = 0.0) -> None:
+        self.value = float(value)
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = np.asarray(observation)
+        shape = (1,) if obs.ndim == 1 else (obs.shape[0], 1)
+        return np.full(shape, self.value, dtype=np.float32), state
+
+
+class RandomPolicy:
+    """Uniform actions in [-1, 1] from its own seeded generator."""
+
+    def __init__(self, seed: int | None = None) -> None:
+        self.rng = np.random.default_rng(seed)
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = np.asarray(observation)
+        shape = (1,) if obs.ndim == 1 else (obs.shape[0], 1)
+        return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32), state
+
+
+def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
+    """Load a stable-baselines3 model, checking file, algorithm and spaces before any rollout."""
+    if not path.is_file():
+        raise ValueError(f"model file {path} does not exist")
+    if not zipfile.is_zipfile(path):
+        raise ValueError(f"model file {path} is not a stable-baselines3 zip archive (corrupt or wrong file)")
+    import stable_baselines3 as sb3
+
+    cls = getattr(sb3, algo.upper())
+    try:
+        model = cls.load(str(path), device="cpu")
+    except Exception as err:  # SB3 raises many kinds on a wrong algorithm or a damaged archive
+        raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
+    if model.observation_space.shape != env.observation_space.shape:
+        raise ValueError(
+            f"model {path} was trained on observations of shape {model.observation_space.shape}, "
+            f"the env gives {env.observation_space.shape}"
+        )
+    if model.action_space.shape != env.action_space.shape:
+        raise ValueError(f"model {path} acts in {model.action_space}, the env expects {env.action_space}")
+    return model
+
+
+def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> Any:
+    """A policy object for ``spec`` (see the module docstring), validated against ``env``.
+
+    Raises:
+        ValueError: unknown spec, or a model file that is missing, corrupt, of another
+            algorithm or made for another env.
+    """
+    if spec == "reference":
+        return ThreePhaseController.from_env(env)
+    if spec == "paper":
+        base = env.unwrapped
+        return ThreePhaseController(base.K, base.dt, base.u_max, PAPER_CONFIG)  # type: ignore[attr-defined]
+    if spec == "zero":
+        return ConstantPolicy(0.0)
+    if spec == "random":
+        return RandomPolicy(seed)
+    algo, sep, path = spec.partition(":")
+    if sep and algo.lower() in SB3_ALGOS and path:
+        return _load_sb3(algo.lower(), Path(path), env)
+    raise ValueError(
+        f"unknown policy {spec!r}: expected reference, paper, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
+    )
+
+
+def reference_config() -> ControllerConfig:
+    """The configuration ``reference`` uses."""
+    return ControllerConfig()
