@@ -92,6 +92,8 @@ class ControllerConfig:
     entry_safety: float = 0.8
     """Fraction of the estimated braking capacity of the contraction region used to set the
     speed at which the arm enters it [-]."""
+    entry_backoff: float = 0.6
+    """After an approach that overshoots, the entry speed of later approaches is scaled by this [-]."""
     max_coast: float = 4.0
     """Longest coasting segment before re-planning [s]."""
     max_slow_coast: float = 25.0
@@ -125,7 +127,7 @@ class ControllerConfig:
                 raise ValueError(f"ControllerConfig.{name} must be finite and > 0, got {value!r}")
         if not math.isfinite(self.entry_safety) or self.entry_safety <= 0:
             raise ValueError(f"ControllerConfig.entry_safety must be finite and > 0, got {self.entry_safety!r}")
-        for name in ("eta", "eta1_min", "eta2_min", "eta2_max", "amplitude_fraction"):
+        for name in ("eta", "eta1_min", "eta2_min", "eta2_max", "amplitude_fraction", "entry_backoff"):
             value = getattr(self, name)
             if not 0 < value < 1 and not (name == "amplitude_fraction" and value == 1):
                 raise ValueError(f"ControllerConfig.{name} must lie in (0, 1), got {value!r}")
@@ -153,7 +155,8 @@ class _Episode:
     steps: int = 0
     phase: str = "start"
     history: list[PhaseRecord] = field(default_factory=list)
-    aligning: bool = False
+    entry_scale: float = 1.0
+    """Shrinks after every approach that could not avoid overshooting the goal."""
 
 
 def _quadrant_bounds(q2: float) -> tuple[float, float]:
@@ -223,6 +226,7 @@ class ThreePhaseController:
         self.a_max = self.config.amplitude_fraction * self.u_max
         self._substeps = dynamics.substeps_for(10.0 + self.u_max * self.dt, self.u_max, self.dt)
         self._episodes: list[_Episode] = []
+        self._episode = _Episode()
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
 
     @classmethod
@@ -288,6 +292,7 @@ class ThreePhaseController:
     # ------------------------------------------------------------------ planning
     def _next_input(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
         if not ep.plan:
+            self._episode = ep
             phase, detail, inputs = self._plan(ep, state, goal)
             ep.plan.extend(float(x) for x in inputs)
             ep.phase = phase
@@ -413,6 +418,8 @@ class ThreePhaseController:
         assert best is not None
         if not math.isfinite(best[0]):
             inputs, label, _ = self._cycle_for_velocity(q2, v, T2, 0.0, False)
+            # the arm came in too fast for this goal: come in slower next time
+            self._episode.entry_scale *= cfg.entry_backoff
             return "contraction", f"T2={T2:.3f}s {label} (no cycle avoids overshoot: hardest braking)", inputs
         return "contraction", f"T2={best[1]:.3f}s {best[3]}", best[2]
 
@@ -537,7 +544,7 @@ class ThreePhaseController:
         """Speed [rad/s] at which the arm may enter the contraction region at its edge."""
         cfg = self.config
         v_cap = self._braking_profile(q2_goal, d, gap)[1]
-        return float(np.clip(v_cap[-1], 0.2 * cfg.min_speed, cfg.cruise_speed))
+        return float(np.clip(self._episode.entry_scale * v_cap[-1], 0.02 * cfg.min_speed, cfg.cruise_speed))
 
     def _entry_depth(self, q2_goal: float, d: int, gap: float, speed: float) -> float:
         """Distance p [rad] from the goal at which to start contracting when arriving at ``speed``.
@@ -546,6 +553,7 @@ class ThreePhaseController:
         deeper than where ``speed`` can still be braked.
         """
         ps, v_cap = self._braking_profile(q2_goal, d, gap)
+        v_cap = self._episode.entry_scale * v_cap
         brakeable = ps[np.searchsorted(v_cap, min(speed, v_cap[-1]))] if speed < v_cap[-1] else ps[-1]
         return float(min(ps[-1], max(self._ratio() * speed, brakeable)))
 
