@@ -21,8 +21,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
-import tempfile
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -34,6 +32,7 @@ import underactuated_env
 from controllers.three_phase import ControllerConfig, ThreePhaseController
 from underactuated_env import ArmRenderer, save_gif
 from underactuated_env.evaluation import Trajectory, rollout, settling_time
+from underactuated_env.io import atomic_path, atomic_write_text
 
 PAPER_START = (0.0, math.pi / 8, 0.0, 0.23)
 """State after alignment in the paper's Sect. 4.3: q1, q2 [rad], dq1, dq2 [rad/s]."""
@@ -69,18 +68,10 @@ def phase_table(controller: ThreePhaseController) -> list[dict[str, Any]]:
     return rows
 
 
-def _atomic_write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
-
-
-def _save_figure(fig: Any, path: Path) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".png")
-    os.close(fd)
-    fig.savefig(tmp, dpi=110, format="png")
-    os.replace(tmp, path)
+def save_figure(fig: Any, path: Path) -> None:
+    """Save a matplotlib figure as PNG, atomically."""
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=110, format="png")
 
 
 def write_figures(paper: Trajectory, improved: Trajectory, out: Path) -> None:
@@ -106,7 +97,7 @@ def write_figures(paper: Trajectory, improved: Trajectory, out: Path) -> None:
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     fig.tight_layout()
-    _save_figure(fig, out / "fig3_error_samples.png")
+    save_figure(fig, out / "fig3_error_samples.png")
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 3.5))
@@ -116,7 +107,7 @@ def write_figures(paper: Trajectory, improved: Trajectory, out: Path) -> None:
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    _save_figure(fig, out / "fig4_q2_error.png")
+    save_figure(fig, out / "fig4_q2_error.png")
     plt.close(fig)
 
 
@@ -155,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     write_figures(trajectories["paper"], trajectories["improved"], args.out)
     if not args.no_gif:
         write_gif(trajectories["paper"], args.out)
-    _atomic_write_text(args.out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    atomic_write_text(args.out / "summary.json", json.dumps(summary, indent=2) + "\n")
     print(
         f"wrote {args.out}/fig3_error_samples.png, fig4_q2_error.png"
         + ("" if args.no_gif else ", paper_case.gif")

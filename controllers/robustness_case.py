@@ -29,9 +29,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 import underactuated_env
-from controllers.paper_case import PAPER_START, _atomic_write_text, _save_figure
+from controllers.paper_case import PAPER_START, save_figure
 from controllers.three_phase import ThreePhaseController
 from underactuated_env.evaluation import Trajectory, rollout, settling_time
+from underactuated_env.io import atomic_write_text
 
 HORIZON = 120.0
 """Simulated time [s] of each run."""
@@ -107,7 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     ax.legend(fontsize=7)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    _save_figure(fig, args.out / "impulse.png")
+    save_figure(fig, args.out / "impulse.png")
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 3.8))
@@ -120,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    _save_figure(fig, args.out / "mismatch.png")
+    save_figure(fig, args.out / "mismatch.png")
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 3.8))
@@ -133,10 +134,10 @@ def main(argv: list[str] | None = None) -> int:
     ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    _save_figure(fig, args.out / "noise.png")
+    save_figure(fig, args.out / "noise.png")
     plt.close(fig)
 
-    _atomic_write_text(args.out / "summary.json", json.dumps(summary, indent=2) + "\n")
+    atomic_write_text(args.out / "summary.json", json.dumps(summary, indent=2) + "\n")
     for key, value in summary.items():
         print(key, json.dumps(value))
     print(f"wrote {args.out}/impulse.png, mismatch.png, noise.png, summary.json")

@@ -224,7 +224,6 @@ class ThreePhaseController:
         self.u_max = float(u_max)
         self.config = config or ControllerConfig()
         self.a_max = self.config.amplitude_fraction * self.u_max
-        self._substeps = dynamics.substeps_for(10.0 + self.u_max * self.dt, self.u_max, self.dt)
         self._episodes: list[_Episode] = []
         self._episode = _Episode()
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
@@ -587,7 +586,7 @@ class ThreePhaseController:
         s[:, 1] = q2s
         s[:, 3] = v
         for u in inputs:
-            s = dynamics.step(s, u, self.K, self.dt, self._substeps)
+            s = dynamics.step(s, u, self.K, self.dt)
         return s
 
     def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -596,7 +595,7 @@ class ThreePhaseController:
         s[:, 1] = q2
         s[:, 3] = v
         for k in range(inputs.shape[1]):
-            s = dynamics.step(s, inputs[:, k], self.K, self.dt, self._substeps)
+            s = dynamics.step(s, inputs[:, k], self.K, self.dt)
         return s
 
     def _cycle_for_velocity(

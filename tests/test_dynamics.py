@@ -208,3 +208,25 @@ def test_wrap_angle_range() -> None:
     assert np.all(w >= -np.pi) and np.all(w < np.pi)
     np.testing.assert_allclose(np.cos(w), np.cos(a), atol=1e-12)
     np.testing.assert_allclose(np.sin(w), np.sin(a), atol=1e-12)
+
+
+def test_scalar_step_is_the_batched_step_bit_for_bit() -> None:
+    """The single env's float path and the vector env's array path compute the same bits."""
+    rng = np.random.default_rng(8)
+    states = _random_states(rng, 500, 10.0)
+    inputs = rng.uniform(-10, 10, 500)
+    batched = dynamics.step(states, inputs, K, DT)
+    scalar = np.array(
+        [dynamics.step_scalar(*s, u, K, DT) for s, u in zip(states.tolist(), inputs.tolist(), strict=True)]
+    )
+    np.testing.assert_array_equal(batched, scalar)
+    q2 = states[:, 1]
+    tau = dynamics.linearizing_torque(states, inputs, ArmParameters())
+    tau_scalar = [
+        dynamics.linearizing_torque_scalar(s[1], s[2], s[3], u, ArmParameters())
+        for s, u in zip(states, inputs, strict=True)
+    ]
+    np.testing.assert_array_equal(tau, tau_scalar)
+    angles = rng.uniform(-30, 30, 500)
+    np.testing.assert_array_equal(dynamics.wrap_angle(angles), [dynamics.wrap_angle_scalar(a) for a in angles.tolist()])
+    assert q2.shape == (500,)

@@ -78,4 +78,22 @@ def test_gif_of_logged_trajectory_without_env(tmp_path: Path) -> None:
 
     with Image.open(path) as img:
         assert img.n_frames == 5
-    assert not list(path.parent.glob("*.gif.tmp*"))
+    assert [p.name for p in path.parent.iterdir()] == ["traj.gif"]  # no temp file left
+
+
+def test_failed_gif_write_leaves_nothing(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from PIL import Image
+
+    path = tmp_path / "bad.gif"
+    with pytest.raises(ValueError, match="at least one frame"):
+        save_gif([], path, fps=10)
+
+    def broken_save(self: object, *args: object, **kwargs: object) -> None:
+        with open(str(args[0]), "wb") as f:
+            f.write(b"GIF89a half")  # a half-written file ...
+        raise OSError("disk full")  # ... then a failure
+
+    monkeypatch.setattr(Image.Image, "save", broken_save)
+    with pytest.raises(OSError, match="disk full"):
+        save_gif([np.zeros((8, 8, 3), dtype=np.uint8)], path, fps=10)
+    assert list(tmp_path.iterdir()) == []  # neither the target nor a temp file

@@ -19,9 +19,7 @@ import csv
 import io
 import json
 import math
-import os
 import sys
-import tempfile
 import time
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -35,6 +33,7 @@ import numpy as np
 import underactuated_env
 from training.policies import load_policy
 from underactuated_env.evaluation import rollout, settling_time
+from underactuated_env.io import atomic_write_text
 
 __all__ = ["EpisodeRecord", "evaluate", "main", "summarize"]
 
@@ -151,23 +150,10 @@ def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[Ep
     return summarize(records), records
 
 
-def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records: Sequence[EpisodeRecord]) -> None:
     """``path`` (.json) and the same name with .csv, each written atomically."""
     payload = {"config": asdict(cfg), "summary": summary, "episodes": [asdict(r) for r in records]}
-    _atomic_write(path, json.dumps(payload, indent=1) + "\n")
+    atomic_write_text(path, json.dumps(payload, indent=1) + "\n")
     buf = io.StringIO()
     writer = csv.writer(buf)
     writer.writerow(
@@ -182,7 +168,7 @@ def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records:
             + [f"{g:.6f}" for g in r.goal]
             + [f"{e:.3e}" for e in r.final_errors]
         )
-    _atomic_write(path.with_suffix(".csv"), buf.getvalue())
+    atomic_write_text(path.with_suffix(".csv"), buf.getvalue())
 
 
 def parse_key_values(items: Sequence[str]) -> dict[str, Any]:

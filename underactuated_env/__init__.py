@@ -56,12 +56,14 @@ if "Underactuated2R-v0" not in registry:
     register(
         id="Underactuated2R-v0",
         entry_point="underactuated_env.env:Underactuated2REnv",
+        vector_entry_point="underactuated_env.vector:Underactuated2RVectorEnv",
         max_episode_steps=MAX_EPISODE_STEPS,
     )
 if "Underactuated2RPaper-v0" not in registry:
     register(
         id="Underactuated2RPaper-v0",
         entry_point="underactuated_env.env:Underactuated2REnv",
+        vector_entry_point="underactuated_env.vector:Underactuated2RVectorEnv",
         max_episode_steps=MAX_EPISODE_STEPS,
         kwargs={"K": DEFAULT_K, "goal": PAPER_GOAL},
     )

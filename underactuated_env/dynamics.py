@@ -26,6 +26,8 @@ Full model (paper, Sect. 2.1): ``B(q) ddq + h(q, dq) = (tau, 0)`` with joint 2 p
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -40,13 +42,16 @@ __all__ = [
     "inertia_matrix",
     "kinetic_energy",
     "linearizing_torque",
+    "linearizing_torque_scalar",
     "paper_to_state",
     "passive_acceleration",
     "reduced_rhs",
     "state_to_paper",
     "step",
+    "step_scalar",
     "substeps_for",
     "wrap_angle",
+    "wrap_angle_scalar",
 ]
 
 STATE_DIM = 4
@@ -75,13 +80,22 @@ def paper_to_state(Q: ArrayLike) -> FloatArray:
 
 
 # --------------------------------------------------------------------------- reduced model
+#
+# The kernels below are written once and run on numpy arrays (with np.sin, np.cos) or on
+# Python floats (with math.sin, math.cos): the same operations in the same order, so a single
+# state stepped with floats and the same state stepped inside a batch give identical bits
+# (numpy's float64 sin/cos agree with libm's, which the tests check).
+
+Trig = Callable[[Any], Any]
+
+
+def _accel(q2: Any, dq1: Any, u: Any, K: Any, sin: Trig, cos: Trig) -> Any:
+    return -K * sin(q2) * dq1 * dq1 - (1.0 + K * cos(q2)) * u
 
 
 def passive_acceleration(q2: ArrayLike, dq1: ArrayLike, u: ArrayLike, K: KLike) -> FloatArray:
     """``ddq2 = -K sin(q2) dq1^2 - (1 + K cos q2) u`` [rad/s^2]; arguments broadcast."""
-    q2 = np.asarray(q2, dtype=np.float64)
-    dq1 = np.asarray(dq1, dtype=np.float64)
-    return -K * np.sin(q2) * dq1 * dq1 - (1.0 + K * np.cos(q2)) * u
+    return np.asarray(_accel(np.asarray(q2, dtype=np.float64), np.asarray(dq1, dtype=np.float64), u, K, np.sin, np.cos))
 
 
 def reduced_rhs(state: ArrayLike, u: ArrayLike, K: KLike) -> FloatArray:
@@ -108,80 +122,109 @@ def reduced_rhs(state: ArrayLike, u: ArrayLike, K: KLike) -> FloatArray:
 # --------------------------------------------------------------------------- integration
 
 
-def substeps_for(speed: float, u_abs: float, dt: float) -> int:
-    """Number of substeps :func:`step` uses for a control period.
+def substeps_for(speed: ArrayLike, u_abs: ArrayLike, dt: float) -> Any:
+    """Number of substeps :func:`step` uses for a control period (elementwise for arrays).
 
-    ``speed`` is the largest joint speed [rad/s] seen over the period and ``u_abs`` the
-    largest ``|u|`` [rad/s^2]. Chosen so that each substep advances the fastest phase of
-    the q2 dynamics by at most 0.1 rad, which keeps the per-step error under 1e-9 rad
-    (tested up to 10 rad/s with |u| <= 10 rad/s^2 and dt = 0.025 s, see tests).
+    ``speed`` is the largest joint speed [rad/s] over the period and ``u_abs`` = ``|u|``
+    [rad/s^2]. Each substep advances the fastest phase of the q2 dynamics by at most 0.125
+    rad, which keeps the per-step error under 1e-9 rad (tested up to 10 rad/s with
+    ``|u| <= 10`` rad/s^2 and dt = 0.025 s).
     """
-    omega = speed + 2.0 * math.sqrt(u_abs)
-    return max(1, math.ceil(dt * omega / 0.125))
+    omega = np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(np.asarray(u_abs, dtype=np.float64))
+    n = np.maximum(1, np.ceil(dt * omega / 0.125)).astype(np.int64)
+    return int(n) if n.ndim == 0 else n
 
 
-def _rkn4(
-    q2: FloatArray, dq2: FloatArray, dq1: FloatArray, u: FloatArray, K: KLike, h: float
-) -> tuple[FloatArray, FloatArray]:
+def _substeps_scalar(dq1: float, dq2: float, u: float, dt: float) -> int:
+    speed = max(abs(dq1) + abs(u) * dt, abs(dq2))
+    return max(1, math.ceil(dt * (speed + 2.0 * math.sqrt(abs(u))) / 0.125))
+
+
+def _rkn4(q2: Any, dq2: Any, dq1: Any, u: Any, K: Any, h: Any, sin: Trig, cos: Trig, k1: Any = None) -> tuple[Any, Any]:
     """One classical 4th-order Runge-Kutta-Nystrom step of ``ddq2 = F(t, q2)``.
 
     ``F`` does not depend on dq2, which is what lets RKN use three evaluations; the base
-    velocity is the exact ``dq1 + u t`` of the double integrator.
+    velocity is the exact ``dq1 + u t`` of the double integrator. ``k1``, if given, is
+    ``F`` at the start (shared by the two steps that start from the same point).
     """
-    k1 = passive_acceleration(q2, dq1, u, K)
-    k2 = passive_acceleration(q2 + 0.5 * h * dq2 + (h * h / 8.0) * k1, dq1 + 0.5 * h * u, u, K)
-    k3 = passive_acceleration(q2 + h * dq2 + (h * h / 2.0) * k2, dq1 + h * u, u, K)
-    return (
-        q2 + h * dq2 + (h * h / 6.0) * (k1 + 2.0 * k2),
-        dq2 + (h / 6.0) * (k1 + 4.0 * k2 + k3),
-    )
+    if k1 is None:
+        k1 = _accel(q2, dq1, u, K, sin, cos)
+    k2 = _accel(q2 + 0.5 * h * dq2 + (h * h / 8.0) * k1, dq1 + 0.5 * h * u, u, K, sin, cos)
+    k3 = _accel(q2 + h * dq2 + (h * h / 2.0) * k2, dq1 + h * u, u, K, sin, cos)
+    return q2 + h * dq2 + (h * h / 6.0) * (k1 + 2.0 * k2), dq2 + (h / 6.0) * (k1 + 4.0 * k2 + k3)
 
 
-def step(state: ArrayLike, u: ArrayLike, K: KLike, dt: float, substeps: int | None = None) -> FloatArray:
+def _substep(q2: Any, dq2: Any, w: Any, u: Any, K: Any, h: Any, sin: Trig, cos: Trig) -> tuple[Any, Any]:
+    """One Richardson-extrapolated RKN substep (6th order): one step of h against two of h/2."""
+    k1 = _accel(q2, w, u, K, sin, cos)
+    coarse_q2, coarse_dq2 = _rkn4(q2, dq2, w, u, K, h, sin, cos, k1)
+    half_q2, half_dq2 = _rkn4(q2, dq2, w, u, K, 0.5 * h, sin, cos, k1)
+    half_q2, half_dq2 = _rkn4(half_q2, half_dq2, w + 0.5 * h * u, u, K, 0.5 * h, sin, cos)
+    return half_q2 + (half_q2 - coarse_q2) / 15.0, half_dq2 + (half_dq2 - coarse_dq2) / 15.0
+
+
+def step(state: ArrayLike, u: ArrayLike, K: KLike, dt: float, substeps: ArrayLike | None = None) -> FloatArray:
     """Advance the reduced model by one control period with ``u`` held constant (ZOH).
 
     The base joint is a double integrator and is integrated exactly:
     ``q1 += dq1 dt + u dt^2 / 2``, ``dq1 += u dt``. The passive joint is integrated with
-    Richardson-extrapolated 4th-order Runge-Kutta-Nystrom steps (6th order overall), the
-    number of substeps set by :func:`substeps_for` from the batch's largest speed unless
-    ``substeps`` fixes it (the envs fix it from their velocity and input bounds, so a
-    state's update never depends on the rest of its batch).
+    Richardson-extrapolated 4th-order Runge-Kutta-Nystrom substeps (6th order overall). Each
+    state gets its own number of substeps from its own speed (:func:`substeps_for`) unless
+    ``substeps`` fixes it (an int, or one per state), so a state's update never depends on
+    the rest of its batch; :func:`step_scalar` computes exactly the same for one state.
 
     Args:
         state: ``(..., 4)``: q1, q2, dq1, dq2 [rad, rad, rad/s, rad/s].
         u: ``(...)`` [rad/s^2], held constant over ``dt``.
         K: coupling constant, scalar or broadcastable to ``state[..., 0]``.
         dt: control period [s] (> 0).
-        substeps: number of substeps (>= 1); None chooses it from the batch.
+        substeps: substeps (>= 1), scalar or ``(...)``; None chooses them per state.
 
     Returns:
         ``(..., 4)`` next state (angles are not wrapped).
     """
     s = np.asarray(state, dtype=np.float64)
-    u_arr = np.broadcast_to(np.asarray(u, dtype=np.float64), s.shape[:-1])
-    q1, q2, dq1, dq2 = s[..., 0], s[..., 1], s[..., 2], s[..., 3]
+    batch = np.broadcast_shapes(s.shape[:-1], np.shape(u), np.shape(K))
+    flat = np.broadcast_to(s, (*batch, 4)).reshape(-1, 4)
+    u_arr = np.broadcast_to(np.asarray(u, dtype=np.float64), batch).reshape(-1)
+    K_arr = np.broadcast_to(np.asarray(K, dtype=np.float64), batch).reshape(-1)
+    q1, q2, dq1, dq2 = flat[:, 0], flat[:, 1], flat[:, 2], flat[:, 3]
     if substeps is None:
-        speed = float(np.max(np.abs(dq1) + np.abs(u_arr) * dt, initial=0.0))
-        speed = max(speed, float(np.max(np.abs(dq2), initial=0.0)))
-        n = substeps_for(speed, float(np.max(np.abs(u_arr), initial=0.0)), dt)
+        n = np.atleast_1d(substeps_for(np.maximum(np.abs(dq1) + np.abs(u_arr) * dt, np.abs(dq2)), np.abs(u_arr), dt))
     else:
-        n = int(substeps)
-        if n < 1:
+        if np.any(np.asarray(substeps) < 1):
             raise ValueError(f"substeps must be >= 1, got {substeps}")
+        n = np.broadcast_to(np.asarray(substeps, dtype=np.int64), batch).reshape(-1)
+    h = dt / n
+    # first substep for every state, later ones only for the states that need them
+    q2, dq2 = _substep(q2, dq2, dq1, u_arr, K_arr, h, np.sin, np.cos)
+    for i in range(1, int(np.max(n, initial=1))):
+        idx = np.flatnonzero(n > i)
+        hi = h[idx]
+        q2[idx], dq2[idx] = _substep(
+            q2[idx], dq2[idx], dq1[idx] + (i * hi) * u_arr[idx], u_arr[idx], K_arr[idx], hi, np.sin, np.cos
+        )
+    out = np.empty((len(u_arr), 4))
+    out[:, 0] = q1 + dq1 * dt + 0.5 * u_arr * dt * dt
+    out[:, 1] = q2
+    out[:, 2] = dq1 + u_arr * dt
+    out[:, 3] = dq2
+    return out.reshape(*batch, 4)
+
+
+def step_scalar(
+    q1: float, q2: float, dq1: float, dq2: float, u: float, K: float, dt: float
+) -> tuple[float, float, float, float]:
+    """:func:`step` for one state in Python floats (the single env's fast path), bit for bit.
+
+    Returns ``(q1, q2, dq1, dq2)`` after one period [rad, rad, rad/s, rad/s].
+    """
+    n = _substeps_scalar(dq1, dq2, u, dt)
     h = dt / n
     for i in range(n):
-        w = dq1 + (i * h) * u_arr
-        coarse_q2, coarse_dq2 = _rkn4(q2, dq2, w, u_arr, K, h)
-        half_q2, half_dq2 = _rkn4(q2, dq2, w, u_arr, K, 0.5 * h)
-        half_q2, half_dq2 = _rkn4(half_q2, half_dq2, w + 0.5 * h * u_arr, u_arr, K, 0.5 * h)
-        q2 = half_q2 + (half_q2 - coarse_q2) / 15.0
-        dq2 = half_dq2 + (half_dq2 - coarse_dq2) / 15.0
-    out = np.empty(np.broadcast_shapes(s.shape, (*u_arr.shape, 4)))
-    out[..., 0] = q1 + dq1 * dt + 0.5 * u_arr * dt * dt
-    out[..., 1] = q2
-    out[..., 2] = dq1 + u_arr * dt
-    out[..., 3] = dq2
-    return out
+        w = dq1 + (i * h) * u
+        q2, dq2 = _substep(q2, dq2, w, u, K, h, math.sin, math.cos)
+    return q1 + dq1 * dt + 0.5 * u * dt * dt, q2, dq1 + u * dt, dq2
 
 
 # --------------------------------------------------------------------------- full model
@@ -233,6 +276,17 @@ def full_rhs(state: ArrayLike, tau: ArrayLike, params: ArmParameters) -> FloatAr
     return np.concatenate([s[..., 2:4], ddq], axis=-1)
 
 
+def _torque(q2: Any, dq1: Any, dq2: Any, u: Any, p: ArmParameters, sin: Trig, cos: Trig) -> Any:
+    a = p.m2 * p.l1 * p.d2
+    s2, c2 = sin(q2), cos(q2)
+    b22 = p.I2 + p.m2 * p.d2**2
+    b12 = b22 + a * c2
+    b11 = p.I1 + p.m1 * p.d1**2 + b22 + p.m2 * p.l1**2 + 2.0 * a * c2
+    h1 = -a * s2 * (2.0 * dq1 * dq2 + dq2 * dq2)
+    h2 = a * s2 * dq1 * dq1
+    return (b11 - b12 * b12 / b22) * u + h1 - b12 * h2 / b22
+
+
 def linearizing_torque(state: ArrayLike, u: ArrayLike, params: ArmParameters) -> FloatArray:
     """Partially linearizing torque of Sect. 2.1 [N m]: with it the full model gives ``ddq1 = u``.
 
@@ -240,11 +294,19 @@ def linearizing_torque(state: ArrayLike, u: ArrayLike, params: ArmParameters) ->
     active row gives ``tau = (B11 - B12^2 / B22) u + h1 - B12 h2 / B22``.
     """
     s = np.asarray(state, dtype=np.float64)
-    B = inertia_matrix(s[..., 1], params)
-    h = h_vector(s, params)
-    b11, b12, b22 = B[..., 0, 0], B[..., 0, 1], B[..., 1, 1]
-    u_arr = np.asarray(u, dtype=np.float64)
-    return (b11 - b12 * b12 / b22) * u_arr + h[..., 0] - b12 * h[..., 1] / b22
+    return np.asarray(_torque(s[..., 1], s[..., 2], s[..., 3], np.asarray(u, dtype=np.float64), params, np.sin, np.cos))
+
+
+def linearizing_torque_scalar(q2: float, dq1: float, dq2: float, u: float, params: ArmParameters) -> float:
+    """:func:`linearizing_torque` for one state in Python floats [N m]."""
+    return float(_torque(q2, dq1, dq2, u, params, math.sin, math.cos))
+
+
+def wrap_angle_scalar(angle: float) -> float:
+    """:func:`wrap_angle` for one float, bit for bit."""
+    if -math.pi <= angle < math.pi:
+        return angle
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def kinetic_energy(state: ArrayLike, params: ArmParameters) -> FloatArray:

@@ -12,7 +12,7 @@ from gymnasium import spaces
 from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env import dynamics
-from underactuated_env.observation import OBS_DIM, state_to_obs
+from underactuated_env.observation import OBS_DIM
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
 
@@ -227,8 +227,6 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": max(1, round(1.0 / self.dt))}
 
-        # Fixed from the bounds, so a state's update never depends on anything but itself.
-        self._substeps = dynamics.substeps_for(self.max_velocity + self.u_max * self.dt, self.u_max, self.dt)
         self.action_space = spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
         high = np.ones(OBS_DIM, dtype=np.float32)
         high[4:6] = self.max_velocity
@@ -237,39 +235,51 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
         self.state = np.zeros(4)
         self.goal = np.zeros(2) if self._fixed_goal is None else self._fixed_goal.copy()
+        self._goal_trig = (1.0, 0.0, 1.0, 0.0)
         self._renderer: ArmRenderer | None = None
 
     # ------------------------------------------------------------------ helpers
     def _obs(self) -> NDArray[np.float32]:
-        obs = state_to_obs(self.state, self.goal)
-        np.clip(obs, self._obs_low, self._obs_high, out=obs)
-        return obs
+        q1, q2, dq1, dq2 = self.state.tolist()
+        v = self.max_velocity
+        cg1, sg1, cg2, sg2 = self._goal_trig
+        return np.array(
+            [
+                math.cos(q1),
+                math.sin(q1),
+                math.cos(q2),
+                math.sin(q2),
+                min(max(dq1, -v), v),
+                min(max(dq2, -v), v),
+                cg1,
+                sg1,
+                cg2,
+                sg2,
+            ],
+            dtype=np.float32,
+        )
 
     def errors(self) -> NDArray[np.float64]:
         """``(4,)``: wrapped angle errors e1, e2 [rad] and velocities dq1, dq2 [rad/s]."""
-        e = np.empty(4)
-        e[:2] = dynamics.wrap_angle(self.state[:2] - self.goal)
-        e[2:] = self.state[2:]
-        return e
+        q1, q2, dq1, dq2 = self.state.tolist()
+        g1, g2 = self.goal.tolist()
+        return np.array([dynamics.wrap_angle_scalar(q1 - g1), dynamics.wrap_angle_scalar(q2 - g2), dq1, dq2])
 
-    def _info(self, errors: NDArray[np.float64], u: float, limit: bool) -> dict[str, Any]:
+    def _info(self, errors: NDArray[np.float64], u: float, tau: float, limit: bool) -> dict[str, Any]:
         return {
             "is_success": self._success(errors),
             "state": self.state.copy(),
             "goal": self.goal.copy(),
             "errors": errors,
             "u": u,
-            "tau": float(dynamics.linearizing_torque(self.state, u, self.params)),
+            "tau": tau,
             "velocity_limit_exceeded": limit,
         }
 
     def _success(self, errors: NDArray[np.float64]) -> bool:
-        return bool(
-            abs(errors[0]) < self.angle_tolerance
-            and abs(errors[1]) < self.angle_tolerance
-            and abs(errors[2]) < self.velocity_tolerance
-            and abs(errors[3]) < self.velocity_tolerance
-        )
+        e1, e2, w1, w2 = errors.tolist()
+        at, vt = self.angle_tolerance, self.velocity_tolerance
+        return abs(e1) < at and abs(e2) < at and abs(w1) < vt and abs(w2) < vt
 
     # ------------------------------------------------------------------ API
     def reset(
@@ -300,39 +310,43 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.state = state
         self.state[:2] = dynamics.wrap_angle(self.state[:2])
         self.goal = dynamics.wrap_angle(goal)
+        g1, g2 = self.goal.tolist()
+        self._goal_trig = (math.cos(g1), math.sin(g1), math.cos(g2), math.sin(g2))
         if self.render_mode == "human":
             self.render()
-        return self._obs(), self._info(self.errors(), 0.0, False)
+        return self._obs(), self._info(self.errors(), 0.0, 0.0, False)
 
     def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
         a = np.asarray(action, dtype=np.float64)
         if a.shape != (1,):
             raise ValueError(f"action must have shape (1,), got shape {a.shape}: {action!r}")
-        if not np.all(np.isfinite(a)):
+        a0 = float(a[0])
+        if not math.isfinite(a0):
             raise ValueError(f"action contains NaN or inf: {a}")
-        a_clipped = float(np.clip(a[0], -1.0, 1.0))
-        u = float(action_to_u(a, self.u_max))
+        a_clipped = -1.0 if a0 < -1.0 else (1.0 if a0 > 1.0 else a0)  # as action_to_u does
+        u = a_clipped * self.u_max
 
-        tau = float(dynamics.linearizing_torque(self.state, u, self.params))
-        nxt = dynamics.step(self.state, u, self.K, self.dt, self._substeps)
-        limit = bool(not np.all(np.isfinite(nxt)) or np.any(np.abs(nxt[2:]) > self.max_velocity))
-        if np.all(np.isfinite(nxt)):
-            nxt[:2] = dynamics.wrap_angle(nxt[:2])
-            self.state = nxt
+        q1, q2, dq1, dq2 = self.state.tolist()
+        tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self.params)
+        nq1, nq2, ndq1, ndq2 = dynamics.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
+        finite = math.isfinite(nq1) and math.isfinite(nq2) and math.isfinite(ndq1) and math.isfinite(ndq2)
+        limit = not finite or abs(ndq1) > self.max_velocity or abs(ndq2) > self.max_velocity
+        if finite:
+            self.state = np.array([dynamics.wrap_angle_scalar(nq1), dynamics.wrap_angle_scalar(nq2), ndq1, ndq2])
         # else: keep the last finite state; the episode ends on the limit flag below.
 
         errors = self.errors()
+        e1, e2, w1, w2 = errors.tolist()
         reward = -(
-            self.angle_weight * (errors[0] ** 2 + errors[1] ** 2)
-            + self.velocity_weight * (errors[2] ** 2 + errors[3] ** 2)
-            + self.action_weight * a_clipped**2
+            self.angle_weight * (e1 * e1 + e2 * e2)
+            + self.velocity_weight * (w1 * w1 + w2 * w2)
+            + self.action_weight * (a_clipped * a_clipped)
         )
-        info = self._info(errors, u, limit)
-        info["tau"] = tau
+        info = self._info(errors, u, tau, limit)
         terminated = limit or (self.terminate_on_success and info["is_success"])
         if self.render_mode == "human":
             self.render()
-        return self._obs(), float(reward), bool(terminated), False, info
+        return self._obs(), reward, terminated, False, info
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:

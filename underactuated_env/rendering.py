@@ -9,7 +9,6 @@ to show frames in a window (``render_mode="human"``); Pillow only to write GIFs.
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -17,6 +16,7 @@ import numpy as np
 from gymnasium.error import DependencyNotInstalled
 from numpy.typing import ArrayLike, NDArray
 
+from underactuated_env.io import atomic_path
 from underactuated_env.params import ArmParameters
 
 __all__ = ["ArmRenderer", "save_gif"]
@@ -136,16 +136,7 @@ def save_gif(
     images = [Image.fromarray(np.asarray(f, dtype=np.uint8)) for f in frames]
     if not images:
         raise ValueError("save_gif needs at least one frame")
-    target = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(target))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".gif", dir=directory)
-    os.close(fd)
-    try:
+    with atomic_path(path, suffix=".gif") as tmp:
         images[0].save(
             tmp, format="GIF", save_all=True, append_images=images[1:], duration=max(1, round(1000.0 / fps)), loop=0
         )
-        os.replace(tmp, target)
-    except BaseException:
-        os.unlink(tmp)
-        raise

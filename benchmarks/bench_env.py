@@ -1,0 +1,133 @@
+"""Throughput of the env and the vector env, side by side with Gymnasium's own.
+
+    python benchmarks/bench_env.py [--repeats 5] [--steps 20000]
+
+Each row runs the project's case and its peer alternately in the same process, ``repeats``
+times, and reports medians and the ratio. Single envs use ``gym.make`` with its default
+wrappers and pre-sampled actions; vector envs use ``gym.make_vec(...,
+vectorization_mode="vector_entry_point")``. Also reported: the reference controller's
+``predict`` cost per step against an env step, and tracemalloc's peak of one vector step.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+import tracemalloc
+from collections.abc import Callable
+
+import gymnasium as gym
+import numpy as np
+
+import underactuated_env  # noqa: F401
+from controllers import ThreePhaseController
+
+
+def machine() -> str:
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    versions = f"Python {platform.python_version()}, numpy {np.__version__}, gymnasium {gym.__version__}"
+    return f"{cpu}, {os.cpu_count()} cores, {versions}"
+
+
+def single_env_rate(env_id: str, steps: int) -> float:
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    actions = [env.action_space.sample() for _ in range(1000)]
+    start = time.perf_counter()
+    for i in range(steps):
+        _, _, terminated, truncated, _ = env.step(actions[i % 1000])
+        if terminated or truncated:
+            env.reset()
+    return steps / (time.perf_counter() - start)
+
+
+def vector_env_rate(env_id: str, num_envs: int, steps: int) -> float:
+    envs = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point")
+    envs.reset(seed=0)
+    envs.action_space.seed(0)
+    actions = [envs.action_space.sample() for _ in range(16)]
+    start = time.perf_counter()
+    for i in range(steps):
+        envs.step(actions[i % 16])
+    return steps * num_envs / (time.perf_counter() - start)
+
+
+def predict_cost(num_envs: int, steps: int) -> tuple[float, float]:
+    """Seconds per step of ``predict`` (one per env) and of the vector env step, same run."""
+    envs = gym.make_vec("Underactuated2R-v0", num_envs=num_envs, vectorization_mode="vector_entry_point")
+    obs, _ = envs.reset(seed=0)
+    ctrl = ThreePhaseController(envs.unwrapped.K, envs.unwrapped.dt, envs.unwrapped.u_max)
+    t_predict = t_step = 0.0
+    for _ in range(steps):
+        t0 = time.perf_counter()
+        action, _ = ctrl.predict(obs)
+        t1 = time.perf_counter()
+        obs, *_ = envs.step(action)
+        t_step += time.perf_counter() - t1
+        t_predict += t1 - t0
+    return t_predict / steps, t_step / steps
+
+
+def paired(a: Callable[[], float], b: Callable[[], float], repeats: int) -> tuple[float, float]:
+    xs, ys = [], []
+    for _ in range(repeats):
+        xs.append(a())
+        ys.append(b())
+    return statistics.median(xs), statistics.median(ys)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--steps", type=int, default=20000, help="single-env steps per run")
+    args = parser.parse_args()
+    print(f"machine: {machine()}")
+    print(f"medians of {args.repeats} alternating runs\n")
+    print("| case | underactuated-env | peer | peer | ratio |")
+    print("|------|------------------:|------|-----:|------:|")
+    ours, peer = paired(
+        lambda: single_env_rate("Underactuated2R-v0", args.steps),
+        lambda: single_env_rate("Acrobot-v1", args.steps),
+        args.repeats,
+    )
+    print(f"| single env, steps/s | {ours:,.0f} | Acrobot-v1 | {peer:,.0f} | {ours / peer:.2f} |")
+    for n, steps in ((1024, 200), (16384, 40)):
+        ours, peer = paired(
+            lambda n=n, steps=steps: vector_env_rate("Underactuated2R-v0", n, steps),
+            lambda n=n, steps=steps: vector_env_rate("CartPole-v1", n, steps),
+            args.repeats,
+        )
+        print(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
+
+    for n in (1, 64):
+        t_predict, t_step = predict_cost(n, 400 if n == 1 else 200)
+        print(
+            f"| reference predict, N={n}, us per call | {t_predict * 1e6:,.0f} | vector env step | "
+            f"{t_step * 1e6:,.0f} | {t_predict / t_step:.2f} |"
+        )
+
+    envs = gym.make_vec("Underactuated2R-v0", num_envs=16384, vectorization_mode="vector_entry_point")
+    envs.reset(seed=0)
+    action = envs.action_space.sample()
+    tracemalloc.start()
+    envs.step(action)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    state_bytes = envs.unwrapped.state.nbytes + envs.unwrapped.goal.nbytes
+    print(
+        f"\nvector env N=16384: state + goal arrays {state_bytes / 2**20:.2f} MiB; peak allocation in one step "
+        f"{peak / 2**20:.1f} MiB (tracemalloc)"
+    )
+
+
+if __name__ == "__main__":
+    main()

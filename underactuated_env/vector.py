@@ -1,0 +1,168 @@
+"""A native numpy-batched vector env: N arms stepped by one call of :func:`dynamics.step`.
+
+    envs = gym.make_vec("Underactuated2R-v0", num_envs=1024, vectorization_mode="vector_entry_point")
+
+Same dynamics, observations, rewards and termination as :class:`Underactuated2REnv`, bit for
+bit: sub-env ``i`` reset with ``seed + i`` follows exactly the trajectory of a single env
+reset with that seed and fed the same actions (tested).
+
+Autoreset mode: ``AutoresetMode.NEXT_STEP`` (Gymnasium 1.x's default): after a sub-env
+terminates or truncates, the next ``step`` resets it, ignores its action and returns its
+first observation with reward 0 and ``terminated = truncated = False``. Truncation is at
+``max_episode_steps`` (taken from the registration, 2400 steps).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium.utils import seeding
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+from numpy.typing import ArrayLike, NDArray
+
+from underactuated_env import dynamics
+from underactuated_env.env import Underactuated2REnv
+from underactuated_env.observation import state_to_obs
+
+__all__ = ["Underactuated2RVectorEnv"]
+
+
+class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32], NDArray[Any]]):
+    """``num_envs`` Underactuated2R envs in arrays: state ``(N, 4)``, goal ``(N, 2)``.
+
+    Accepts the single env's keyword arguments (validated the same way) plus ``num_envs``
+    and ``max_episode_steps``. ``render_mode`` is not supported.
+    """
+
+    metadata: dict[str, Any] = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}  # noqa: RUF012
+
+    def __init__(self, num_envs: int = 1, max_episode_steps: int | None = None, **env_kwargs: Any) -> None:
+        if not isinstance(num_envs, int) or num_envs < 1:
+            raise ValueError(f"num_envs must be an int >= 1, got {num_envs!r}")
+        if max_episode_steps is not None and (not isinstance(max_episode_steps, int) or max_episode_steps < 1):
+            raise ValueError(f"max_episode_steps must be an int >= 1 or None, got {max_episode_steps!r}")
+        if env_kwargs.get("render_mode") is not None:
+            raise ValueError("the vector env does not render; use the single env for frames")
+        self._template = Underactuated2REnv(**env_kwargs)  # validates the arguments
+        t = self._template
+        self.num_envs = num_envs
+        self.max_episode_steps = max_episode_steps
+        self.K, self.dt, self.u_max, self.max_velocity = t.K, t.dt, t.u_max, t.max_velocity
+        self.single_observation_space = t.observation_space
+        self.single_action_space = t.action_space
+        self.observation_space = batch_space(t.observation_space, num_envs)
+        self.action_space = batch_space(t.action_space, num_envs)
+        self.state = np.zeros((num_envs, 4))
+        self.goal = np.zeros((num_envs, 2))
+        self.steps = np.zeros(num_envs, dtype=np.int64)
+        self._needs_reset = np.zeros(num_envs, dtype=bool)
+        self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
+        self._obs_low, self._obs_high = t.observation_space.low, t.observation_space.high
+
+    # ------------------------------------------------------------------ helpers
+    def _draw(self, i: int) -> None:
+        """Reset sub-env ``i`` from its own generator, drawing exactly what the single env draws."""
+        t, rng = self._template, self._rngs[i]
+        state = np.concatenate(
+            [rng.uniform(-np.pi, np.pi, size=2), rng.uniform(-t.init_velocity_range, t.init_velocity_range, size=2)]
+        )
+        goal = t._fixed_goal.copy() if t._fixed_goal is not None else rng.uniform(-np.pi, np.pi, size=2)
+        state[:2] = dynamics.wrap_angle(state[:2])
+        self.state[i] = state
+        self.goal[i] = dynamics.wrap_angle(goal)
+        self.steps[i] = 0
+
+    def _obs(self) -> NDArray[np.float32]:
+        obs = state_to_obs(self.state, self.goal)
+        np.clip(obs, self._obs_low, self._obs_high, out=obs)
+        return obs
+
+    def _errors(self) -> NDArray[np.float64]:
+        e = self.state.copy()
+        e[:, :2] = dynamics.wrap_angle(self.state[:, :2] - self.goal)
+        return e
+
+    def _success(self, e: NDArray[np.float64]) -> NDArray[np.bool_]:
+        t = self._template
+        ang = (np.abs(e[:, 0]) < t.angle_tolerance) & (np.abs(e[:, 1]) < t.angle_tolerance)
+        return ang & (np.abs(e[:, 2]) < t.velocity_tolerance) & (np.abs(e[:, 3]) < t.velocity_tolerance)
+
+    # ------------------------------------------------------------------ API
+    def reset(
+        self, *, seed: int | list[int | None] | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        """Reset every sub-env; ``seed`` int gives sub-env i the seed ``seed + i``.
+
+        ``options`` may hold ``"state"`` ``(N, 4)`` or ``(4,)`` and ``"goal"`` ``(N, 2)`` or ``(2,)``.
+        """
+        if seed is not None:
+            seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"need {self.num_envs} seeds, got {len(seeds)}")
+            self._rngs = [seeding.np_random(s)[0] for s in seeds]
+        options = {} if options is None else options
+        unknown = set(options) - {"state", "goal"}
+        if unknown:
+            raise ValueError(f"unknown reset options {sorted(unknown)}; expected 'state' and/or 'goal'")
+        for i in range(self.num_envs):
+            self._draw(i)
+        for key, width, target in (("state", 4, self.state), ("goal", 2, self.goal)):
+            if key in options:
+                value = np.broadcast_to(np.asarray(options[key], dtype=np.float64), (self.num_envs, width))
+                if not np.all(np.isfinite(value)):
+                    raise ValueError(f"options[{key!r}] must be finite")
+                target[:] = value
+        if "state" in options and np.any(np.abs(self.state[:, 2:]) > self.max_velocity):
+            raise ValueError(f"options['state'] velocities exceed max_velocity={self.max_velocity}")
+        self.state[:, :2] = dynamics.wrap_angle(self.state[:, :2])
+        self.goal = dynamics.wrap_angle(self.goal)
+        self._needs_reset[:] = False
+        return self._obs(), {}
+
+    def step(
+        self, actions: ArrayLike
+    ) -> tuple[NDArray[np.float32], NDArray[Any], NDArray[Any], NDArray[Any], dict[str, Any]]:
+        a = np.asarray(actions, dtype=np.float64)
+        if a.shape != (self.num_envs, 1):
+            raise ValueError(f"actions must have shape ({self.num_envs}, 1), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"actions contain NaN or inf at envs {np.flatnonzero(~np.isfinite(a[:, 0])).tolist()}")
+        t = self._template
+        a_clipped = np.clip(a[:, 0], -1.0, 1.0)
+        u = a_clipped * self.u_max
+        nxt = dynamics.step(self.state, u, self.K, self.dt)
+        finite = np.all(np.isfinite(nxt), axis=1)
+        limit = ~finite | np.any(np.abs(nxt[:, 2:]) > self.max_velocity, axis=1)
+        nxt[:, :2] = dynamics.wrap_angle(nxt[:, :2])
+        moving = finite & ~self._needs_reset
+        self.state[moving] = nxt[moving]
+        e = self._errors()
+        reward = -(
+            t.angle_weight * (e[:, 0] * e[:, 0] + e[:, 1] * e[:, 1])
+            + t.velocity_weight * (e[:, 2] * e[:, 2] + e[:, 3] * e[:, 3])
+            + t.action_weight * (a_clipped * a_clipped)
+        )
+        success = self._success(e)
+        terminated = limit | (success if t.terminate_on_success else False)
+        self.steps += 1
+        truncated = (
+            self.steps >= self.max_episode_steps
+            if self.max_episode_steps is not None
+            else np.zeros(self.num_envs, dtype=bool)
+        )
+        # NEXT_STEP autoreset: the envs that ended last step restart now, with nothing else happening
+        resetting = np.flatnonzero(self._needs_reset)
+        for i in resetting:
+            self._draw(int(i))
+        if len(resetting):
+            e[resetting] = self._errors()[resetting]
+            reward[resetting] = 0.0
+            terminated[resetting] = False
+            truncated[resetting] = False
+            success[resetting] = False
+            limit[resetting] = False
+        self._needs_reset = terminated | truncated
+        info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
+        return self._obs(), reward, terminated, truncated, info
