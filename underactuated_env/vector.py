@@ -59,7 +59,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.steps = np.zeros(num_envs, dtype=np.int64)
         self._needs_reset = np.zeros(num_envs, dtype=bool)
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
-        self._obs_low, self._obs_high = t.observation_space.low, t.observation_space.high
+        self._obs_low, self._obs_high = t._obs_low, t._obs_high
 
     # ------------------------------------------------------------------ helpers
     def _draw(self, i: int) -> None:
