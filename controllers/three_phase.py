@@ -308,7 +308,7 @@ class ThreePhaseController:
         e1 = float(dynamics.wrap_angle(state[0] - goal[0]))
         w = float(state[2])
         if abs(e1) > cfg.align_tolerance or abs(w) > cfg.align_tolerance:
-            return "alignment", cfg.alignment, self._alignment(e1, w)
+            return "alignment", cfg.alignment, self._alignment(e1, w, float(state[1]), float(state[3]))
         q2, v = float(state[1]), float(state[3])
         e2 = float(dynamics.wrap_angle(q2 - goal[1]))
         if abs(e2) < cfg.hold_angle:
@@ -341,9 +341,19 @@ class ThreePhaseController:
         drift = (cfg.hold_angle + abs(e2) if toward else cfg.hold_angle - abs(e2)) / abs(v)
         return "hold", "drifting (cannot be braked here)", np.zeros(max(8, min(round(drift / self.dt) + 1, 400)))
 
-    def _alignment(self, e1: float, w: float) -> NDArray[np.float64]:
+    def _alignment(self, e1: float, w: float, q2: float, v: float) -> NDArray[np.float64]:
         if self.config.alignment == "bang_bang":
-            return bang_bang_alignment(e1, w, self.a_max, self.dt)
+            if self.config.planner == "nilpotent" or (abs(e1) < 1e-3 and abs(w) < 1e-3):
+                return bang_bang_alignment(e1, w, self.a_max, self.dt)
+            # A fast alignment can throw the elbow (the centrifugal term grows as dq1^2): among
+            # time-optimal alignments at a few input bounds, take the one leaving the smallest
+            # |dq2| on the true model, time counted at 0.1 rad/s per second.
+            plans = [bang_bang_alignment(e1, w, f * self.a_max, self.dt) for f in (1.0, 0.6, 0.35, 0.2)]
+            costs = []
+            for plan in plans:
+                end = self._simulate(q2, v, plan[None, :])[0] if len(plan) else np.array([0.0, q2, 0.0, v])
+                costs.append(abs(end[3]) + 0.1 * len(plan) * self.dt)
+            return plans[int(np.argmin(costs))]
         gamma = min(self.config.gamma, self.a_max)
         # The paper's law, sampled, until it chatters in a band about the goal; then an exact finish.
         if abs(e1) > 2.0 * gamma * self.dt**2 or abs(w) > 2.0 * gamma * self.dt:
@@ -406,8 +416,10 @@ class ThreePhaseController:
             p_end = -d * dynamics.wrap_angle(end[:, 1] - q2_goal)
             ok = (p_end > 0) & (end[:, 3] * v > 0) & (np.abs(end[:, 3]) <= speed)
             along = ratio * np.abs(end[:, 3])
-            # the worse of the two, and a penalty for leaving the line on either side
-            return np.where(ok, np.maximum(p_end, along) + 0.5 * np.abs(p_end - along), np.inf)
+            # the worse of the two, a penalty for leaving the line on either side, and more for
+            # the fast side (too fast for the distance left means overshoot)
+            value = np.maximum(p_end, along) + 0.5 * np.abs(p_end - along) + 1.5 * np.maximum(along - p_end, 0.0)
+            return np.where(ok, value, np.inf)
 
         best: tuple[float, float, NDArray[np.float64], str] | None = None
         for T in sorted({T2, longest}):
@@ -567,6 +579,10 @@ class ThreePhaseController:
         room = _distance_to_line(q2, v)
         cycle = 8 * self.dt
         t_fit = 0.85 * room / max(abs(v), 1e-9)
+        if cfg.planner == "model" and abs(v) > cfg.cruise_speed:
+            # fast: eq. 9 would flip sign within the cycle, but the planner simulates the true
+            # model, and the dq2^2 term of eq. 8 (four-segment cycles) brakes across quadrants
+            t_fit = cfg.transit_T2
         T2 = math.floor(min(cfg.transit_T2, t_fit) / cycle) * cycle
         if T2 < cycle:
             return self._coast(room / max(abs(v), 1e-9), f"to next quadrant before {label}")

@@ -92,11 +92,13 @@ def test_alignment_lands_q1_on_goal_without_drift(alignment: str) -> None:
     e = goal_errors(states, goal)
     assert abs(e[first, 0]) < 1e-6 and abs(e[first, 2]) < 1e-6
     if alignment == "bang_bang":
-        aligned = next(r for r in ctrl.history if r.phase == "alignment")
-        # a single planned segment: no chattering
-        assert aligned.duration == pytest.approx(
-            len(bang_bang_alignment(float(e[0, 0]), float(e[0, 2]), ctrl.a_max, DT)) * DT
-        )
+        # a single planned segment, time-optimal for one of the candidate input bounds: no chattering
+        aligned = [r for r in ctrl.history[: ctrl.history.index(records[0])] if r.phase == "alignment"]
+        assert len(aligned) == 1
+        lengths = [
+            len(bang_bang_alignment(float(e[0, 0]), float(e[0, 2]), f * ctrl.a_max, DT)) for f in (1, 0.6, 0.35, 0.2)
+        ]
+        assert round(aligned[0].duration / DT) in lengths
 
 
 # --------------------------------------------------------------------------- interface

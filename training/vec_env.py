@@ -1,0 +1,90 @@
+"""stable-baselines3 ``VecEnv`` over the native vector env (no per-env Python objects).
+
+    from training.vec_env import NativeVecEnv
+    venv = NativeVecEnv(num_envs=16, seed=0)          # Underactuated2R-v0 kwargs go in **env_kwargs
+    model = PPO("MlpPolicy", venv)
+
+SB3 resets a sub-env in the same step it ends: its ``info`` carries ``terminal_observation``
+and ``TimeLimit.truncated``, and the returned observation is the new episode's first.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvObs, VecEnvStepReturn
+
+from underactuated_env import MAX_EPISODE_STEPS
+from underactuated_env.vector import Underactuated2RVectorEnv
+
+__all__ = ["NativeVecEnv"]
+
+
+class NativeVecEnv(VecEnv):
+    """``num_envs`` Underactuated2R envs stepped in one numpy call, behind SB3's VecEnv API."""
+
+    def __init__(
+        self,
+        num_envs: int,
+        seed: int | None = None,
+        max_episode_steps: int | None = MAX_EPISODE_STEPS,
+        **env_kwargs: Any,
+    ) -> None:
+        self.venv = Underactuated2RVectorEnv(num_envs=num_envs, max_episode_steps=max_episode_steps, **env_kwargs)
+        super().__init__(num_envs, self.venv.single_observation_space, self.venv.single_action_space)
+        self._seed = seed
+        self._actions: NDArray[np.float32] | None = None
+
+    def reset(self) -> VecEnvObs:
+        obs, _ = self.venv.reset(seed=self._seed)
+        self._seed = None  # seed once; later resets continue each sub-env's generator
+        return obs
+
+    def step_async(self, actions: NDArray[Any]) -> None:
+        self._actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, 1)
+
+    def step_wait(self) -> VecEnvStepReturn:
+        assert self._actions is not None, "step_async must come first"
+        obs, rewards, terminated, truncated, info = self.venv.step(self._actions)
+        dones = terminated | truncated
+        infos: list[dict[str, Any]] = [{"is_success": bool(s)} for s in info["is_success"]]
+        for i in np.flatnonzero(dones):
+            infos[i]["terminal_observation"] = obs[i].copy()
+            infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+            self.venv._draw(int(i))  # reset now (SB3 semantics), not on the next step
+        if dones.any():
+            self.venv._needs_reset[dones] = False
+            obs = self.venv._obs()
+        return obs, rewards.astype(np.float32), dones, infos
+
+    def close(self) -> None:
+        self.venv.close()
+
+    def seed(self, seed: int | None = None) -> Sequence[int | None]:
+        self._seed = seed
+        return [None if seed is None else seed + i for i in range(self.num_envs)]
+
+    def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
+        return [getattr(self.venv, attr_name) for _ in self._indices(indices)]
+
+    def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
+        setattr(self.venv, attr_name, value)
+
+    def env_method(
+        self, method_name: str, *method_args: Any, indices: VecEnvIndices = None, **method_kwargs: Any
+    ) -> list[Any]:
+        method = getattr(self.venv, method_name)
+        return [method(*method_args, **method_kwargs) for _ in self._indices(indices)]
+
+    def env_is_wrapped(self, wrapper_class: type, indices: VecEnvIndices = None) -> list[bool]:
+        return [False for _ in self._indices(indices)]
+
+    def _indices(self, indices: VecEnvIndices) -> Iterable[int]:
+        if indices is None:
+            return range(self.num_envs)
+        if isinstance(indices, int):
+            return [indices]
+        return indices
