@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from controllers import ControllerConfig, ThreePhaseController
 from controllers.paper_case import PAPER_CONFIG
 
-__all__ = ["SB3_ALGOS", "ConstantPolicy", "RandomPolicy", "load_policy"]
+__all__ = ["SB3_ALGOS", "ConstantPolicy", "NormalizedPolicy", "RandomPolicy", "load_policy"]
 
 SB3_ALGOS = ("ppo", "sac", "td3", "a2c", "ddpg")
 
@@ -63,6 +63,16 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
     cls = getattr(sb3, algo.upper())
     try:
         model = cls.load(str(path), device="cpu")
+    except AssertionError as err:
+        if "HerReplayBuffer" not in str(err):
+            raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
+        # a HER model needs its (goal) env to load; SB3 checks the spaces against it
+        from stable_baselines3.common.vec_env import DummyVecEnv
+
+        try:
+            model = cls.load(str(path), env=DummyVecEnv([lambda: env]), device="cpu")
+        except Exception as err2:
+            raise ValueError(f"model {path} (HER) does not fit this env: {err2}") from err2
     except Exception as err:  # SB3 raises many kinds on a wrong algorithm or a damaged archive
         raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
     if model.observation_space.shape != env.observation_space.shape:
@@ -72,7 +82,32 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
         )
     if model.action_space.shape != env.action_space.shape:
         raise ValueError(f"model {path} acts in {model.action_space}, the env expects {env.action_space}")
+    stats = path.with_name("vecnormalize.pkl")
+    if stats.is_file():
+        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+        try:
+            norm = VecNormalize.load(str(stats), DummyVecEnv([lambda: env]))
+        except Exception as err:
+            raise ValueError(f"could not load the normalization statistics {stats}: {err}") from err
+        return NormalizedPolicy(model, norm)
     return model
+
+
+class NormalizedPolicy:
+    """A model trained under ``VecNormalize``: observations are normalized with its saved statistics."""
+
+    def __init__(self, model: Any, norm: Any) -> None:
+        self.model = model
+        self.norm = norm
+        self.norm.training = False
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = self.norm.normalize_obs(np.asarray(observation, dtype=np.float32))
+        action, state = self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
+        return np.asarray(action, dtype=np.float32), state
 
 
 def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> Any:

@@ -31,6 +31,7 @@ __all__ = [
     "DEFAULT_MAX_VELOCITY",
     "DEFAULT_U_MAX",
     "ENV_IDS",
+    "GOAL_ENV_ID",
     "MAX_EPISODE_STEPS",
     "OBS_DIM",
     "PAPER_GOAL",
@@ -51,6 +52,8 @@ MAX_EPISODE_STEPS = 2400
 PAPER_GOAL = (0.0, math.pi / 4)
 """Goal (q1, q2) [rad] of the paper's Sect. 4.3 simulation."""
 ENV_IDS = ("Underactuated2R-v0", "Underactuated2RPaper-v0")
+GOAL_ENV_ID = "Underactuated2RGoal-v0"
+"""Dict-observation variant of Underactuated2R-v0 for HER (``underactuated_env.goal_env``)."""
 
 if "Underactuated2R-v0" not in registry:
     register(
@@ -66,4 +69,10 @@ if "Underactuated2RPaper-v0" not in registry:
         vector_entry_point="underactuated_env.vector:Underactuated2RVectorEnv",
         max_episode_steps=MAX_EPISODE_STEPS,
         kwargs={"K": DEFAULT_K, "goal": PAPER_GOAL},
+    )
+if GOAL_ENV_ID not in registry:
+    register(
+        id=GOAL_ENV_ID,
+        entry_point="underactuated_env.goal_env:Underactuated2RGoalEnv",
+        max_episode_steps=MAX_EPISODE_STEPS,
     )

@@ -1,0 +1,103 @@
+"""Training commands: a tiny-budget run per algorithm, save/load round trip, clear errors."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import yaml
+
+import underactuated_env
+from training.evaluate import EvalConfig, evaluate
+from training.policies import load_policy
+from training.train import ALGOS, load_defaults, main
+
+
+@pytest.mark.parametrize("algo", ALGOS)
+def test_tiny_training_run_writes_everything_and_reloads(algo: str, tmp_path: Path) -> None:
+    out = tmp_path / algo
+    extra = (
+        ["--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
+        if algo == "ppo"
+        else ["--hyperparams", "learning_starts=50", "batch_size=32"]
+    )
+    args = [
+        "--algo",
+        algo,
+        "--total-timesteps",
+        "256",
+        "--seed",
+        "3",
+        "--out",
+        str(out),
+        "--n-envs",
+        "2" if algo == "ppo" else "1",
+    ]
+    args += ["--eval-freq", "128", "--eval-episodes", "1", "--checkpoint-freq", "128", "--no-progress-bar"]
+    args += ["--env-kwargs", "max_episode_steps=40", *extra]
+    assert main(args) == 0
+    assert (out / "model.zip").is_file() and (out / "config.yaml").is_file()
+    assert (out / "eval" / "evaluations.npz").is_file() and list((out / "checkpoints").glob("*.zip"))
+    assert list((out / "tb").iterdir())
+    config = yaml.safe_load((out / "config.yaml").read_text())
+    assert config["algo"] == algo and config["seed"] == 3 and config["total_timesteps"] == 256
+    assert (out / "vecnormalize.pkl").is_file() == bool(config["normalize"])
+    # round trip: the loaded policy gives the saved model's actions
+    env = gym.make("Underactuated2R-v0")
+    first = load_policy(f"{algo}:{out / 'model.zip'}", env)
+    second = load_policy(f"{algo}:{out / 'model.zip'}", env)
+    obs = np.stack([env.reset(seed=s)[0] for s in range(5)])
+    np.testing.assert_array_equal(first.predict(obs, deterministic=True)[0], second.predict(obs, deterministic=True)[0])
+    # and the harness evaluates it, deterministically
+    cfg = EvalConfig(policy=f"{algo}:{out / 'model.zip'}", episodes=2, seed=0, horizon=5.0, hold=1.0)
+    assert evaluate(cfg) == evaluate(cfg)
+
+
+def test_defaults_exist_for_every_algo_and_env() -> None:
+    for algo in ALGOS:
+        for env_id in underactuated_env.ENV_IDS:
+            assert "policy" in load_defaults(algo, env_id)
+
+
+def test_bad_arguments_fail_clearly(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    assert main(["--algo", "ppo", "--env-id", "Nope-v9", "--total-timesteps", "10", "--out", str(tmp_path)]) == 2
+    assert "Nope" in capsys.readouterr().err
+    assert main(["--algo", "ppo", "--total-timesteps", "0", "--out", str(tmp_path)]) == 2
+    assert main(["--algo", "ppo", "--total-timesteps", "10", "--env-kwargs", "K", "--out", str(tmp_path)]) == 2
+    assert not (tmp_path / "model.zip").exists()
+
+
+def test_her_on_the_goal_variant(tmp_path: Path) -> None:
+    out = tmp_path / "her"
+    args = ["--algo", "sac", "--env-id", "Underactuated2RGoal-v0", "--total-timesteps", "300", "--seed", "0"]
+    args += ["--out", str(out), "--eval-freq", "1000", "--eval-episodes", "1", "--no-progress-bar"]
+    args += ["--env-kwargs", "max_episode_steps=50", "--hyperparams", "learning_starts=120", "batch_size=32"]
+    assert main(args) == 0
+    from stable_baselines3 import HerReplayBuffer
+
+    env = gym.make("Underactuated2RGoal-v0")
+    config = yaml.safe_load((out / "config.yaml").read_text())
+    assert config["hyperparams"]["replay_buffer_class"] == "HerReplayBuffer"
+    assert HerReplayBuffer.__name__ == config["hyperparams"]["replay_buffer_class"]
+    policy = load_policy(f"sac:{out / 'model.zip'}", env)
+    obs, _ = env.reset(seed=0)
+    action, _ = policy.predict(obs, deterministic=True)
+    assert env.action_space.contains(np.asarray(action, dtype=np.float32))
+    with pytest.raises(ValueError, match=r"does not fit this env|observations of shape"):
+        load_policy(f"sac:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
+
+
+def test_goal_variant_reward_and_episodes() -> None:
+    goal_env = gym.make("Underactuated2RGoal-v0", angle_tolerance=0.1, velocity_tolerance=0.1)
+    base_env = gym.make("Underactuated2R-v0")
+    g_obs, _ = goal_env.reset(seed=4)
+    b_obs, _ = base_env.reset(seed=4)
+    np.testing.assert_array_equal(g_obs["observation"], b_obs)  # same episodes
+    u = goal_env.unwrapped
+    achieved = np.array([[1, 0, 1, 0, 0, 0], [1, 0, np.cos(0.2), np.sin(0.2), 0, 0], [1, 0, 1, 0, 0.5, 0]])
+    desired = np.tile([1.0, 0, 1, 0, 0, 0], (3, 1))
+    np.testing.assert_array_equal(u.compute_reward(achieved, desired, None), [0.0, -1.0, -1.0])
+    _, reward, *_ = goal_env.step(np.zeros(1, dtype=np.float32))
+    assert reward in (0.0, -1.0)

@@ -1,0 +1,223 @@
+"""Train a stable-baselines3 agent on an Underactuated2R env.
+
+    python -m training.train --algo ppo --env-id Underactuated2R-v0 --total-timesteps 1000000 \\
+        --seed 0 --out agents/ppo/Underactuated2R-v0 [--n-envs 8] [--env-kwargs K=0.5 ...] \\
+        [--hyperparams learning_rate=1e-4 ...]
+
+Default hyperparameters come from ``training/hyperparams/<algo>.yml`` (rl-baselines3-zoo's
+format, one entry per env id); ``--hyperparams`` overrides them. Writes into ``--out``:
+``model.zip``, ``config.yaml`` (the resolved configuration and the command),
+``vecnormalize.pkl`` (when observations are normalized), TensorBoard logs in ``tb/``,
+checkpoints in ``checkpoints/`` and periodic evaluations (mean return and success rate) in
+``eval/``. ``--vec-env subproc`` runs several envs in subprocesses (``SubprocVecEnv``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import yaml
+
+import underactuated_env  # noqa: F401  (registers the envs)
+from training.evaluate import parse_key_values
+from underactuated_env.io import atomic_path, atomic_write_text
+
+__all__ = ["ALGOS", "TrainConfig", "load_defaults", "main", "train"]
+
+ALGOS = ("ppo", "sac", "td3")
+HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
+_ZOO_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "noise_type", "noise_std")
+
+
+@dataclass
+class TrainConfig:
+    """Everything a run used; saved as ``config.yaml`` beside the model."""
+
+    algo: str
+    env_id: str
+    total_timesteps: int
+    seed: int
+    out: str
+    n_envs: int = 1
+    policy: str = "MlpPolicy"
+    normalize: bool = False
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+    hyperparams: dict[str, Any] = field(default_factory=dict)
+    noise_type: str | None = None
+    noise_std: float = 0.1
+    eval_freq: int = 20000
+    eval_episodes: int = 10
+    checkpoint_freq: int = 100000
+    vec_env: str = "dummy"
+    torch_threads: int = 1
+    command: str = ""
+
+
+def load_defaults(algo: str, env_id: str) -> dict[str, Any]:
+    """The zoo-format entry for ``env_id`` in ``hyperparams/<algo>.yml``."""
+    path = HYPERPARAMS_DIR / f"{algo}.yml"
+    with open(path) as f:
+        table = yaml.safe_load(f)
+    if env_id not in table:
+        raise ValueError(f"no default hyperparameters for {env_id!r} in {path}; known: {sorted(table)}")
+    return dict(table[env_id])
+
+
+def resolve(args: argparse.Namespace) -> TrainConfig:
+    if args.algo not in ALGOS:
+        raise ValueError(f"--algo must be one of {ALGOS}, got {args.algo!r}")
+    gym.spec(args.env_id)  # unknown ids fail here
+    defaults = load_defaults(args.algo, args.env_id)
+    hyper = {k: v for k, v in defaults.items() if k not in _ZOO_KEYS}
+    hyper.update(parse_key_values(args.hyperparams))
+    env_kwargs = dict(defaults.get("env_kwargs") or {})
+    env_kwargs.update(parse_key_values(args.env_kwargs))
+    if args.total_timesteps < 1:
+        raise ValueError(f"--total-timesteps must be >= 1, got {args.total_timesteps}")
+    n_envs = int(args.n_envs if args.n_envs is not None else defaults.get("n_envs", 1))
+    if n_envs < 1:
+        raise ValueError(f"--n-envs must be >= 1, got {n_envs}")
+    return TrainConfig(
+        algo=args.algo,
+        env_id=args.env_id,
+        total_timesteps=int(args.total_timesteps),
+        seed=int(args.seed),
+        out=str(args.out),
+        n_envs=n_envs,
+        policy=str(defaults.get("policy", "MlpPolicy")),
+        normalize=bool(defaults.get("normalize", False)),
+        env_kwargs=env_kwargs,
+        hyperparams=hyper,
+        noise_type=defaults.get("noise_type"),
+        noise_std=float(defaults.get("noise_std", 0.1)),
+        eval_freq=int(args.eval_freq),
+        eval_episodes=int(args.eval_episodes),
+        checkpoint_freq=int(args.checkpoint_freq),
+        vec_env=args.vec_env,
+        torch_threads=int(args.torch_threads),
+        command=" ".join(shlex.quote(a) for a in ["python", "-m", "training.train", *sys.argv[1:]]),
+    )
+
+
+def _constructor_kwargs(cfg: TrainConfig, action_dim: int) -> dict[str, Any]:
+    kwargs = dict(cfg.hyperparams)
+    import torch
+
+    for key in ("policy_kwargs", "replay_buffer_kwargs"):  # zoo style: a Python expression in a string
+        if isinstance(kwargs.get(key), str):
+            kwargs[key] = eval(kwargs[key], {"__builtins__": {}, "dict": dict, "nn": torch.nn})
+    if isinstance(kwargs.get("replay_buffer_class"), str):
+        import stable_baselines3
+
+        kwargs["replay_buffer_class"] = getattr(stable_baselines3, kwargs["replay_buffer_class"])
+    if cfg.noise_type is not None:
+        from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+
+        noise_cls = {"normal": NormalActionNoise, "ornstein-uhlenbeck": OrnsteinUhlenbeckActionNoise}[cfg.noise_type]
+        kwargs["action_noise"] = noise_cls(mean=np.zeros(action_dim), sigma=cfg.noise_std * np.ones(action_dim))
+    return kwargs
+
+
+def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
+    """Train and save; returns the model path."""
+    import stable_baselines3 as sb3
+    from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
+
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    import torch
+
+    torch.set_num_threads(cfg.torch_threads)
+    vec_cls = SubprocVecEnv if cfg.vec_env == "subproc" and cfg.n_envs > 1 else DummyVecEnv
+    env_id = f"underactuated_env:{cfg.env_id}"  # subprocesses import the package, which registers the ids
+    venv = make_vec_env(env_id, n_envs=cfg.n_envs, seed=cfg.seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls)
+    eval_env = make_vec_env(env_id, n_envs=1, seed=cfg.seed + 10_000, env_kwargs=cfg.env_kwargs)
+    if cfg.normalize:
+        gamma = float(cfg.hyperparams.get("gamma", 0.99))
+        venv = VecNormalize(venv, gamma=gamma)
+        eval_env = VecNormalize(eval_env, training=False, norm_reward=False, gamma=gamma)
+    model = getattr(sb3, cfg.algo.upper())(
+        cfg.policy,
+        venv,
+        seed=cfg.seed,
+        device="cpu",
+        verbose=0,
+        tensorboard_log=str(out / "tb"),
+        **_constructor_kwargs(cfg, int(np.prod(venv.action_space.shape or (1,)))),
+    )
+    per_env = max(1, cfg.n_envs)
+    callbacks = CallbackList(
+        [
+            CheckpointCallback(
+                save_freq=max(1, cfg.checkpoint_freq // per_env),
+                save_path=str(out / "checkpoints"),
+                name_prefix="model",
+                save_vecnormalize=cfg.normalize,
+            ),
+            EvalCallback(
+                eval_env,
+                n_eval_episodes=cfg.eval_episodes,
+                eval_freq=max(1, cfg.eval_freq // per_env),
+                log_path=str(out / "eval"),
+                deterministic=True,
+                verbose=0,
+            ),
+        ]
+    )
+    atomic_write_text(out / "config.yaml", yaml.safe_dump(asdict(cfg), sort_keys=False))
+    model.learn(total_timesteps=cfg.total_timesteps, callback=callbacks, progress_bar=progress_bar)
+    with atomic_path(out / "model.zip", suffix=".zip") as tmp:
+        model.save(tmp)
+    if cfg.normalize:
+        assert isinstance(venv, VecNormalize)
+        with atomic_path(out / "vecnormalize.pkl", suffix=".pkl") as tmp:
+            venv.save(tmp)
+    venv.close()
+    eval_env.close()
+    return out / "model.zip"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--algo", required=True, choices=ALGOS)
+    parser.add_argument("--env-id", default="Underactuated2R-v0")
+    parser.add_argument("--total-timesteps", type=int, required=True)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--out", type=Path, required=True, help="run folder")
+    parser.add_argument("--n-envs", type=int, default=None, help="parallel envs (default from the YAML)")
+    parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument("--hyperparams", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument("--eval-freq", type=int, default=20000, help="env steps between evaluations")
+    parser.add_argument("--eval-episodes", type=int, default=10)
+    parser.add_argument("--checkpoint-freq", type=int, default=100000, help="env steps between checkpoints")
+    parser.add_argument(
+        "--vec-env",
+        choices=("dummy", "subproc"),
+        default="dummy",
+        help="subproc runs the envs in subprocesses (SubprocVecEnv); the env steps in ~12 us, so "
+        "in-process (DummyVecEnv) is usually faster",
+    )
+    parser.add_argument("--torch-threads", type=int, default=1, help="torch CPU threads")
+    parser.add_argument("--no-progress-bar", action="store_true")
+    args = parser.parse_args(argv)
+    try:
+        cfg = resolve(args)
+    except (ValueError, gym.error.Error, yaml.YAMLError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    path = train(cfg, progress_bar=not args.no_progress_bar)
+    print(f"wrote {path} and {Path(cfg.out) / 'config.yaml'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
