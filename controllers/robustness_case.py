@@ -111,31 +111,31 @@ def main(argv: list[str] | None = None) -> int:
     save_figure(fig, args.out / "impulse.png")
     plt.close(fig)
 
-    fig, ax = plt.subplots(figsize=(8, 3.8))
-    summary["mismatch"] = {}
-    for plant_K in (0.45, 0.5, 0.55):
-        traj = run(plant_K=plant_K)
-        summary["mismatch"][f"{plant_K:.2f}"] = describe(traj)
-        ax.semilogy(traj.times, np.abs(traj.errors[:, 1]) + 1e-12, label=f"plant K = {plant_K:.2f} (controller 0.50)")
-    ax.set(xlabel="time [s]", ylabel="|q2 error| [rad]", ylim=(1e-9, 3), title="Model mismatch of +-10% in K")
-    ax.legend(fontsize=8)
-    ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    save_figure(fig, args.out / "mismatch.png")
-    plt.close(fig)
+    def q2_error_figure(runs: list[tuple[str, Trajectory]], title: str, name: str) -> None:
+        fig, ax = plt.subplots(figsize=(8, 3.8))
+        for label, traj in runs:
+            ax.semilogy(traj.times, np.abs(traj.errors[:, 1]) + 1e-12, label=label)
+        ax.set(xlabel="time [s]", ylabel="|q2 error| [rad]", ylim=(1e-9, 3), title=title)
+        ax.legend(fontsize=8)
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        save_figure(fig, args.out / name)
+        plt.close(fig)
 
-    fig, ax = plt.subplots(figsize=(8, 3.8))
-    summary["noise"] = {}
-    for std in NOISE_LEVELS:
-        traj = run(perturb=noise_on_dq2(std))
-        summary["noise"][f"{std:g}"] = describe(traj)
-        ax.semilogy(traj.times, np.abs(traj.errors[:, 1]) + 1e-12, label=f"dq2 kicks of std {std:g} rad/s per step")
-    ax.set(xlabel="time [s]", ylabel="|q2 error| [rad]", ylim=(1e-9, 3), title="Persistent noise: ultimate boundedness")
-    ax.legend(fontsize=8)
-    ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    save_figure(fig, args.out / "noise.png")
-    plt.close(fig)
+    mismatch = [(K, run(plant_K=K)) for K in (0.45, 0.5, 0.55)]
+    summary["mismatch"] = {f"{K:.2f}": describe(traj) for K, traj in mismatch}
+    q2_error_figure(
+        [(f"plant K = {K:.2f} (controller 0.50)", traj) for K, traj in mismatch],
+        "Model mismatch of +-10% in K",
+        "mismatch.png",
+    )
+    noisy = [(std, run(perturb=noise_on_dq2(std))) for std in NOISE_LEVELS]
+    summary["noise"] = {f"{std:g}": describe(traj) for std, traj in noisy}
+    q2_error_figure(
+        [(f"dq2 kicks of std {std:g} rad/s per step", traj) for std, traj in noisy],
+        "Persistent noise: ultimate boundedness",
+        "noise.png",
+    )
 
     atomic_write_text(args.out / "summary.json", json.dumps(summary, indent=2) + "\n")
     for key, value in summary.items():

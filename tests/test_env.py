@@ -240,6 +240,7 @@ def test_velocity_blow_up_ends_episode_without_nan() -> None:
         if terminated:
             break
     assert terminated and info["velocity_limit_exceeded"] and not info["is_success"]
+    assert reward < -1000.0 + 1.0  # the penalty: ending early never pays
 
 
 def test_random_actions_never_produce_nan() -> None:

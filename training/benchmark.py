@@ -8,7 +8,7 @@ every committed agent (``agents/<algo>/<env id>/model.zip``) through
 a markdown table (and the per-policy JSON files beside it). An agent is evaluated on the
 env it was trained on. Success = all four errors below 1e-3 (rad, rad/s) from the settling
 time to the end of a 200 s episode, settled at least 10 s before the end; the "coarse"
-column uses 0.05 instead of 1e-3.
+column applies the same test at 0.05 (from the same rollouts).
 """
 
 from __future__ import annotations
@@ -50,26 +50,15 @@ def main(argv: list[str] | None = None) -> int:
         agents = [f"{a}:{p}" for a, e, p in committed_agents(args.agents) if e == env_id]
         specs = (list(BASELINES) if env_id in ENV_IDS[:2] else []) + agents
         for spec in specs:
-            results = {}
-            for label, tol in (("fine", 1e-3), ("coarse", 0.05)):
-                cfg = EvalConfig(
-                    policy=spec,
-                    env_id=env_id,
-                    episodes=args.episodes,
-                    seed=args.seed,
-                    horizon=args.horizon,
-                    angle_tolerance=tol,
-                    velocity_tolerance=tol,
-                )
-                summary, records = evaluate(cfg, workers=args.workers)
-                name = spec.replace(":", "_").replace("/", "_")
-                write_results(args.out.parent / "leaderboard" / f"{env_id}_{name}_{label}.json", cfg, summary, records)
-                results[label] = summary
-            fine, coarse = results["fine"], results["coarse"]
+            cfg = EvalConfig(policy=spec, env_id=env_id, episodes=args.episodes, seed=args.seed, horizon=args.horizon)
+            summary, records = evaluate(cfg, workers=args.workers)
+            name = spec.replace(":", "_").replace("/", "_")
+            write_results(args.out.parent / "leaderboard" / f"{env_id}_{name}.json", cfg, summary, records)
             rows.append(
-                f"| {env_id} | `{spec}` | {fine['success_rate']:.0%} | {_fmt(fine['settling_time_median'], ' s')} "
-                f"| {_fmt(fine['settling_time_p90'], ' s')} | {coarse['success_rate']:.0%} "
-                f"| {_fmt(fine['control_effort_median'])} | {fine['return_mean']:.0f} |"
+                f"| {env_id} | `{spec}` | {summary['success_rate']:.0%} "
+                f"| {_fmt(summary['settling_time_median'], ' s')} "
+                f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
+                f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
             )
             print(rows[-1], flush=True)
     command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.benchmark", *sys.argv[1:]])

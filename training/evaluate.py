@@ -48,6 +48,8 @@ class EpisodeRecord:
     goal: list[float]
     success: bool
     settling_time: float | None
+    success_coarse: bool
+    """The same test at ``coarse_tolerance`` (rad, rad/s)."""
     final_errors: list[float]
     control_effort: float
     """Integral of u^2 over the episode [rad^2/s^3]."""
@@ -69,6 +71,7 @@ class EvalConfig:
     hold: float = 10.0
     angle_tolerance: float = 1e-3
     velocity_tolerance: float = 1e-3
+    coarse_tolerance: float = 0.05
     env_kwargs: dict[str, Any] = field(default_factory=dict)
 
 
@@ -86,7 +89,9 @@ def _run_episodes(cfg: EvalConfig, episodes: Sequence[int]) -> list[EpisodeRecor
         traj = rollout(env, policy, seed=seed)
         errors = traj.errors
         t_settle = settling_time(traj.times, errors, cfg.angle_tolerance, cfg.velocity_tolerance)
+        t_coarse = settling_time(traj.times, errors, cfg.coarse_tolerance, cfg.coarse_tolerance)
         end = float(traj.times[-1])
+        limit = traj.velocity_limit_exceeded
         dt = float(traj.times[1] - traj.times[0]) if len(traj.times) > 1 else 0.0
         records.append(
             EpisodeRecord(
@@ -94,8 +99,9 @@ def _run_episodes(cfg: EvalConfig, episodes: Sequence[int]) -> list[EpisodeRecor
                 seed=seed,
                 start=traj.states[0].tolist(),
                 goal=traj.goal.tolist(),
-                success=t_settle is not None and t_settle <= end - cfg.hold and not traj.velocity_limit_exceeded,
+                success=t_settle is not None and t_settle <= end - cfg.hold and not limit,
                 settling_time=t_settle,
+                success_coarse=t_coarse is not None and t_coarse <= end - cfg.hold and not limit,
                 final_errors=errors[-1].tolist(),
                 control_effort=float(np.sum(traj.u**2) * dt),
                 max_abs_u=float(np.max(np.abs(traj.u), initial=0.0)),
@@ -122,6 +128,7 @@ def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
         "episodes": n,
         "successes": len(ok),
         "success_rate": len(ok) / n if n else 0.0,
+        "success_rate_coarse": sum(r.success_coarse for r in records) / n if n else 0.0,
         "settling_time_median": stat(times, 50),
         "settling_time_p90": stat(times, 90),
         "settling_time_max": float(times.max()) if len(times) else None,

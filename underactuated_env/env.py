@@ -131,7 +131,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     `r = -(angle_weight * (e1^2 + e2^2) + velocity_weight * (dq1^2 + dq2^2) + action_weight * a^2)`
 
     with `e_i = wrap(q_i - q_i_goal)` in [-pi, pi) [rad], velocities in rad/s and `a` the
-    normalized (clipped) action.
+    normalized (clipped) action; minus `velocity_limit_penalty` on the step that hits the
+    velocity limit (so that ending an episode early never pays).
 
     ## Starting State
 
@@ -168,6 +169,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     | `angle_weight` | 1.0 | 1/rad^2 | reward weight of squared angle errors |
     | `velocity_weight` | 0.1 | s^2/rad^2 | reward weight of squared velocities |
     | `action_weight` | 0.01 | - | reward weight of the squared normalized action |
+    | `velocity_limit_penalty` | 1000.0 | - | subtracted on the step that hits the velocity limit |
     | `render_mode` | None | - | `"rgb_array"` or `"human"` |
 
     ```python
@@ -198,6 +200,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         angle_weight: float = 1.0,
         velocity_weight: float = 0.1,
         action_weight: float = 0.01,
+        velocity_limit_penalty: float = 1000.0,
         render_mode: str | None = None,
     ) -> None:
         if params is not None:
@@ -222,6 +225,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.angle_weight = _nonnegative_finite("angle_weight", angle_weight)
         self.velocity_weight = _nonnegative_finite("velocity_weight", velocity_weight)
         self.action_weight = _nonnegative_finite("action_weight", action_weight)
+        self.velocity_limit_penalty = _nonnegative_finite("velocity_limit_penalty", velocity_limit_penalty)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.render_mode = render_mode
@@ -342,6 +346,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             + self.velocity_weight * (w1 * w1 + w2 * w2)
             + self.action_weight * (a_clipped * a_clipped)
         )
+        if limit:  # without it, ending the episode early would pay under a negative reward
+            reward -= self.velocity_limit_penalty
         info = self._info(errors, u, tau, limit)
         terminated = limit or (self.terminate_on_success and info["is_success"])
         if self.render_mode == "human":

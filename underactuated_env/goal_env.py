@@ -13,7 +13,8 @@ observation and the reward differ:
 
 Reward: sparse, ``compute_reward(achieved_goal, desired_goal, info)`` is 0 where the goal is
 reached within ``angle_tolerance`` [rad] and ``velocity_tolerance`` [rad/s] and -1 elsewhere
-(batched over leading axes, as HER relabelling needs).
+(batched over leading axes, as HER relabelling needs), minus ``velocity_limit_penalty`` where
+``info["velocity_limit_exceeded"]`` (ending an episode early must not pay).
 """
 
 from __future__ import annotations
@@ -60,7 +61,12 @@ class Underactuated2RGoalEnv(Underactuated2REnv):
         v = np.abs(a[..., 4:6] - d[..., 4:6])
         reached = (np.abs(e1) < self.angle_tolerance) & (np.abs(e2) < self.angle_tolerance)
         reached &= np.all(v < self.velocity_tolerance, axis=-1)
-        return np.where(reached, 0.0, -1.0).astype(np.float32)
+        reward = np.where(reached, 0.0, -1.0)
+        if info is not None:
+            infos = [info] if isinstance(info, dict) else list(np.asarray(info, dtype=object).reshape(-1))
+            limit = np.array([bool(i.get("velocity_limit_exceeded", False)) for i in infos])
+            reward = reward - self.velocity_limit_penalty * limit.reshape(reward.shape)
+        return reward.astype(np.float32)
 
     def reset(self, **kwargs: Any) -> tuple[dict[str, NDArray[np.float32]], dict[str, Any]]:  # type: ignore[override]
         obs, info = super().reset(**kwargs)

@@ -144,6 +144,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             + t.velocity_weight * (e[:, 2] * e[:, 2] + e[:, 3] * e[:, 3])
             + t.action_weight * (a_clipped * a_clipped)
         )
+        reward = reward - np.where(limit, t.velocity_limit_penalty, 0.0)
         success = self._success(e)
         terminated = limit | (success if t.terminate_on_success else False)
         self.steps += 1
