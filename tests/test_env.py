@@ -36,7 +36,7 @@ def test_env_checkers_pass_without_warnings() -> None:
     from gymnasium.utils.env_checker import check_env as gym_check
     from stable_baselines3.common.env_checker import check_env as sb3_check
 
-    for env_id in underactuated_env.ENV_IDS:
+    for env_id in (*underactuated_env.ENV_IDS, underactuated_env.GOAL_ENV_ID):
         with warnings.catch_warnings():
             warnings.simplefilter("error")
             gym_check(gym.make(env_id).unwrapped)

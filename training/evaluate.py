@@ -19,6 +19,7 @@ import csv
 import io
 import json
 import math
+import multiprocessing
 import sys
 import time
 from collections.abc import Sequence
@@ -81,6 +82,10 @@ def _make_env(cfg: EvalConfig) -> gym.Env[Any, Any]:
 
 
 def _run_episodes(cfg: EvalConfig, episodes: Sequence[int]) -> list[EpisodeRecord]:
+    if ":" in cfg.policy:  # a torch model: one thread per worker (threads oversubscribe 2 cores badly)
+        import torch
+
+        torch.set_num_threads(1)
     env = _make_env(cfg)
     records = []
     for i in episodes:
@@ -151,7 +156,8 @@ def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[Ep
         records = _run_episodes(cfg, indices)
     else:
         chunks = [indices[w::workers] for w in range(workers)]
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        # spawn, not fork: a forked child of a process that has started torch's threads can hang
+        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
             parts = list(pool.map(_run_episodes, [cfg] * workers, chunks))
         records = sorted((r for part in parts for r in part), key=lambda r: r.episode)
     return summarize(records), records
