@@ -292,7 +292,7 @@ class ThreePhaseController:
     def _next_input(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
         if not ep.plan:
             self._episode = ep
-            phase, detail, inputs = self._plan(ep, state, goal)
+            phase, detail, inputs = self._plan(state, goal)
             ep.plan.extend(float(x) for x in inputs)
             ep.phase = phase
             ep.history.append(
@@ -301,9 +301,7 @@ class ThreePhaseController:
         ep.steps += 1
         return ep.plan.popleft()
 
-    def _plan(
-        self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]
-    ) -> tuple[str, str, NDArray[np.float64]]:
+    def _plan(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> tuple[str, str, NDArray[np.float64]]:
         cfg = self.config
         e1 = float(dynamics.wrap_angle(state[0] - goal[0]))
         w = float(state[2])

@@ -16,7 +16,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers import ControllerConfig, ThreePhaseController
+from controllers import ThreePhaseController
 from controllers.paper_case import PAPER_CONFIG
 
 __all__ = ["SB3_ALGOS", "ConstantPolicy", "NormalizedPolicy", "RandomPolicy", "load_policy"]
@@ -132,8 +132,3 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
     raise ValueError(
         f"unknown policy {spec!r}: expected reference, paper, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
     )
-
-
-def reference_config() -> ControllerConfig:
-    """The configuration ``reference`` uses."""
-    return ControllerConfig()
