@@ -36,19 +36,8 @@ def run_episode(
     ctrl = ThreePhaseController.from_env(env, **config)
     if controller_K is not None:
         ctrl = ThreePhaseController(controller_K, ctrl.dt, ctrl.u_max, ctrl.config)
-    obs, info = env.reset(seed=seed, options=options)
-    states, episode_start = [info["state"]], np.ones(1, dtype=bool)
-    for k in range(round(seconds / DT)):
-        action, _ = ctrl.predict(obs, episode_start=episode_start)
-        episode_start[:] = False
-        obs, _, terminated, truncated, info = env.step(action)
-        if perturb is not None:
-            perturb(k, env.unwrapped.state)
-            obs = underactuated_env.state_to_obs(env.unwrapped.state, env.unwrapped.goal)
-        states.append(info["state"] if perturb is None else env.unwrapped.state.copy())
-        if terminated or truncated:
-            break
-    return np.array(states), np.asarray(info["goal"]), ctrl
+    traj = rollout(env, ctrl, seed=seed, options=options, perturb=perturb)
+    return traj.states, traj.goal, ctrl
 
 
 def settle(states: np.ndarray, goal: np.ndarray) -> float | None:
