@@ -9,6 +9,7 @@ actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac`
 from __future__ import annotations
 
 import zipfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -18,8 +19,9 @@ from numpy.typing import NDArray
 
 from controllers import ThreePhaseController
 from controllers.paper_case import PAPER_CONFIG
+from underactuated_env.wrappers import load_wrapper
 
-__all__ = ["SB3_ALGOS", "ConstantPolicy", "NormalizedPolicy", "RandomPolicy", "load_policy"]
+__all__ = ["SB3_ALGOS", "ConstantPolicy", "NormalizedPolicy", "RandomPolicy", "TransformedPolicy", "load_policy"]
 
 SB3_ALGOS = ("ppo", "sac", "td3", "a2c", "ddpg")
 
@@ -75,10 +77,13 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
             raise ValueError(f"model {path} (HER) does not fit this env: {err2}") from err2
     except Exception as err:  # SB3 raises many kinds on a wrong algorithm or a damaged archive
         raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
-    if model.observation_space.shape != env.observation_space.shape:
+    wrapper = _trained_wrapper(path)
+    seen: gym.Env[Any, Any] = env if wrapper is None else wrapper(env)
+    if model.observation_space.shape != seen.observation_space.shape:
         raise ValueError(
             f"model {path} was trained on observations of shape {model.observation_space.shape}, "
-            f"the env gives {env.observation_space.shape}"
+            f"the env gives {seen.observation_space.shape}"
+            + ("" if wrapper is None else f" through {wrapper.__name__}")
         )
     if model.action_space.shape != env.action_space.shape:
         raise ValueError(f"model {path} acts in {model.action_space}, the env expects {env.action_space}")
@@ -87,11 +92,51 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
         from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
         try:
-            norm = VecNormalize.load(str(stats), DummyVecEnv([lambda: env]))
+            norm = VecNormalize.load(str(stats), DummyVecEnv([lambda: seen]))
         except Exception as err:
             raise ValueError(f"could not load the normalization statistics {stats}: {err}") from err
-        return NormalizedPolicy(model, norm)
+        model = NormalizedPolicy(model, norm)
+    if wrapper is not None:
+        transform = wrapper.transform
+        return TransformedPolicy(model, lambda obs: transform(obs, env))
     return model
+
+
+def _trained_wrapper(path: Path) -> Any:
+    """The observation wrapper the model at ``path`` was trained behind (``config.yaml``'s ``env_wrapper``)."""
+    config = path.with_name("config.yaml")
+    if not config.is_file():
+        return None
+    import yaml
+
+    try:
+        name = (yaml.safe_load(config.read_text()) or {}).get("env_wrapper")
+    except yaml.YAMLError as err:
+        raise ValueError(f"could not read {config}: {err}") from err
+    if not name:
+        return None
+    wrapper = load_wrapper(str(name))
+    if not callable(getattr(wrapper, "transform", None)):
+        raise ValueError(
+            f"{config} names env_wrapper {name!r}, which has no transform(obs, env) to apply it to a plain env's "
+            "observations"
+        )
+    return wrapper
+
+
+class TransformedPolicy:
+    """A policy trained behind an observation wrapper, fed the plain env's observations."""
+
+    def __init__(self, policy: Any, transform: Callable[[Any], NDArray[np.float32]]) -> None:
+        self.policy = policy
+        self.transform = transform
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        return self.policy.predict(
+            self.transform(observation), state=state, episode_start=episode_start, deterministic=deterministic
+        )
 
 
 class NormalizedPolicy:

@@ -24,16 +24,28 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import yaml
+from stable_baselines3.common.callbacks import BaseCallback
 
 import underactuated_env  # noqa: F401  (registers the envs)
 from training.evaluate import parse_key_values
 from underactuated_env.io import atomic_path, atomic_write_text
+from underactuated_env.wrappers import load_wrapper
 
 __all__ = ["ALGOS", "TrainConfig", "load_defaults", "main", "train"]
 
 ALGOS = ("ppo", "sac", "td3")
 HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
-_ZOO_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "noise_type", "noise_std")
+_ZOO_KEYS = (
+    "n_envs",
+    "n_timesteps",
+    "policy",
+    "normalize",
+    "env_kwargs",
+    "env_wrapper",
+    "noise_type",
+    "noise_std",
+    "goal_curriculum",
+)
 
 
 @dataclass
@@ -49,6 +61,8 @@ class TrainConfig:
     policy: str = "MlpPolicy"
     normalize: bool = False
     env_kwargs: dict[str, Any] = field(default_factory=dict)
+    env_wrapper: str | None = None
+    goal_curriculum: list[float] | None = None
     hyperparams: dict[str, Any] = field(default_factory=dict)
     noise_type: str | None = None
     noise_std: float = 0.1
@@ -84,6 +98,12 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
     n_envs = int(args.n_envs if args.n_envs is not None else defaults.get("n_envs", 1))
     if n_envs < 1:
         raise ValueError(f"--n-envs must be >= 1, got {n_envs}")
+    wrapper = args.env_wrapper if args.env_wrapper is not None else defaults.get("env_wrapper")
+    wrapper = None if wrapper in (None, "", "none") else str(wrapper)
+    if wrapper is not None:
+        load_wrapper(wrapper)  # fails early on a bad path
+    curriculum = args.goal_curriculum if args.goal_curriculum is not None else defaults.get("goal_curriculum")
+    curriculum = None if curriculum in (None, "", "none") else parse_curriculum(curriculum)
     return TrainConfig(
         algo=args.algo,
         env_id=args.env_id,
@@ -94,6 +114,8 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         policy=str(defaults.get("policy", "MlpPolicy")),
         normalize=bool(defaults.get("normalize", False)),
         env_kwargs=env_kwargs,
+        env_wrapper=wrapper,
+        goal_curriculum=curriculum,
         hyperparams=hyper,
         noise_type=defaults.get("noise_type"),
         noise_std=float(defaults.get("noise_std", 0.1)),
@@ -104,6 +126,28 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         torch_threads=int(args.torch_threads),
         command=" ".join(shlex.quote(a) for a in ["python", "-m", "training.train", *sys.argv[1:]]),
     )
+
+
+def parse_curriculum(value: Any) -> list[float]:
+    """``"START:END:FRACTION"`` or a 3-list -> ``[start, end, fraction]`` (goal range [rad], progress share)."""
+    parts = value.split(":") if isinstance(value, str) else list(value)
+    try:
+        start, end, fraction = (float(p) for p in parts)
+    except (TypeError, ValueError):
+        raise ValueError(f"goal curriculum must be START:END:FRACTION, got {value!r}") from None
+    if not (0 < start <= end and 0 < fraction <= 1):
+        raise ValueError(f"goal curriculum needs 0 < START <= END and 0 < FRACTION <= 1, got {value!r}")
+    return [start, end, fraction]
+
+
+def curriculum_goal_range(curriculum: list[float], progress: float) -> float | None:
+    """Goal range [rad] at training ``progress`` in [0, 1]: linear from start to end over ``fraction``.
+
+    None (goals anywhere, the benchmark's distribution) once the range reaches pi.
+    """
+    start, end, fraction = curriculum
+    r = start + (end - start) * min(1.0, progress / fraction)
+    return None if r >= np.pi else r
 
 
 def _constructor_kwargs(cfg: TrainConfig, action_dim: int) -> dict[str, Any]:
@@ -125,6 +169,36 @@ def _constructor_kwargs(cfg: TrainConfig, action_dim: int) -> dict[str, Any]:
     return kwargs
 
 
+class GoalCurriculum(BaseCallback):
+    """Widens the training envs' goal range with progress (``env_method("set_goal_range", r)``).
+
+    Logs the range as ``curriculum/goal_range`` [rad] (pi once goals are drawn anywhere).
+    """
+
+    def __init__(self, curriculum: list[float], total_timesteps: int) -> None:
+        super().__init__()
+        self.curriculum = curriculum
+        self.total = total_timesteps
+        self.current: float | None = -1.0
+
+    def _update(self) -> None:
+        r = curriculum_goal_range(self.curriculum, self.num_timesteps / self.total)
+        if r != self.current:
+            assert self.training_env is not None
+            self.training_env.env_method("set_goal_range", r)
+            self.current = r
+        self.logger.record("curriculum/goal_range", np.pi if r is None else r)
+
+    def _on_training_start(self) -> None:
+        self._update()
+
+    def _on_rollout_start(self) -> None:
+        self._update()
+
+    def _on_step(self) -> bool:
+        return True
+
+
 def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
     """Train and save; returns the model path."""
     import stable_baselines3 as sb3
@@ -139,8 +213,12 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
     torch.set_num_threads(cfg.torch_threads)
     vec_cls = SubprocVecEnv if cfg.vec_env == "subproc" and cfg.n_envs > 1 else DummyVecEnv
     env_id = f"underactuated_env:{cfg.env_id}"  # subprocesses import the package, which registers the ids
-    venv = make_vec_env(env_id, n_envs=cfg.n_envs, seed=cfg.seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls)
-    eval_env = make_vec_env(env_id, n_envs=1, seed=cfg.seed + 10_000, env_kwargs=cfg.env_kwargs)
+    wrapper = None if cfg.env_wrapper is None else load_wrapper(cfg.env_wrapper)
+    venv = make_vec_env(
+        env_id, n_envs=cfg.n_envs, seed=cfg.seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls, wrapper_class=wrapper
+    )
+    # the evaluations use the benchmark's goal distribution, whatever the curriculum
+    eval_env = make_vec_env(env_id, n_envs=1, seed=cfg.seed + 10_000, env_kwargs=cfg.env_kwargs, wrapper_class=wrapper)
     if cfg.normalize:
         gamma = float(cfg.hyperparams.get("gamma", 0.99))
         venv = VecNormalize(venv, gamma=gamma)
@@ -155,8 +233,10 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
         **_constructor_kwargs(cfg, int(np.prod(venv.action_space.shape or (1,)))),
     )
     per_env = max(1, cfg.n_envs)
+    extra = [] if cfg.goal_curriculum is None else [GoalCurriculum(cfg.goal_curriculum, cfg.total_timesteps)]
     callbacks = CallbackList(
         [
+            *extra,
             CheckpointCallback(
                 save_freq=max(1, cfg.checkpoint_freq // per_env),
                 save_path=str(out / "checkpoints"),
@@ -196,6 +276,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--n-envs", type=int, default=None, help="parallel envs (default from the YAML)")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
     parser.add_argument("--hyperparams", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument(
+        "--env-wrapper",
+        default=None,
+        help="module.Class of a gymnasium wrapper, e.g. "
+        "underactuated_env.wrappers.GoalRelativeObservation (default from the YAML; 'none' for none)",
+    )
+    parser.add_argument(
+        "--goal-curriculum",
+        default=None,
+        metavar="START:END:FRACTION",
+        help="draw training goals within a range [rad] of the start that grows linearly from START to END "
+        "over FRACTION of the run (goals anywhere once it reaches pi); default from the YAML, 'none' for none",
+    )
     parser.add_argument("--eval-freq", type=int, default=20000, help="env steps between evaluations")
     parser.add_argument("--eval-episodes", type=int, default=10)
     parser.add_argument("--checkpoint-freq", type=int, default=100000, help="env steps between checkpoints")

@@ -163,7 +163,39 @@ def _substep(q2: Any, dq2: Any, w: Any, u: Any, K: Any, h: Any, sin: Trig, cos: 
     return half_q2 + (half_q2 - coarse_q2) / 15.0, half_dq2 + (half_dq2 - coarse_dq2) / 15.0
 
 
-def step(state: ArrayLike, u: ArrayLike, K: KLike, dt: float, substeps: ArrayLike | None = None) -> FloatArray:
+def _rk4_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: Trig, cos: Trig) -> tuple[Any, Any]:
+    """One classical RK4 step of ``ddq2 = F(t, q2) - c dq2`` (the damped elbow; RKN does not apply)."""
+    a1 = _accel(q2, w, u, K, sin, cos) - c * dq2
+    v2 = dq2 + 0.5 * h * a1
+    a2 = _accel(q2 + 0.5 * h * dq2, w + 0.5 * h * u, u, K, sin, cos) - c * v2
+    v3 = dq2 + 0.5 * h * a2
+    a3 = _accel(q2 + 0.5 * h * v2, w + 0.5 * h * u, u, K, sin, cos) - c * v3
+    v4 = dq2 + h * a3
+    a4 = _accel(q2 + h * v3, w + h * u, u, K, sin, cos) - c * v4
+    return q2 + (h / 6.0) * (dq2 + 2.0 * v2 + 2.0 * v3 + v4), dq2 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+
+
+def _substep_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: Trig, cos: Trig) -> tuple[Any, Any]:
+    """Richardson-extrapolated RK4 substep (5th order) of the damped elbow."""
+    coarse_q2, coarse_dq2 = _rk4_damped(q2, dq2, w, u, K, c, h, sin, cos)
+    half_q2, half_dq2 = _rk4_damped(q2, dq2, w, u, K, c, 0.5 * h, sin, cos)
+    half_q2, half_dq2 = _rk4_damped(half_q2, half_dq2, w + 0.5 * h * u, u, K, c, 0.5 * h, sin, cos)
+    return half_q2 + (half_q2 - coarse_q2) / 15.0, half_dq2 + (half_dq2 - coarse_dq2) / 15.0
+
+
+def _friction_substeps(n: Any, c: float, dt: float) -> Any:
+    """At least enough substeps that ``c h <= 0.125`` (stiff damping stays stable and accurate)."""
+    return np.maximum(n, math.ceil(c * dt / 0.125)) if isinstance(n, np.ndarray) else max(n, math.ceil(c * dt / 0.125))
+
+
+def step(
+    state: ArrayLike,
+    u: ArrayLike,
+    K: KLike,
+    dt: float,
+    substeps: ArrayLike | None = None,
+    friction: float = 0.0,
+) -> FloatArray:
     """Advance the reduced model by one control period with ``u`` held constant (ZOH).
 
     The base joint is a double integrator and is integrated exactly:
@@ -179,6 +211,10 @@ def step(state: ArrayLike, u: ArrayLike, K: KLike, dt: float, substeps: ArrayLik
         K: coupling constant, scalar or broadcastable to ``state[..., 0]``.
         dt: control period [s] (> 0).
         substeps: substeps (>= 1), scalar or ``(...)``; None chooses them per state.
+        friction: viscous friction at the elbow as it enters the reduced model, ``c`` [1/s]
+            (``ddq2`` gains ``-c dq2``; ``c = b / B22`` for a joint friction torque ``-b dq2``).
+            The paper's model, and the default, is frictionless; with ``c > 0`` the elbow is
+            integrated with Richardson-extrapolated RK4 substeps instead.
 
     Returns:
         ``(..., 4)`` next state (angles are not wrapped).
@@ -195,15 +231,25 @@ def step(state: ArrayLike, u: ArrayLike, K: KLike, dt: float, substeps: ArrayLik
         if np.any(np.asarray(substeps) < 1):
             raise ValueError(f"substeps must be >= 1, got {substeps}")
         n = np.broadcast_to(np.asarray(substeps, dtype=np.int64), batch).reshape(-1)
+    c = float(friction)
+    if not math.isfinite(c) or c < 0:
+        raise ValueError(f"friction must be a finite number >= 0, got {friction!r}")
+    if c > 0:
+        n = _friction_substeps(n, c, dt)
     h = dt / n
     # first substep for every state, later ones only for the states that need them
-    q2, dq2 = _substep(q2, dq2, dq1, u_arr, K_arr, h, np.sin, np.cos)
+    if c == 0:
+        q2, dq2 = _substep(q2, dq2, dq1, u_arr, K_arr, h, np.sin, np.cos)
+    else:
+        q2, dq2 = _substep_damped(q2, dq2, dq1, u_arr, K_arr, c, h, np.sin, np.cos)
     for i in range(1, int(np.max(n, initial=1))):
         idx = np.flatnonzero(n > i)
         hi = h[idx]
-        q2[idx], dq2[idx] = _substep(
-            q2[idx], dq2[idx], dq1[idx] + (i * hi) * u_arr[idx], u_arr[idx], K_arr[idx], hi, np.sin, np.cos
-        )
+        wi = dq1[idx] + (i * hi) * u_arr[idx]
+        if c == 0:
+            q2[idx], dq2[idx] = _substep(q2[idx], dq2[idx], wi, u_arr[idx], K_arr[idx], hi, np.sin, np.cos)
+        else:
+            q2[idx], dq2[idx] = _substep_damped(q2[idx], dq2[idx], wi, u_arr[idx], K_arr[idx], c, hi, np.sin, np.cos)
     out = np.empty((len(u_arr), 4))
     out[:, 0] = q1 + dq1 * dt + 0.5 * u_arr * dt * dt
     out[:, 1] = q2
@@ -213,17 +259,26 @@ def step(state: ArrayLike, u: ArrayLike, K: KLike, dt: float, substeps: ArrayLik
 
 
 def step_scalar(
-    q1: float, q2: float, dq1: float, dq2: float, u: float, K: float, dt: float
+    q1: float, q2: float, dq1: float, dq2: float, u: float, K: float, dt: float, friction: float = 0.0
 ) -> tuple[float, float, float, float]:
     """:func:`step` for one state in Python floats (the single env's fast path), bit for bit.
 
     Returns ``(q1, q2, dq1, dq2)`` after one period [rad, rad, rad/s, rad/s].
     """
     n = _substeps_scalar(dq1, dq2, u, dt)
-    h = dt / n
-    for i in range(n):
-        w = dq1 + (i * h) * u
-        q2, dq2 = _substep(q2, dq2, w, u, K, h, math.sin, math.cos)
+    if friction == 0.0:
+        h = dt / n
+        for i in range(n):
+            w = dq1 + (i * h) * u
+            q2, dq2 = _substep(q2, dq2, w, u, K, h, math.sin, math.cos)
+    else:
+        if not math.isfinite(friction) or friction < 0:
+            raise ValueError(f"friction must be a finite number >= 0, got {friction!r}")
+        n = _friction_substeps(n, friction, dt)
+        h = dt / n
+        for i in range(n):
+            w = dq1 + (i * h) * u
+            q2, dq2 = _substep_damped(q2, dq2, w, u, K, friction, h, math.sin, math.cos)
     return q1 + dq1 * dt + 0.5 * u * dt * dt, q2, dq1 + u * dt, dq2
 
 
@@ -262,21 +317,23 @@ def h_vector(state: ArrayLike, params: ArmParameters) -> FloatArray:
     return h
 
 
-def full_rhs(state: ArrayLike, tau: ArrayLike, params: ArmParameters) -> FloatArray:
-    """Time derivative ``(..., 4)`` of the full model ``B ddq + h = (tau, 0)``.
+def full_rhs(state: ArrayLike, tau: ArrayLike, params: ArmParameters, friction: float = 0.0) -> FloatArray:
+    """Time derivative ``(..., 4)`` of the full model ``B ddq + h = (tau, -b dq2)``.
 
-    ``tau (...)`` is the base joint torque [N m]; the elbow is passive and frictionless.
+    ``tau (...)`` is the base joint torque [N m]; the elbow is passive, frictionless by
+    default. ``friction`` is the reduced model's ``c`` [1/s] (:func:`step`), i.e. the joint's
+    viscous coefficient ``b = c B22`` [N m s].
     """
     s = np.asarray(state, dtype=np.float64)
     B = inertia_matrix(s[..., 1], params)
     h = h_vector(s, params)
     tau_arr = np.broadcast_to(np.asarray(tau, dtype=np.float64), s.shape[:-1])
-    rhs = np.stack([tau_arr - h[..., 0], -h[..., 1]], axis=-1)
+    rhs = np.stack([tau_arr - h[..., 0], -h[..., 1] - friction * B[..., 1, 1] * s[..., 3]], axis=-1)
     ddq = np.linalg.solve(B, rhs[..., None])[..., 0]
     return np.concatenate([s[..., 2:4], ddq], axis=-1)
 
 
-def _torque(q2: Any, dq1: Any, dq2: Any, u: Any, p: ArmParameters, sin: Trig, cos: Trig) -> Any:
+def _torque(q2: Any, dq1: Any, dq2: Any, u: Any, p: ArmParameters, sin: Trig, cos: Trig, c: float = 0.0) -> Any:
     a = p.m2 * p.l1 * p.d2
     s2, c2 = sin(q2), cos(q2)
     b22 = p.I2 + p.m2 * p.d2**2
@@ -284,22 +341,28 @@ def _torque(q2: Any, dq1: Any, dq2: Any, u: Any, p: ArmParameters, sin: Trig, co
     b11 = p.I1 + p.m1 * p.d1**2 + b22 + p.m2 * p.l1**2 + 2.0 * a * c2
     h1 = -a * s2 * (2.0 * dq1 * dq2 + dq2 * dq2)
     h2 = a * s2 * dq1 * dq1
-    return (b11 - b12 * b12 / b22) * u + h1 - b12 * h2 / b22
+    if c == 0.0:
+        return (b11 - b12 * b12 / b22) * u + h1 - b12 * h2 / b22
+    return (b11 - b12 * b12 / b22) * u + h1 - b12 * h2 / b22 - b12 * c * dq2
 
 
-def linearizing_torque(state: ArrayLike, u: ArrayLike, params: ArmParameters) -> FloatArray:
+def linearizing_torque(state: ArrayLike, u: ArrayLike, params: ArmParameters, friction: float = 0.0) -> FloatArray:
     """Partially linearizing torque of Sect. 2.1 [N m]: with it the full model gives ``ddq1 = u``.
 
-    Solving the passive row for ``ddq2 = -(B12 u + h2) / B22`` and substituting in the
-    active row gives ``tau = (B11 - B12^2 / B22) u + h1 - B12 h2 / B22``.
+    Solving the passive row for ``ddq2 = -(B12 u + h2 + b dq2) / B22`` and substituting in the
+    active row gives ``tau = (B11 - B12^2 / B22) u + h1 - B12 (h2 + b dq2) / B22``, with the
+    elbow friction ``b = friction * B22`` (0 in the paper).
     """
     s = np.asarray(state, dtype=np.float64)
-    return np.asarray(_torque(s[..., 1], s[..., 2], s[..., 3], np.asarray(u, dtype=np.float64), params, np.sin, np.cos))
+    u_arr = np.asarray(u, dtype=np.float64)
+    return np.asarray(_torque(s[..., 1], s[..., 2], s[..., 3], u_arr, params, np.sin, np.cos, friction))
 
 
-def linearizing_torque_scalar(q2: float, dq1: float, dq2: float, u: float, params: ArmParameters) -> float:
+def linearizing_torque_scalar(
+    q2: float, dq1: float, dq2: float, u: float, params: ArmParameters, friction: float = 0.0
+) -> float:
     """:func:`linearizing_torque` for one state in Python floats [N m]."""
-    return float(_torque(q2, dq1, dq2, u, params, math.sin, math.cos))
+    return float(_torque(q2, dq1, dq2, u, params, math.sin, math.cos, friction))
 
 
 def wrap_angle_scalar(angle: float) -> float:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Sequence
 from typing import Any, SupportsFloat
 
@@ -12,7 +13,7 @@ from gymnasium import spaces
 from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env import dynamics
-from underactuated_env.observation import OBS_DIM
+from underactuated_env.observation import OBS_DIM, state_to_obs
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
 
@@ -53,6 +54,12 @@ def _nonnegative_finite(name: str, value: Any) -> float:
     if not math.isfinite(v) or v < 0:
         raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
     return v
+
+
+def _nonnegative_int(name: str, value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 0:
+        raise ValueError(f"{name} must be an int >= 0, got {value!r}")
+    return int(value)
 
 
 def _vector(name: str, value: Any, length: int) -> NDArray[np.float64]:
@@ -138,8 +145,21 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     Unless fixed by `reset(options=...)` or the `goal` kwarg, drawn from `self.np_random`:
     `q1, q2 ~ U[-pi, pi)` rad, `dq1, dq2 ~ U[-init_velocity_range, init_velocity_range]`
-    rad/s, and the goal `q1_goal, q2_goal ~ U[-pi, pi)` rad (goal velocities are zero).
+    rad/s, and the goal `q1_goal, q2_goal ~ U[-pi, pi)` rad (goal velocities are zero), or
+    with `goal_range=r` `q_i_goal = q_i + U[-r, r]` (a curriculum on goal distance).
     `options={"state": [q1, q2, dq1, dq2], "goal": [q1_goal, q2_goal]}` fixes either.
+
+    ## Disturbances
+
+    All off by default, all drawn from `self.np_random` (so `reset(seed=...)` reproduces
+    them), for robustness studies (`python -m training.robustness`). A policy is told the
+    nominal model only: `env.K` and the observation never reveal `plant_K`; success and
+    reward use the true state. Per episode, after the start and goal: the plant's K, then
+    the impulse times and signs. Per step: the actuator noise, then the measurement noise.
+    The delayed action starts as u = 0; the delayed observation starts as the reset one.
+    `info["u"]` is the acceleration actually applied; `info["state"]` the true state.
+    Friction models an elbow torque `-b dq2`, i.e. `c = b / (I2 + m2 d2^2)`; the base loop
+    still realizes `ddq1 = u` (`info["tau"]` includes the friction's reaction).
 
     ## Episode End
 
@@ -170,6 +190,16 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     | `velocity_weight` | 0.1 | s^2/rad^2 | reward weight of squared velocities |
     | `action_weight` | 0.01 | - | reward weight of the squared normalized action |
     | `velocity_limit_penalty` | 1000.0 | - | subtracted on the step that hits the velocity limit |
+    | `goal_range` | None | rad | draw goals within this of the start angles (a curriculum); None: anywhere |
+    | `plant_K_range` | None | - | model mismatch: the plant's K ~ U[low, high] per episode; `env.K` stays nominal |
+    | `actuator_noise` | 0.0 | rad/s^2 | std of Gaussian noise added to the applied u every step |
+    | `observation_noise` | 0.0 | rad, rad/s | std of Gaussian noise on the observed q1, q2, dq1, dq2 |
+    | `observation_delay` | 0 | steps | the observation shows the measurement from k steps earlier |
+    | `action_delay` | 0 | steps | the plant applies the action from k steps earlier (u = 0 before) |
+    | `impulse_count` | 0 | - | impulses on dq2 per episode, at times ~ U[impulse_window] |
+    | `impulse_magnitude` | 0.0 | rad/s | size of each impulse (sign +-1 at random) |
+    | `impulse_window` | (5, 30) | s | interval the impulse times are drawn from |
+    | `elbow_friction` | 0.0 | 1/s | viscous friction at the passive joint: ddq2 gains -c dq2 |
     | `render_mode` | None | - | `"rgb_array"` or `"human"` |
 
     ```python
@@ -201,6 +231,16 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         velocity_weight: float = 0.1,
         action_weight: float = 0.01,
         velocity_limit_penalty: float = 1000.0,
+        goal_range: float | None = None,
+        plant_K_range: Sequence[float] | None = None,
+        actuator_noise: float = 0.0,
+        observation_noise: float = 0.0,
+        observation_delay: int = 0,
+        action_delay: int = 0,
+        impulse_count: int = 0,
+        impulse_magnitude: float = 0.0,
+        impulse_window: Sequence[float] = (5.0, 30.0),
+        elbow_friction: float = 0.0,
         render_mode: str | None = None,
     ) -> None:
         if params is not None:
@@ -226,6 +266,41 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.velocity_weight = _nonnegative_finite("velocity_weight", velocity_weight)
         self.action_weight = _nonnegative_finite("action_weight", action_weight)
         self.velocity_limit_penalty = _nonnegative_finite("velocity_limit_penalty", velocity_limit_penalty)
+        self.goal_range: float | None = None
+        self.set_goal_range(goal_range)
+        # disturbances (all off by default; see the class docstring)
+        self.plant_K_range = None if plant_K_range is None else tuple(_vector("plant_K_range", plant_K_range, 2))
+        if self.plant_K_range is not None and not 0 < self.plant_K_range[0] <= self.plant_K_range[1]:
+            raise ValueError(f"plant_K_range must be (low, high) with 0 < low <= high, got {plant_K_range!r}")
+        self.actuator_noise = _nonnegative_finite("actuator_noise", actuator_noise)
+        self.observation_noise = _nonnegative_finite("observation_noise", observation_noise)
+        self.observation_delay = _nonnegative_int("observation_delay", observation_delay)
+        self.action_delay = _nonnegative_int("action_delay", action_delay)
+        self.impulse_count = _nonnegative_int("impulse_count", impulse_count)
+        self.impulse_magnitude = _nonnegative_finite("impulse_magnitude", impulse_magnitude)
+        window = _vector("impulse_window", impulse_window, 2)
+        if not 0 <= window[0] <= window[1]:
+            raise ValueError(f"impulse_window must be (start, end) [s] with 0 <= start <= end, got {impulse_window!r}")
+        self.impulse_window = (float(window[0]), float(window[1]))
+        self.elbow_friction = _nonnegative_finite("elbow_friction", elbow_friction)
+        self.disturbed = bool(
+            self.plant_K_range is not None
+            or self.actuator_noise
+            or self.observation_noise
+            or self.observation_delay
+            or self.action_delay
+            or (self.impulse_count and self.impulse_magnitude)
+            or self.elbow_friction
+        )
+        """True when any disturbance is on (the env then takes its general, slower step)."""
+        self.plant_K = self.K
+        """The plant's K this episode (differs from the nominal ``K`` under ``plant_K_range``)."""
+        self._plant_params = self.params
+        self.impulse_schedule: dict[int, float] = {}
+        """This episode's impulses: step number -> dq2 kick [rad/s], applied at the end of that step."""
+        self._obs_queue: deque[NDArray[np.float32]] = deque()
+        self._action_queue: deque[float] = deque()
+        self._t = 0
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.render_mode = render_mode
@@ -285,6 +360,28 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         at, vt = self.angle_tolerance, self.velocity_tolerance
         return abs(e1) < at and abs(e2) < at and abs(w1) < vt and abs(w2) < vt
 
+    def set_goal_range(self, goal_range: float | None) -> None:
+        """Draw later goals within ``goal_range`` [rad] of the start angles (None: anywhere).
+
+        The curriculum hook: ``VecEnv.env_method("set_goal_range", r)`` widens it during training.
+        Ignored when the goal is fixed (``goal`` kwarg or ``options["goal"]``).
+        """
+        if goal_range is not None:
+            goal_range = _positive_finite("goal_range", goal_range)
+        self.goal_range = goal_range
+
+    def sample_start_and_goal(self, rng: np.random.Generator) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """A start state ``(4,)`` and goal ``(2,)`` as ``reset`` draws them (the vector env calls it too)."""
+        v = self.init_velocity_range
+        state = np.concatenate([rng.uniform(-np.pi, np.pi, size=2), rng.uniform(-v, v, size=2)])
+        if self._fixed_goal is not None:
+            goal = self._fixed_goal.copy()
+        elif self.goal_range is None:
+            goal = rng.uniform(-np.pi, np.pi, size=2)
+        else:
+            goal = state[:2] + rng.uniform(-self.goal_range, self.goal_range, size=2)
+        return state, goal
+
     # ------------------------------------------------------------------ API
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -301,24 +398,51 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if state is not None and np.any(np.abs(state[2:]) > self.max_velocity):
             raise ValueError(f"options['state'] velocities {state[2:]} exceed max_velocity={self.max_velocity}")
 
-        rng = self.np_random
+        drawn_state, drawn_goal = self.sample_start_and_goal(self.np_random)
         if state is None:
-            state = np.concatenate(
-                [
-                    rng.uniform(-np.pi, np.pi, size=2),
-                    rng.uniform(-self.init_velocity_range, self.init_velocity_range, size=2),
-                ]
-            )
+            state = drawn_state
         if goal is None:
-            goal = self._fixed_goal.copy() if self._fixed_goal is not None else rng.uniform(-np.pi, np.pi, size=2)
+            goal = drawn_goal
+            if self.goal_range is not None and self._fixed_goal is None:  # relative to the start actually used
+                goal = state[:2] + (drawn_goal - drawn_state[:2])
         self.state = state
         self.state[:2] = dynamics.wrap_angle(self.state[:2])
         self.goal = dynamics.wrap_angle(goal)
         g1, g2 = self.goal.tolist()
         self._goal_trig = (math.cos(g1), math.sin(g1), math.cos(g2), math.sin(g2))
+        self._t = 0
+        obs = self._obs()
+        if self.disturbed:
+            obs = self._reset_disturbances(obs)
         if self.render_mode == "human":
             self.render()
-        return self._obs(), self._info(self.errors(), 0.0, 0.0, False)
+        return obs, self._info(self.errors(), 0.0, 0.0, False)
+
+    def _reset_disturbances(self, obs: NDArray[np.float32]) -> NDArray[np.float32]:
+        """Draw this episode's disturbances from ``np_random`` (after the start and goal, in a fixed order)."""
+        rng = self.np_random
+        if self.plant_K_range is not None:
+            self._plant_params = ArmParameters.from_K(float(rng.uniform(*self.plant_K_range)))
+            self.plant_K = self._plant_params.K
+        self.impulse_schedule = {}
+        if self.impulse_count and self.impulse_magnitude:
+            times = rng.uniform(*self.impulse_window, size=self.impulse_count)
+            signs = rng.choice((-1.0, 1.0), size=self.impulse_count)
+            for t, sign in zip(times.tolist(), signs.tolist(), strict=True):
+                k = max(1, round(t / self.dt))  # applied at the end of step k
+                self.impulse_schedule[k] = self.impulse_schedule.get(k, 0.0) + sign * self.impulse_magnitude
+        obs = self._measure(obs)
+        self._obs_queue = deque([obs] * (self.observation_delay + 1), maxlen=self.observation_delay + 1)
+        self._action_queue = deque([0.0] * self.action_delay, maxlen=self.action_delay + 1)
+        return obs.copy()
+
+    def _measure(self, obs: NDArray[np.float32]) -> NDArray[np.float32]:
+        """The sensor: the observation of the true state plus ``observation_noise`` on q1, q2, dq1, dq2."""
+        if not self.observation_noise:
+            return obs
+        noisy = self.state + self.np_random.normal(0.0, self.observation_noise, size=4)
+        obs = state_to_obs(noisy, self.goal)
+        return np.clip(obs, self._obs_low, self._obs_high)
 
     def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
         a = np.asarray(action, dtype=np.float64)
@@ -331,13 +455,17 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         u = a_clipped * self.u_max
 
         q1, q2, dq1, dq2 = self.state.tolist()
-        tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self.params)
-        nq1, nq2, ndq1, ndq2 = dynamics.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
+        if self.disturbed:
+            u, tau, (nq1, nq2, ndq1, ndq2) = self._disturbed_dynamics(u, q1, q2, dq1, dq2)
+        else:
+            tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self.params)
+            nq1, nq2, ndq1, ndq2 = dynamics.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
         finite = math.isfinite(nq1) and math.isfinite(nq2) and math.isfinite(ndq1) and math.isfinite(ndq2)
         limit = not finite or abs(ndq1) > self.max_velocity or abs(ndq2) > self.max_velocity
         if finite:
             self.state = np.array([dynamics.wrap_angle_scalar(nq1), dynamics.wrap_angle_scalar(nq2), ndq1, ndq2])
         # else: keep the last finite state; the episode ends on the limit flag below.
+        self._t += 1
 
         errors = self.errors()
         e1, e2, w1, w2 = errors.tolist()
@@ -350,9 +478,30 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             reward -= self.velocity_limit_penalty
         info = self._info(errors, u, tau, limit)
         terminated = limit or (self.terminate_on_success and info["is_success"])
+        obs = self._obs()
+        if self.disturbed:
+            self._obs_queue.append(self._measure(obs))
+            obs = self._obs_queue[0].copy()  # the measurement from observation_delay steps ago
         if self.render_mode == "human":
             self.render()
-        return self._obs(), reward, terminated, False, info
+        return obs, reward, terminated, False, info
+
+    def _disturbed_dynamics(
+        self, u: float, q1: float, q2: float, dq1: float, dq2: float
+    ) -> tuple[float, float, tuple[float, float, float, float]]:
+        """One period of the disturbed plant: delayed, noisy ``u``; plant K; friction; impulse.
+
+        Returns the applied ``u`` [rad/s^2], the torque realizing it [N m] and the next state.
+        """
+        self._action_queue.append(u)
+        u = self._action_queue.popleft()  # the command from action_delay steps ago (0 before)
+        if self.actuator_noise:
+            u += float(self.np_random.normal(0.0, self.actuator_noise))
+        c = self.elbow_friction
+        tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self._plant_params, c)
+        nq1, nq2, ndq1, ndq2 = dynamics.step_scalar(q1, q2, dq1, dq2, u, self.plant_K, self.dt, c)
+        ndq2 += self.impulse_schedule.get(self._t + 1, 0.0)
+        return u, tau, (nq1, nq2, ndq1, ndq2)
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:

@@ -47,6 +47,12 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             raise ValueError("the vector env does not render; use the single env for frames")
         self._template = Underactuated2REnv(**env_kwargs)  # validates the arguments
         t = self._template
+        if t.disturbed:
+            raise ValueError(
+                "the native vector env simulates the nominal plant only; for disturbances (plant_K_range, "
+                "actuator_noise, observation_noise, delays, impulses, elbow_friction) use "
+                'gym.make_vec(..., vectorization_mode="sync") over single envs'
+            )
         self.num_envs = num_envs
         self.max_episode_steps = max_episode_steps
         self.K, self.dt, self.u_max, self.max_velocity = t.K, t.dt, t.u_max, t.max_velocity
@@ -64,11 +70,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
     # ------------------------------------------------------------------ helpers
     def _draw(self, i: int) -> None:
         """Reset sub-env ``i`` from its own generator, drawing exactly what the single env draws."""
-        t, rng = self._template, self._rngs[i]
-        state = np.concatenate(
-            [rng.uniform(-np.pi, np.pi, size=2), rng.uniform(-t.init_velocity_range, t.init_velocity_range, size=2)]
-        )
-        goal = t._fixed_goal.copy() if t._fixed_goal is not None else rng.uniform(-np.pi, np.pi, size=2)
+        state, goal = self._template.sample_start_and_goal(self._rngs[i])
         state[:2] = dynamics.wrap_angle(state[:2])
         self.state[i] = state
         self.goal[i] = dynamics.wrap_angle(goal)
@@ -88,6 +90,10 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         t = self._template
         ang = (np.abs(e[:, 0]) < t.angle_tolerance) & (np.abs(e[:, 1]) < t.angle_tolerance)
         return ang & (np.abs(e[:, 2]) < t.velocity_tolerance) & (np.abs(e[:, 3]) < t.velocity_tolerance)
+
+    def set_goal_range(self, goal_range: float | None) -> None:
+        """As :meth:`Underactuated2REnv.set_goal_range`, for every sub-env's later resets."""
+        self._template.set_goal_range(goal_range)
 
     # ------------------------------------------------------------------ API
     def reset(

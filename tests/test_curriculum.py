@@ -1,0 +1,105 @@
+"""The RL aids: goal-distance curriculum, goal-relative observations, and agents trained behind them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from stable_baselines3.common.env_util import make_vec_env
+
+import underactuated_env  # noqa: F401
+from training.policies import TransformedPolicy, load_policy
+from training.train import curriculum_goal_range, main, parse_curriculum
+from underactuated_env import Underactuated2REnv, dynamics, state_to_obs
+from underactuated_env.wrappers import GoalRelativeObservation, goal_relative, load_wrapper
+
+
+def test_goal_range_draws_goals_near_the_start() -> None:
+    env = Underactuated2REnv(goal_range=0.2)
+    for seed in range(200):
+        _, info = env.reset(seed=seed)
+        err = dynamics.wrap_angle(info["state"][:2] - info["goal"])
+        assert np.all(np.abs(err) <= 0.2 + 1e-12)
+    env.reset(seed=0, options={"state": [3.1, -3.1, 0.0, 0.0]})  # relative to a given start too
+    assert np.all(np.abs(dynamics.wrap_angle(env.state[:2] - env.goal)) <= 0.2 + 1e-12)
+    env.set_goal_range(None)
+    far = [np.abs(dynamics.wrap_angle(env.reset(seed=s)[1]["state"][:2] - env.goal)).max() for s in range(50)]
+    assert max(far) > 1.0
+
+
+def test_goal_range_is_the_same_in_the_vector_env_and_through_sb3() -> None:
+    venv = gym.make_vec("Underactuated2R-v0", num_envs=3, vectorization_mode="vector_entry_point", goal_range=0.3)
+    obs, _ = venv.reset(seed=10)
+    for i in range(3):
+        single = gym.make("Underactuated2R-v0", goal_range=0.3)
+        np.testing.assert_array_equal(obs[i], single.reset(seed=10 + i)[0])
+    sb3_env = make_vec_env("Underactuated2R-v0", n_envs=2, seed=0)
+    sb3_env.env_method("set_goal_range", 0.05)
+    assert sb3_env.get_attr("goal_range") == [0.05, 0.05]
+    with pytest.raises(ValueError, match="goal_range"):
+        Underactuated2REnv(goal_range=-1.0)
+
+
+def test_curriculum_schedule() -> None:
+    cur = parse_curriculum("0.1:3.2:0.5")
+    assert curriculum_goal_range(cur, 0.0) == pytest.approx(0.1)
+    assert curriculum_goal_range(cur, 0.25) == pytest.approx(1.65)
+    assert curriculum_goal_range(cur, 0.5) is None  # reached pi: goals anywhere
+    assert curriculum_goal_range(parse_curriculum([0.1, 1.0, 0.5]), 0.9) == pytest.approx(1.0)
+    for bad in ("1:2", "a:b:c", "2:1:0.5", "0.1:1:0"):
+        with pytest.raises(ValueError, match="curriculum"):
+            parse_curriculum(bad)
+
+
+def test_goal_relative_observation_is_invariant_to_rotating_the_arm() -> None:
+    rng = np.random.default_rng(0)
+    state = rng.uniform(-3, 3, (50, 4))
+    goal = rng.uniform(-3, 3, (50, 2))
+    rel = goal_relative(state_to_obs(state, goal))
+    turn = rng.uniform(-3, 3, (50, 1))
+    state2, goal2 = state.copy(), goal.copy()
+    state2[:, :1] += turn
+    goal2[:, :1] += turn
+    np.testing.assert_allclose(goal_relative(state_to_obs(state2, goal2)), rel, atol=2e-6)
+    e = dynamics.wrap_angle(state[:, :2] - goal)
+    np.testing.assert_allclose(rel[:, 0], np.cos(e[:, 0]), atol=2e-6)
+    np.testing.assert_allclose(rel[:, 3], np.sin(e[:, 1]), atol=2e-6)
+    np.testing.assert_allclose(rel[:, 8], np.hypot(e[:, 0], e[:, 1]) / np.pi, atol=2e-6)
+    env = GoalRelativeObservation(gym.make("Underactuated2R-v0"))
+    obs, _ = env.reset(seed=3)
+    assert env.observation_space.contains(obs)
+    np.testing.assert_array_equal(obs, GoalRelativeObservation.transform(env.unwrapped._obs(), env))
+
+
+def test_load_wrapper_errors() -> None:
+    assert load_wrapper("underactuated_env.wrappers.GoalRelativeObservation") is GoalRelativeObservation
+    with pytest.raises(ValueError, match="importable"):
+        load_wrapper("underactuated_env.wrappers.Nope")
+    with pytest.raises(ValueError, match=r"not a gymnasium\.Wrapper"):
+        load_wrapper("underactuated_env.wrappers.goal_relative")
+
+
+def test_agent_trained_behind_wrapper_and_curriculum_is_evaluated_on_the_plain_env(tmp_path: Path) -> None:
+    out = tmp_path / "ppo"
+    args = ["--algo", "ppo", "--total-timesteps", "256", "--seed", "1", "--out", str(out), "--n-envs", "2"]
+    args += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeObservation"]
+    args += ["--goal-curriculum", "0.1:1.0:0.5", "--eval-freq", "128", "--eval-episodes", "1", "--no-progress-bar"]
+    args += ["--env-kwargs", "max_episode_steps=40", "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
+    assert main(args) == 0
+    env = gym.make("Underactuated2R-v0")
+    policy = load_policy(f"ppo:{out / 'model.zip'}", env)
+    assert isinstance(policy, TransformedPolicy)
+    obs = np.stack([env.reset(seed=s)[0] for s in range(4)])
+    # the same as the bare model on the wrapped, normalized observations
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    model = PPO.load(str(out / "model.zip"), device="cpu")
+    wrapped = GoalRelativeObservation(gym.make("Underactuated2R-v0"))
+    norm = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: wrapped]))
+    expected, _ = model.predict(norm.normalize_obs(goal_relative(obs)), deterministic=True)
+    np.testing.assert_array_equal(policy.predict(obs, deterministic=True)[0], expected)
+    assert main([*args[:7], str(tmp_path / "bad"), "--env-wrapper", "no.such.Wrapper"]) == 2
+    assert not (tmp_path / "bad").exists()

@@ -1,0 +1,92 @@
+"""Observation transforms for learned agents.
+
+:class:`GoalRelativeObservation` re-expresses the env's observation in the frame of the goal.
+The dynamics do not depend on ``q1`` (rotating the whole arm changes nothing), so a policy
+only needs the base joint's error; the elbow's absolute angle does matter (the coupling
+``K sin q2``, ``K cos q2``). The transform is a pure function of the observation
+(:func:`goal_relative`), so an agent trained behind the wrapper is evaluated on the plain
+env by applying the same function to what it sees (``training.policies`` does).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import ArrayLike, NDArray
+
+from underactuated_env.observation import obs_to_state
+
+__all__ = ["RELATIVE_OBS_DIM", "GoalRelativeObservation", "goal_relative", "load_wrapper"]
+
+RELATIVE_OBS_DIM = 9
+
+
+def goal_relative(obs: ArrayLike, max_velocity: float = 10.0) -> NDArray[np.float32]:
+    """``(..., 10)`` env observations -> ``(..., 9)`` goal-relative ones, float32.
+
+    Order: ``cos e1, sin e1, cos e2, sin e2, cos q2, sin q2, dq1 / v, dq2 / v, |e| / pi``
+    with ``e_i = q_i - q_i_goal`` [rad], ``v = max_velocity`` [rad/s] (velocities scaled to
+    [-1, 1]) and ``|e| = sqrt(e1^2 + e2^2)`` of the wrapped errors, scaled to [0, sqrt 2].
+    """
+    state, goal = obs_to_state(obs)
+    e1 = state[..., 0] - goal[..., 0]
+    e2 = state[..., 1] - goal[..., 1]
+    w1 = np.angle(np.exp(1j * e1))
+    w2 = np.angle(np.exp(1j * e2))
+    out = np.stack(
+        [
+            np.cos(e1),
+            np.sin(e1),
+            np.cos(e2),
+            np.sin(e2),
+            np.cos(state[..., 1]),
+            np.sin(state[..., 1]),
+            state[..., 2] / max_velocity,
+            state[..., 3] / max_velocity,
+            np.hypot(w1, w2) / np.pi,
+        ],
+        axis=-1,
+    )
+    return out.astype(np.float32)
+
+
+class GoalRelativeObservation(gym.ObservationWrapper[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]):
+    """Show the agent :func:`goal_relative` observations ``(9,)`` instead of the env's ``(10,)``."""
+
+    def __init__(self, env: gym.Env[NDArray[np.float32], NDArray[np.float32]]) -> None:
+        super().__init__(env)
+        self.max_velocity = float(env.unwrapped.max_velocity)  # type: ignore[attr-defined]
+        high = np.ones(RELATIVE_OBS_DIM, dtype=np.float32)
+        high[-1] = np.sqrt(2.0)
+        low = -high
+        low[-1] = 0.0
+        self.observation_space = spaces.Box(low, high, dtype=np.float32)
+
+    def observation(self, observation: NDArray[np.float32]) -> NDArray[np.float32]:
+        return goal_relative(observation, self.max_velocity)
+
+    @staticmethod
+    def transform(observation: ArrayLike, env: gym.Env[Any, Any]) -> NDArray[np.float32]:
+        """What the wrapper shows for a (batch of) observation(s) of ``env``: for policies on the plain env."""
+        return goal_relative(observation, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
+
+
+def load_wrapper(path: str) -> type[gym.Wrapper[Any, Any, Any, Any]]:
+    """The wrapper class at a dotted ``module.Class`` path (rl-baselines3-zoo's ``env_wrapper``).
+
+    Raises:
+        ValueError: if the path does not import or is not a ``gymnasium.Wrapper`` subclass.
+    """
+    import importlib
+
+    module_name, _, name = path.rpartition(".")
+    try:
+        cls = getattr(importlib.import_module(module_name), name)
+    except (ImportError, AttributeError, ValueError) as err:
+        raise ValueError(f"env_wrapper {path!r} is not an importable module.Class: {err}") from None
+    if not (isinstance(cls, type) and issubclass(cls, gym.Wrapper)):
+        raise ValueError(f"env_wrapper {path!r} is not a gymnasium.Wrapper subclass")
+    return cls
