@@ -31,6 +31,7 @@ Two planners choose ``A`` (and ``T2``) for each cycle:
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections import deque
 from collections.abc import Callable
@@ -97,7 +98,12 @@ class ControllerConfig:
     max_coast: float = 4.0
     """Longest coasting segment before re-planning [s]."""
     max_slow_coast: float = 25.0
-    """Inside the region, a coast longer than this [s] is replaced by going out and back in."""
+    """Inside the region, a coast longer than this [s] is replaced by a nudge (or going out and
+    back in); outside it, by speeding up."""
+    nudge_distance: float = 0.05
+    """Stopped short of the goal by less than this [rad], try one cycle toward it first."""
+    creep_time: float = 10.0
+    """A nudge aims at covering the distance left in this time [s]."""
     align_tolerance: float = 1e-6
     """q1 counts as aligned when |e1| [rad] and |dq1| [rad/s] are below this."""
     hold_angle: float = 3e-4
@@ -157,6 +163,34 @@ class _Episode:
     history: list[PhaseRecord] = field(default_factory=list)
     entry_scale: float = 1.0
     """Shrinks after every approach that could not avoid overshooting the goal."""
+
+
+def _constant_runs(inputs: NDArray[np.float64]) -> list[tuple[int, int]]:
+    """``[start, stop)`` column ranges over which every row of ``inputs (M, n)`` is constant.
+
+    A zero-order-hold input constant over r periods is one period of length r dt for the
+    model (:func:`dynamics.step` picks its substeps from the length), so the planners
+    simulate a cycle segment by segment rather than period by period.
+    """
+    n = inputs.shape[1]
+    changes = np.flatnonzero(np.any(inputs[:, 1:] != inputs[:, :-1], axis=0)) + 1
+    bounds = [0, *changes.tolist(), n]
+    return list(itertools.pairwise(bounds))
+
+
+FOUR_SEGMENT_MIN_SPEED = 0.0
+"""The model planner tries four-segment mixtures when |dq2| [rad/s] exceeds this."""
+
+PLAN_PHASE_STEP = 0.4
+"""Largest phase advance [rad] per substep in the planners' simulations (the env uses 0.125)."""
+
+
+def _plan_step(s: NDArray[np.float64], u: NDArray[np.float64], K: float, dt: float) -> NDArray[np.float64]:
+    """:func:`dynamics.step` of a batch of candidates with one substep count for all (no compaction)."""
+    speed = np.maximum(np.abs(s[:, 2]) + np.abs(u) * dt, np.abs(s[:, 3]))
+    omega = max(1.0, K) * speed + 2.0 * np.sqrt(K * np.abs(u))  # as dynamics.substeps_for
+    n = np.maximum(1, np.ceil(dt * omega / PLAN_PHASE_STEP)).astype(np.int64)
+    return dynamics.step(s, u, K, dt, substeps=n)
 
 
 def _quadrant_bounds(q2: float) -> tuple[float, float]:
@@ -281,25 +315,26 @@ class ThreePhaseController:
             self._episodes = [_Episode() for _ in range(n)]
         if episode_start is not None:
             starts = np.asarray(episode_start, dtype=bool).reshape(-1)
-            for i in np.flatnonzero(starts):
-                self._episodes[i] = _Episode()
-        states, goals = obs_to_state(batch)
-        u = np.array([self._next_input(self._episodes[i], states[i], goals[i]) for i in range(n)])
+            for k in np.flatnonzero(starts):
+                self._episodes[k] = _Episode()
+        u = np.empty(n)
+        for i, ep in enumerate(self._episodes):
+            if not ep.plan:  # sampled feedback: the state is read only when a new plan is made
+                st, goal = obs_to_state(batch[i])
+                self._replan(ep, st, goal)
+            ep.steps += 1
+            u[i] = ep.plan.popleft()
         actions = np.clip(u / self.u_max, -1.0, 1.0).astype(np.float32).reshape(n, 1)
         return (actions[0] if single else actions), state
 
     # ------------------------------------------------------------------ planning
-    def _next_input(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
-        if not ep.plan:
-            self._episode = ep
-            phase, detail, inputs = self._plan(state, goal)
-            ep.plan.extend(float(x) for x in inputs)
-            ep.phase = phase
-            ep.history.append(
-                PhaseRecord(ep.steps * self.dt, phase, detail, state.copy(), goal.copy(), len(inputs) * self.dt)
-            )
-        ep.steps += 1
-        return ep.plan.popleft()
+    def _replan(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> None:
+        self._episode = ep
+        phase, detail, inputs = self._plan(state, goal)
+        ep.plan.extend(inputs.tolist())
+        ep.phase = phase
+        duration = len(inputs) * self.dt
+        ep.history.append(PhaseRecord(ep.steps * self.dt, phase, detail, state.copy(), goal.copy(), duration))
 
     def _plan(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> tuple[str, str, NDArray[np.float64]]:
         cfg = self.config
@@ -374,14 +409,39 @@ class ThreePhaseController:
         if 0.0 < p < gap and d * v > 0.0:
             depth = self._entry_depth(q2_goal, d, gap, abs(v))
             if p / abs(v) > self.config.max_slow_coast and p > 3.0 * self.config.hold_angle:
+                nudge = self._nudge(q2, v, p, d, q2_goal)
+                if nudge is not None:
+                    return nudge
                 # far too slow, and nothing speeds this motion up here: go out to Qa and back
-                v_back = min(self.config.cruise_speed, 2.0 * self._entry_speed(q2_goal, d, gap))
+                v_back = self._back_speed(self._entry_speed(q2_goal, d, gap))
                 return self._shaping_cycle(q2, v, -d * v_back, "reverse (too slow to coast in)")
             if p > depth + 0.01 * gap:
                 # slower than the contraction's target line: coasting gets there sooner
                 return self._coast((p - depth) / abs(v), "into the contraction region")
             return self._contraction(q2, v, p, d)
         return self._transition(q2, v, p, d, gap, q2_goal)
+
+    def _nudge(
+        self, q2: float, v: float, p: float, d: int, q2_goal: float
+    ) -> tuple[str, str, NDArray[np.float64]] | None:
+        """Close to the goal but (nearly) stopped short of it: one cycle toward it, if the true model has one.
+
+        Near a singular line eq. (9) brakes but cannot push toward the goal; a mixture with the
+        four-segment profile can (its large q1 excursion carries q2 to where the coupling acts).
+        Aims at ``p / creep_time`` without carrying q2 past the goal; None when no such cycle is
+        found (model planner only), and the caller goes out and back in instead.
+        """
+        cfg = self.config
+        if cfg.planner != "model" or p > cfg.nudge_distance:
+            return None
+        target = d * p / cfg.creep_time
+        for T2 in (cfg.T2_min, 0.5 * (cfg.T2_min + cfg.T2_max), cfg.T2_max):
+            T2 = max(8 * self.dt, math.floor(T2 / (8 * self.dt) + 1e-9) * 8 * self.dt)
+            inputs, label, _ = self._cycle_for_velocity(q2, v, T2, target, True, q2_goal, d)
+            end = self._simulate(q2, v, inputs[None, :])[0]
+            if end[3] * d > 0.25 * abs(target) and abs(end[3]) < 4.0 * abs(target):
+                return "transition", f"nudge toward the goal T2={T2:.3f}s {label}", inputs
+        return None
 
     def _contraction(self, q2: float, v: float, p: float, d: int) -> tuple[str, str, NDArray[np.float64]]:
         """One cycle of iterative steering: T2 from eq. (7), A from eq. (9), so that (10), (11) hold."""
@@ -455,7 +515,7 @@ class ThreePhaseController:
         """
         cfg = self.config
         v_entry = self._entry_speed(q2_goal, d, gap)
-        v_back = min(cfg.cruise_speed, 2.0 * v_entry)
+        v_back = self._back_speed(v_entry)
         role = _quadrant_role(q2, q2_goal, d)
         sin2 = math.sin(2.0 * q2)
         if abs(v) < min(cfg.min_speed, 0.5 * v_entry):
@@ -488,7 +548,18 @@ class ThreePhaseController:
             return self._shaping_cycle(q2, v, -d * v_back, "brake before reversal")
         if cfg.shape_speed and role == "R-quad" and abs(v) < 0.7 * v_back:
             return self._shaping_cycle(q2, v, -d * v_back, "speed up toward reversal")
+        if cfg.shape_speed and to_line / abs(v) > cfg.max_slow_coast:
+            return self._shaping_cycle(q2, v, -d * v_back, "speed up (coasting too slow)")
         return self._coast(to_line / abs(v), "toward the reversal quadrant")
+
+    def _back_speed(self, v_entry: float) -> float:
+        """Speed [rad/s] of the motion away from the region toward the reversal quadrant.
+
+        Twice the entry speed (the reversal then has little to brake), but at least fast enough
+        to cross a quadrant in ``max_slow_coast``: near singular lines the entry speed is tiny.
+        """
+        cfg = self.config
+        return min(cfg.cruise_speed, max(2.0 * v_entry, HALF_PI / cfg.max_slow_coast))
 
     def _ratio(self) -> float:
         """``p / |dq2|`` [s] on the contraction's target line (both contract by eta per cycle)."""
@@ -599,8 +670,8 @@ class ThreePhaseController:
         s = np.zeros((len(q2s), 4))
         s[:, 1] = q2s
         s[:, 3] = v
-        for u in inputs:
-            s = dynamics.step(s, u, self.K, self.dt)
+        for start, stop in _constant_runs(inputs[None, :]):
+            s = _plan_step(s, np.full(len(s), inputs[start]), self.K, (stop - start) * self.dt)
         return s
 
     def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -608,8 +679,8 @@ class ThreePhaseController:
         s = np.zeros((inputs.shape[0], 4))
         s[:, 1] = q2
         s[:, 3] = v
-        for k in range(inputs.shape[1]):
-            s = dynamics.step(s, inputs[:, k], self.K, self.dt)
+        for start, stop in _constant_runs(inputs):
+            s = _plan_step(s, inputs[:, start], self.K, (stop - start) * self.dt)
         return s
 
     def _cycle_for_velocity(
@@ -665,7 +736,7 @@ class ThreePhaseController:
         """
         magnitudes = np.concatenate([[0.0], self.a_max * np.logspace(-4.0, 0.0, 49)])
         cands = [(a, 0.0) for a in magnitudes] + [(-a, 0.0) for a in magnitudes[1:]]
-        if self.config.use_four_segment and abs(v) > 0.05:
+        if self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED:
             for frac in (0.25, 0.5, 0.75, 1.0):
                 for sign in (1.0, -1.0):
                     a4 = sign * frac * self.a_max

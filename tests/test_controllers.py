@@ -220,6 +220,17 @@ def test_goals_near_singular_lines_settle(q2_goal: float) -> None:
     assert t is not None and t < 140.0
 
 
+@pytest.mark.parametrize("seed", [75, 112, 122, 183])
+def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> None:
+    """The episodes of the 200-episode benchmark whose goals lie within 0.035 rad of a singular
+    line (they failed before the nudge, the four-segment cycles at low speed and the travel-speed
+    floor): settled with all four errors below 1e-3, and still there at the end, 10 s later or more."""
+    states, goal, _ = run_episode(seed, 200.0)
+    assert min(abs(goal[1] - k * math.pi / 2) for k in range(-2, 3)) < 0.035
+    t = settle(states, goal)
+    assert t is not None and t <= 190.0
+
+
 @pytest.mark.parametrize("q2_goal", [0.0, math.pi / 2])
 def test_goal_exactly_on_singular_line_stays_bounded(q2_goal: float) -> None:
     """Exactly on q2 = k pi/2 eq. (9)'s braking vanishes at the goal (on +-pi/2 no contraction

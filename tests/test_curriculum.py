@@ -42,6 +42,37 @@ def test_goal_range_is_the_same_in_the_vector_env_and_through_sb3() -> None:
         Underactuated2REnv(goal_range=-1.0)
 
 
+def test_success_bonus_is_paid_on_every_step_inside_the_tolerances() -> None:
+    kwargs = {"angle_tolerance": 0.05, "velocity_tolerance": 0.05, "terminate_on_success": False}
+    plain = Underactuated2REnv(**kwargs)
+    bonus = Underactuated2REnv(success_bonus=2.5, **kwargs)
+    start = {"state": [0.0, 0.3, 0.0, 0.0], "goal": [0.0, 0.3]}
+    venv = gym.make_vec(
+        "Underactuated2R-v0", num_envs=1, vectorization_mode="vector_entry_point", success_bonus=2.5, **kwargs
+    )
+    venv.reset(seed=0, options=start)
+    for env in (plain, bonus):
+        env.reset(seed=0, options=start)
+    inside = 0
+    for k in range(60):
+        a = np.array([0.0 if k < 10 else 0.3], dtype=np.float32)  # at rest on the goal, then away
+        _, r0, *_ = plain.step(a)
+        _, r1, _, _, info = bonus.step(a)
+        _, rv, *_ = venv.step(a[None, :])
+        assert r1 == pytest.approx(r0 + (2.5 if info["is_success"] else 0.0), abs=1e-12)
+        assert rv[0] == pytest.approx(r1, abs=1e-9)
+        inside += info["is_success"]
+    assert inside == 10
+
+
+def test_init_velocity_range_setter() -> None:
+    env = Underactuated2REnv()
+    env.set_init_velocity_range(0.0)
+    assert np.all(env.reset(seed=1)[1]["state"][2:] == 0.0)
+    with pytest.raises(ValueError, match="init_velocity_range"):
+        env.set_init_velocity_range(100.0)
+
+
 def test_curriculum_schedule() -> None:
     cur = parse_curriculum("0.1:3.2:0.5")
     assert curriculum_goal_range(cur, 0.0) == pytest.approx(0.1)

@@ -73,6 +73,19 @@ def test_step_error_below_1e9_against_dop853(vmax: float) -> None:
     assert worst <= 1e-9, worst
 
 
+@pytest.mark.parametrize("k", [0.1, 1.0, 2.0, 10.0])
+def test_step_error_below_1e9_for_any_K(k: float) -> None:
+    """The substep rule scales with K (fast and slow states, full input)."""
+    rng = np.random.default_rng(int(k * 100))
+    states = _random_states(rng, 120, 10.0)
+    states[60:, 2:] = rng.uniform(-1, 1, (60, 2))
+    inputs = np.sign(rng.uniform(-1, 1, 120)) * rng.uniform(5, 10, 120)
+    worst = 0.0
+    for s, u in zip(states, inputs, strict=True):
+        worst = max(worst, float(np.max(np.abs(dynamics.step(s, u, k, DT) - _reference_step(s, u, k, DT)))))
+    assert worst <= 1e-9, worst
+
+
 def test_batched_step_equals_rowwise_with_fixed_substeps() -> None:
     rng = np.random.default_rng(2)
     states = _random_states(rng, 64, 5.0)

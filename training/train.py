@@ -172,6 +172,8 @@ def _constructor_kwargs(cfg: TrainConfig, action_dim: int) -> dict[str, Any]:
 class GoalCurriculum(BaseCallback):
     """Widens the training envs' goal range with progress (``env_method("set_goal_range", r)``).
 
+    The initial velocity range grows with it, as ``r / pi`` of the env's own.
+
     Logs the range as ``curriculum/goal_range`` [rad] (pi once goals are drawn anywhere).
     """
 
@@ -181,16 +183,21 @@ class GoalCurriculum(BaseCallback):
         self.total = total_timesteps
         self.current: float | None = -1.0
 
+    def _on_training_start(self) -> None:
+        assert self.training_env is not None
+        self.full_velocity_range = float(self.training_env.get_attr("init_velocity_range")[0])
+        self._update()
+
     def _update(self) -> None:
         r = curriculum_goal_range(self.curriculum, self.num_timesteps / self.total)
         if r != self.current:
             assert self.training_env is not None
+            # the initial speeds grow with the goal range: near goals start nearly at rest
+            v = self.full_velocity_range * (1.0 if r is None else r / np.pi)
             self.training_env.env_method("set_goal_range", r)
+            self.training_env.env_method("set_init_velocity_range", v)
             self.current = r
         self.logger.record("curriculum/goal_range", np.pi if r is None else r)
-
-    def _on_training_start(self) -> None:
-        self._update()
 
     def _on_rollout_start(self) -> None:
         self._update()

@@ -122,22 +122,29 @@ def reduced_rhs(state: ArrayLike, u: ArrayLike, K: KLike) -> FloatArray:
 # --------------------------------------------------------------------------- integration
 
 
-def substeps_for(speed: ArrayLike, u_abs: ArrayLike, dt: float) -> Any:
+def substeps_for(speed: ArrayLike, u_abs: ArrayLike, dt: float, K: ArrayLike = 1.0) -> Any:
     """Number of substeps :func:`step` uses for a control period (elementwise for arrays).
 
-    ``speed`` is the largest joint speed [rad/s] over the period and ``u_abs`` = ``|u|``
-    [rad/s^2]. Each substep advances the fastest phase of the q2 dynamics by at most 0.125
-    rad, which keeps the per-step error under 1e-9 rad (tested up to 10 rad/s with
-    ``|u| <= 10`` rad/s^2 and dt = 0.025 s).
+    ``speed`` is the largest joint speed [rad/s] over the period, ``u_abs`` = ``|u|``
+    [rad/s^2] and ``K`` the coupling constant. The fastest phase rate of the q2 dynamics is
+    bounded by ``omega = max(1, K) speed + 2 sqrt(K |u|)`` [rad/s] (the linearized elbow
+    oscillates at ``sqrt(K |u|)`` at most; the coupling ``K sin(q2) dq1^2`` sweeps q2 faster
+    for large K), and each substep advances it by at most 0.125 rad, which keeps the per-step
+    error under 1e-9 rad (tested against DOP853 up to 10 rad/s, ``|u| <= 10`` rad/s^2,
+    dt = 0.025 s and K from 0.1 to 10).
     """
-    omega = np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(np.asarray(u_abs, dtype=np.float64))
+    K_arr = np.asarray(K, dtype=np.float64)
+    omega = np.maximum(1.0, K_arr) * np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(
+        K_arr * np.asarray(u_abs, dtype=np.float64)
+    )
     n = np.maximum(1, np.ceil(dt * omega / 0.125)).astype(np.int64)
     return int(n) if n.ndim == 0 else n
 
 
-def _substeps_scalar(dq1: float, dq2: float, u: float, dt: float) -> int:
+def _substeps_scalar(dq1: float, dq2: float, u: float, dt: float, K: float) -> int:
     speed = max(abs(dq1) + abs(u) * dt, abs(dq2))
-    return max(1, math.ceil(dt * (speed + 2.0 * math.sqrt(abs(u))) / 0.125))
+    omega = (K if K > 1.0 else 1.0) * speed + 2.0 * math.sqrt(K * abs(u))
+    return max(1, math.ceil(dt * omega / 0.125))
 
 
 def _rkn4(q2: Any, dq2: Any, dq1: Any, u: Any, K: Any, h: Any, sin: Trig, cos: Trig, k1: Any = None) -> tuple[Any, Any]:
@@ -183,6 +190,48 @@ def _substep_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, s
     return half_q2 + (half_q2 - coarse_q2) / 15.0, half_dq2 + (half_dq2 - coarse_dq2) / 15.0
 
 
+def _substep_flat(q2: float, dq2: float, w: float, u: float, K: float, h: float) -> tuple[float, float]:
+    """:func:`_substep` on floats with its calls written out (the single env's hot loop).
+
+    The same operations in the same order as ``_substep`` -> ``_rkn4`` -> ``_accel``, so the
+    result is bit for bit the batched one (tested); only the Python call overhead is gone.
+    """
+    sin, cos = math.sin, math.cos
+    negK = -K
+    # k1 at the start, shared by the full step and the first half step
+    k1 = negK * sin(q2) * w * w - (1.0 + K * cos(q2)) * u
+    # one step of h
+    x = q2 + 0.5 * h * dq2 + (h * h / 8.0) * k1
+    y = w + 0.5 * h * u
+    k2 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
+    x = q2 + h * dq2 + (h * h / 2.0) * k2
+    y = w + h * u
+    k3 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
+    coarse_q2 = q2 + h * dq2 + (h * h / 6.0) * (k1 + 2.0 * k2)
+    coarse_dq2 = dq2 + (h / 6.0) * (k1 + 4.0 * k2 + k3)
+    # two steps of h / 2
+    g = 0.5 * h
+    x = q2 + 0.5 * g * dq2 + (g * g / 8.0) * k1
+    y = w + 0.5 * g * u
+    k2 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
+    x = q2 + g * dq2 + (g * g / 2.0) * k2
+    y = w + g * u
+    k3 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
+    a_q2 = q2 + g * dq2 + (g * g / 6.0) * (k1 + 2.0 * k2)
+    a_dq2 = dq2 + (g / 6.0) * (k1 + 4.0 * k2 + k3)
+    w2 = w + 0.5 * h * u
+    k1 = negK * sin(a_q2) * w2 * w2 - (1.0 + K * cos(a_q2)) * u
+    x = a_q2 + 0.5 * g * a_dq2 + (g * g / 8.0) * k1
+    y = w2 + 0.5 * g * u
+    k2 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
+    x = a_q2 + g * a_dq2 + (g * g / 2.0) * k2
+    y = w2 + g * u
+    k3 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
+    b_q2 = a_q2 + g * a_dq2 + (g * g / 6.0) * (k1 + 2.0 * k2)
+    b_dq2 = a_dq2 + (g / 6.0) * (k1 + 4.0 * k2 + k3)
+    return b_q2 + (b_q2 - coarse_q2) / 15.0, b_dq2 + (b_dq2 - coarse_dq2) / 15.0
+
+
 def _friction_substeps(n: Any, c: float, dt: float) -> Any:
     """At least enough substeps that ``c h <= 0.125`` (stiff damping stays stable and accurate)."""
     return np.maximum(n, math.ceil(c * dt / 0.125)) if isinstance(n, np.ndarray) else max(n, math.ceil(c * dt / 0.125))
@@ -226,7 +275,8 @@ def step(
     K_arr = np.broadcast_to(np.asarray(K, dtype=np.float64), batch).reshape(-1)
     q1, q2, dq1, dq2 = flat[:, 0], flat[:, 1], flat[:, 2], flat[:, 3]
     if substeps is None:
-        n = np.atleast_1d(substeps_for(np.maximum(np.abs(dq1) + np.abs(u_arr) * dt, np.abs(dq2)), np.abs(u_arr), dt))
+        speed = np.maximum(np.abs(dq1) + np.abs(u_arr) * dt, np.abs(dq2))
+        n = np.atleast_1d(substeps_for(speed, np.abs(u_arr), dt, K_arr))
     else:
         if np.any(np.asarray(substeps) < 1):
             raise ValueError(f"substeps must be >= 1, got {substeps}")
@@ -265,12 +315,12 @@ def step_scalar(
 
     Returns ``(q1, q2, dq1, dq2)`` after one period [rad, rad, rad/s, rad/s].
     """
-    n = _substeps_scalar(dq1, dq2, u, dt)
+    n = _substeps_scalar(dq1, dq2, u, dt, K)
     if friction == 0.0:
         h = dt / n
         for i in range(n):
             w = dq1 + (i * h) * u
-            q2, dq2 = _substep(q2, dq2, w, u, K, h, math.sin, math.cos)
+            q2, dq2 = _substep_flat(q2, dq2, w, u, K, h)
     else:
         if not math.isfinite(friction) or friction < 0:
             raise ValueError(f"friction must be a finite number >= 0, got {friction!r}")

@@ -139,7 +139,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     with `e_i = wrap(q_i - q_i_goal)` in [-pi, pi) [rad], velocities in rad/s and `a` the
     normalized (clipped) action; minus `velocity_limit_penalty` on the step that hits the
-    velocity limit (so that ending an episode early never pays).
+    velocity limit (so that ending an episode early never pays); plus `success_bonus` on every
+    step that ends inside the success tolerances (0 by default; a shaping aid for learning).
 
     ## Starting State
 
@@ -191,6 +192,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     | `action_weight` | 0.01 | - | reward weight of the squared normalized action |
     | `velocity_limit_penalty` | 1000.0 | - | subtracted on the step that hits the velocity limit |
     | `goal_range` | None | rad | draw goals within this of the start angles (a curriculum); None: anywhere |
+    | `success_bonus` | 0.0 | - | added to the reward on every step inside the success tolerances |
     | `plant_K_range` | None | - | model mismatch: the plant's K ~ U[low, high] per episode; `env.K` stays nominal |
     | `actuator_noise` | 0.0 | rad/s^2 | std of Gaussian noise added to the applied u every step |
     | `observation_noise` | 0.0 | rad, rad/s | std of Gaussian noise on the observed q1, q2, dq1, dq2 |
@@ -232,6 +234,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         action_weight: float = 0.01,
         velocity_limit_penalty: float = 1000.0,
         goal_range: float | None = None,
+        success_bonus: float = 0.0,
         plant_K_range: Sequence[float] | None = None,
         actuator_noise: float = 0.0,
         observation_noise: float = 0.0,
@@ -268,6 +271,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.velocity_limit_penalty = _nonnegative_finite("velocity_limit_penalty", velocity_limit_penalty)
         self.goal_range: float | None = None
         self.set_goal_range(goal_range)
+        self.success_bonus = _nonnegative_finite("success_bonus", success_bonus)
         # disturbances (all off by default; see the class docstring)
         self.plant_K_range = None if plant_K_range is None else tuple(_vector("plant_K_range", plant_K_range, 2))
         if self.plant_K_range is not None and not 0 < self.plant_K_range[0] <= self.plant_K_range[1]:
@@ -315,6 +319,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.state = np.zeros(4)
         self.goal = np.zeros(2) if self._fixed_goal is None else self._fixed_goal.copy()
         self._goal_trig = (1.0, 0.0, 1.0, 0.0)
+        self._goal_floats = (float(self.goal[0]), float(self.goal[1]))
         self._renderer: ArmRenderer | None = None
 
     # ------------------------------------------------------------------ helpers
@@ -370,6 +375,13 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             goal_range = _positive_finite("goal_range", goal_range)
         self.goal_range = goal_range
 
+    def set_init_velocity_range(self, init_velocity_range: float) -> None:
+        """Draw later initial velocities from ``U[-v, v]`` [rad/s] (the curriculum's other knob)."""
+        v = _nonnegative_finite("init_velocity_range", init_velocity_range)
+        if v > self.max_velocity:
+            raise ValueError(f"init_velocity_range ({v}) must not exceed max_velocity ({self.max_velocity})")
+        self.init_velocity_range = v
+
     def sample_start_and_goal(self, rng: np.random.Generator) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """A start state ``(4,)`` and goal ``(2,)`` as ``reset`` draws them (the vector env calls it too)."""
         v = self.init_velocity_range
@@ -409,6 +421,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.state[:2] = dynamics.wrap_angle(self.state[:2])
         self.goal = dynamics.wrap_angle(goal)
         g1, g2 = self.goal.tolist()
+        self._goal_floats = (g1, g2)
         self._goal_trig = (math.cos(g1), math.sin(g1), math.cos(g2), math.sin(g2))
         self._t = 0
         obs = self._obs()
@@ -445,12 +458,15 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return np.clip(obs, self._obs_low, self._obs_high)
 
     def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
-        a = np.asarray(action, dtype=np.float64)
-        if a.shape != (1,):
-            raise ValueError(f"action must have shape (1,), got shape {a.shape}: {action!r}")
-        a0 = float(a[0])
+        if type(action) is np.ndarray and action.shape == (1,):  # the common case, without a conversion
+            a0 = float(action[0])
+        else:
+            a = np.asarray(action, dtype=np.float64)
+            if a.shape != (1,):
+                raise ValueError(f"action must have shape (1,), got shape {a.shape}: {action!r}")
+            a0 = float(a[0])
         if not math.isfinite(a0):
-            raise ValueError(f"action contains NaN or inf: {a}")
+            raise ValueError(f"action contains NaN or inf: {action!r}")
         a_clipped = -1.0 if a0 < -1.0 else (1.0 if a0 > 1.0 else a0)  # as action_to_u does
         u = a_clipped * self.u_max
 
@@ -460,31 +476,61 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         else:
             tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self.params)
             nq1, nq2, ndq1, ndq2 = dynamics.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
+        vmax = self.max_velocity
         finite = math.isfinite(nq1) and math.isfinite(nq2) and math.isfinite(ndq1) and math.isfinite(ndq2)
-        limit = not finite or abs(ndq1) > self.max_velocity or abs(ndq2) > self.max_velocity
+        limit = not finite or abs(ndq1) > vmax or abs(ndq2) > vmax
         if finite:
-            self.state = np.array([dynamics.wrap_angle_scalar(nq1), dynamics.wrap_angle_scalar(nq2), ndq1, ndq2])
+            q1, q2, dq1, dq2 = dynamics.wrap_angle_scalar(nq1), dynamics.wrap_angle_scalar(nq2), ndq1, ndq2
         # else: keep the last finite state; the episode ends on the limit flag below.
+        state = np.array([q1, q2, dq1, dq2])
+        self.state = state
         self._t += 1
 
-        errors = self.errors()
-        e1, e2, w1, w2 = errors.tolist()
+        g1, g2 = self._goal_floats
+        e1 = dynamics.wrap_angle_scalar(q1 - g1)
+        e2 = dynamics.wrap_angle_scalar(q2 - g2)
         reward = -(
             self.angle_weight * (e1 * e1 + e2 * e2)
-            + self.velocity_weight * (w1 * w1 + w2 * w2)
+            + self.velocity_weight * (dq1 * dq1 + dq2 * dq2)
             + self.action_weight * (a_clipped * a_clipped)
         )
         if limit:  # without it, ending the episode early would pay under a negative reward
             reward -= self.velocity_limit_penalty
-        info = self._info(errors, u, tau, limit)
-        terminated = limit or (self.terminate_on_success and info["is_success"])
-        obs = self._obs()
+        at, vt = self.angle_tolerance, self.velocity_tolerance
+        success = abs(e1) < at and abs(e2) < at and abs(dq1) < vt and abs(dq2) < vt
+        if success and self.success_bonus:
+            reward += self.success_bonus
+        info = {
+            "is_success": success,
+            "state": state.copy(),
+            "goal": self.goal.copy(),
+            "errors": np.array([e1, e2, dq1, dq2]),
+            "u": u,
+            "tau": tau,
+            "velocity_limit_exceeded": limit,
+        }
+        cg1, sg1, cg2, sg2 = self._goal_trig
+        obs = np.array(
+            [
+                math.cos(q1),
+                math.sin(q1),
+                math.cos(q2),
+                math.sin(q2),
+                dq1 if -vmax <= dq1 <= vmax else math.copysign(vmax, dq1),
+                dq2 if -vmax <= dq2 <= vmax else math.copysign(vmax, dq2),
+                cg1,
+                sg1,
+                cg2,
+                sg2,
+            ],
+            dtype=np.float32,
+        )
         if self.disturbed:
             self._obs_queue.append(self._measure(obs))
             obs = self._obs_queue[0].copy()  # the measurement from observation_delay steps ago
         if self.render_mode == "human":
             self.render()
-        return obs, reward, terminated, False, info
+        return obs, reward, limit or (success and self.terminate_on_success), False, info
 
     def _disturbed_dynamics(
         self, u: float, q1: float, q2: float, dq1: float, dq2: float

@@ -95,6 +95,10 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         """As :meth:`Underactuated2REnv.set_goal_range`, for every sub-env's later resets."""
         self._template.set_goal_range(goal_range)
 
+    def set_init_velocity_range(self, init_velocity_range: float) -> None:
+        """As :meth:`Underactuated2REnv.set_init_velocity_range`, for every sub-env's later resets."""
+        self._template.set_init_velocity_range(init_velocity_range)
+
     # ------------------------------------------------------------------ API
     def reset(
         self, *, seed: int | list[int | None] | None = None, options: dict[str, Any] | None = None
@@ -152,6 +156,8 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         )
         reward = reward - np.where(limit, t.velocity_limit_penalty, 0.0)
         success = self._success(e)
+        if t.success_bonus:
+            reward = reward + np.where(success, t.success_bonus, 0.0)
         terminated = limit | (success if t.terminate_on_success else False)
         self.steps += 1
         truncated = (
