@@ -1,6 +1,6 @@
 """Throughput of the env and the vector env, side by side with Gymnasium's own.
 
-    python benchmarks/bench_env.py [--repeats 5] [--steps 20000]
+    python -m benchmarks.bench_env [--repeats 5] [--steps 20000]
 
 Each row runs the project's case and its peer alternately in the same process, ``repeats``
 times, and reports medians and the ratio. Single envs use ``gym.make`` with its default
@@ -61,8 +61,30 @@ def vector_env_rate(env_id: str, num_envs: int, steps: int) -> float:
     return steps * num_envs / (time.perf_counter() - start)
 
 
+def predict_cost_single(episodes: int, seconds: float) -> tuple[float, float]:
+    """Seconds per step of ``predict`` and of ``env.step`` over whole closed-loop episodes (single env)."""
+    env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=round(seconds / 0.025))
+    ctrl = ThreePhaseController.from_env(env)
+    t_predict = t_step = 0.0
+    steps = 0
+    for seed in range(episodes):
+        obs, _ = env.reset(seed=seed)
+        ctrl.reset()
+        done = False
+        while not done:
+            t0 = time.perf_counter()
+            action, _ = ctrl.predict(obs)
+            t1 = time.perf_counter()
+            obs, _, terminated, truncated, _ = env.step(action)
+            t_step += time.perf_counter() - t1
+            t_predict += t1 - t0
+            steps += 1
+            done = terminated or truncated
+    return t_predict / steps, t_step / steps
+
+
 def predict_cost(num_envs: int, steps: int) -> tuple[float, float]:
-    """Seconds per step of ``predict`` (one per env) and of the vector env step, same run."""
+    """Seconds per call of batched ``predict`` (one action per env) and of the vector env step, same run."""
     envs = gym.make_vec("Underactuated2R-v0", num_envs=num_envs, vectorization_mode="vector_entry_point")
     obs, _ = envs.reset(seed=0)
     ctrl = ThreePhaseController(envs.unwrapped.K, envs.unwrapped.dt, envs.unwrapped.u_max)
@@ -108,11 +130,16 @@ def main() -> None:
         )
         print(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
 
-    for n in (1, 64):
-        t_predict, t_step = predict_cost(n, 400 if n == 1 else 200)
+    t_predict, t_step = predict_cost_single(3, 60.0)
+    print(
+        f"| reference predict (3 closed-loop 60 s episodes), us per step | {t_predict * 1e6:,.1f} | single env step "
+        f"| {t_step * 1e6:,.1f} | {t_predict / t_step:.2f} |"
+    )
+    for n in (16, 256):
+        t_predict, t_step = predict_cost(n, 2400)
         print(
-            f"| reference predict, N={n}, us per call | {t_predict * 1e6:,.0f} | vector env step | "
-            f"{t_step * 1e6:,.0f} | {t_predict / t_step:.2f} |"
+            f"| reference predict, N={n}, us per env per step (60 s) | {t_predict / n * 1e6:,.1f} | vector env step "
+            f"per env | {t_step / n * 1e6:,.2f} | {t_predict / t_step:.0f} |"
         )
 
     envs = gym.make_vec("Underactuated2R-v0", num_envs=16384, vectorization_mode="vector_entry_point")

@@ -15,7 +15,9 @@ coarse one (0.05), both "settled and stayed there for the last ``hold`` seconds"
 median settling time. Per category a 0-1 **score**: the coarse success rate averaged over
 the disturbed levels (the fine tolerance cannot be held under persistent noise larger than
 it, so it would score every policy 0 there). Writes ``results.json``, ``table.md`` and one
-``<category>.png`` per category into ``--out``, each atomically.
+``<category>.png`` per category into ``--out``, each atomically. Each policy's results are
+also kept in ``--out/policies/``; the table shows every stored policy run with the same
+episodes and levels, so a new agent is added with ``--policies ALGO:PATH`` alone.
 """
 
 from __future__ import annotations
@@ -151,19 +153,56 @@ def run(
     return out
 
 
+def _rank(name: str) -> int:
+    """Table order: the baselines as in training.benchmark, then the agents."""
+    order = ("reference", "paper", "zero", "random")
+    return order.index(name) if name in order else len(order)
+
+
+def _file_name(spec: str) -> str:
+    return "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in spec)
+
+
+def collect(out: Path, meta: dict[str, Any], categories: Sequence[Category]) -> tuple[dict[str, Any], list[str]]:
+    """Every policy run stored under ``out/policies`` with this ``meta`` and these categories' levels.
+
+    Policies are run (and re-run) separately, e.g. a newly trained agent, and the table always
+    shows all of them on the same episodes. Returns the combined results and the commands.
+    """
+    combined: dict[str, Any] = {"nominal": {}, "categories": {c.name: {} for c in categories}}
+    commands: list[str] = []
+    paths = sorted((out / "policies").glob("*.json"), key=lambda p: (_rank(p.stem), p.stem))
+    for path in paths:
+        record = json.loads(path.read_text())
+        levels = record.get("levels", {})
+        same = record.get("meta") == meta and all(levels.get(c.name) == list(c.levels) for c in categories)
+        if not same:
+            continue
+        spec = record["spec"]
+        combined["nominal"][spec] = record["nominal"]
+        for c in categories:
+            combined["categories"][c.name][spec] = record["categories"][c.name]
+        if record["command"] not in commands:
+            commands.append(record["command"])
+    return combined, commands
+
+
 def _fmt_rate(summary: dict[str, Any]) -> str:
     t = summary["settling_time_median"]
     time_part = "" if t is None else f", {t:.0f} s"
     return f"{summary['success_rate']:.0%} / {summary['success_rate_coarse']:.0%}{time_part}"
 
 
-def table(results: dict[str, Any], categories: Sequence[Category], command: str, meta: dict[str, Any]) -> str:
+def table(
+    results: dict[str, Any], categories: Sequence[Category], commands: Sequence[str], meta: dict[str, Any]
+) -> str:
     """The markdown report: a score table, then one table per category."""
     specs = list(results["nominal"])
+    made_by = " and ".join(f"`{c}`" for c in commands)
     lines = [
         "# Robustness benchmark",
         "",
-        f"Made by `{command}`: {meta['episodes']} episodes per level from seed {meta['seed']}, "
+        f"Made by {made_by}: {meta['episodes']} episodes per level from seed {meta['seed']}, "
         f"{meta['horizon']:.0f} s each, the same episodes for every policy and level.",
         "",
         "Score: mean success rate at the coarse tolerance (0.05 rad, rad/s, settled and held for the last "
@@ -271,24 +310,38 @@ def main(argv: list[str] | None = None) -> int:
     results = run(policies, categories, args.episodes, args.seed, args.horizon, args.hold, args.workers)
     meta = {"episodes": args.episodes, "seed": args.seed, "horizon": args.horizon, "hold": args.hold}
     command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.robustness", *sys.argv[1:]])
+    for spec, env_id in policies:
+        record = {
+            "spec": spec,
+            "env_id": env_id,
+            "command": command,
+            "meta": meta,
+            "levels": {c.name: list(c.levels) for c in categories},
+            "nominal": results["nominal"][spec],
+            "categories": {c.name: results["categories"][c.name][spec] for c in categories},
+        }
+        atomic_write_text(args.out / "policies" / f"{_file_name(spec)}.json", json.dumps(record, indent=1) + "\n")
+    combined, commands = collect(args.out, meta, categories)
     payload = {
-        "command": command,
         **meta,
+        "commands": commands,
         "categories": [{**asdict(c), "kwargs": [c.kwargs(v) for v in c.levels]} for c in categories],
-        "results": results,
+        "results": combined,
         "scores": {
-            spec: {c.name: score(results["categories"][c.name][spec]) for c in categories} for spec, _ in policies
+            spec: {c.name: score(combined["categories"][c.name][spec]) for c in categories}
+            for spec in combined["nominal"]
         },
     }
-    args.out.mkdir(parents=True, exist_ok=True)
+    report = table(combined, categories, commands, meta)
     atomic_write_text(args.out / "results.json", json.dumps(payload, indent=1) + "\n")
-    atomic_write_text(args.out / "table.md", table(results, categories, command, meta))
+    atomic_write_text(args.out / "table.md", report)
     for c in categories:
-        plot(results, c, args.out / f"{c.name}.png")
-    print(table(results, categories, command, meta))
+        plot(combined, c, args.out / f"{c.name}.png")
+    print(report)
     print(
         f"{len(policies)} policies x {1 + sum(len(c.levels) for c in categories)} levels in "
-        f"{time.perf_counter() - t0:.0f} s; wrote {args.out}/table.md, results.json and the plots"
+        f"{time.perf_counter() - t0:.0f} s; wrote {args.out}/table.md, results.json and the plots "
+        f"({len(combined['nominal'])} policies in the table)"
     )
     return 0
 

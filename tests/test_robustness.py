@@ -1,0 +1,54 @@
+"""The robustness benchmark command: every category builds a disturbed env, scores, incremental tables."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import gymnasium as gym
+import pytest
+
+import underactuated_env  # noqa: F401
+from training.robustness import CATEGORIES, main, score
+
+
+def test_every_category_level_builds_a_disturbed_env() -> None:
+    for category in CATEGORIES:
+        assert len(category.levels) >= 3
+        assert list(category.levels) == sorted(category.levels)
+        for level in category.levels:
+            env = gym.make("Underactuated2R-v0", **category.kwargs(level))
+            assert env.unwrapped.disturbed, (category.name, level)
+            env.reset(seed=0)
+            env.close()
+
+
+def test_score_is_the_mean_coarse_success_over_disturbed_levels() -> None:
+    levels = [{"success_rate_coarse": x} for x in (1.0, 0.5, 0.0)]
+    assert score(levels) == pytest.approx(0.5)
+
+
+def test_runs_are_stored_per_policy_and_tables_merge_them(tmp_path: Path) -> None:
+    common = ["--episodes", "1", "--horizon", "12", "--hold", "2", "--categories", "impulse", "action_delay"]
+    common += ["--out", str(tmp_path), "--workers", "1"]
+    assert main(["--policies", "zero", *common]) == 0
+    assert main(["--policies", "reference", *common]) == 0
+    stored = sorted(p.name for p in (tmp_path / "policies").iterdir())
+    assert stored == ["reference.json", "zero.json"]
+    table = (tmp_path / "table.md").read_text()
+    assert "| `reference` |" in table and "| `zero` |" in table
+    assert table.index("`reference`") < table.index("`zero`")  # baselines in a fixed order
+    assert (tmp_path / "impulse.png").stat().st_size > 0 and (tmp_path / "action_delay.png").stat().st_size > 0
+    results = json.loads((tmp_path / "results.json").read_text())
+    assert set(results["scores"]) == {"reference", "zero"}
+    assert 0.0 <= results["scores"]["reference"]["impulse"] <= 1.0
+    assert results["scores"]["zero"]["impulse"] == 0.0
+    # a run with other episodes is kept apart: it does not mix into the table of these
+    assert main(["--policies", "random", *common[:-4], "--out", str(tmp_path), "--workers", "1", "--seed", "7"]) == 0
+    table = (tmp_path / "table.md").read_text()
+    assert "| `random` |" in table and "| `zero` |" not in table
+
+
+def test_bad_policy_fails_before_running(tmp_path: Path) -> None:
+    assert main(["--policies", "ppo:/no/such/model.zip", "--out", str(tmp_path), "--episodes", "1"]) == 2
+    assert not (tmp_path / "policies").exists()
