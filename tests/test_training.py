@@ -101,3 +101,22 @@ def test_goal_variant_reward_and_episodes() -> None:
     np.testing.assert_array_equal(u.compute_reward(achieved, desired, None), [0.0, -1.0, -1.0])
     _, reward, *_ = goal_env.step(np.zeros(1, dtype=np.float32))
     assert reward in (0.0, -1.0)
+
+
+def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
+    from training.benchmark import SUITES, suite_policies
+
+    for algo, env_id in (
+        ("ppo", "Underactuated2R-v0"),
+        ("sac", "Underactuated2RGoal-v0"),
+        ("td3", "Underactuated2RPaper-v0"),
+    ):
+        (tmp_path / algo / env_id).mkdir(parents=True)
+        (tmp_path / algo / env_id / "model.zip").write_bytes(b"")
+    by_suite = {suite.name: suite_policies(suite, tmp_path) for suite in SUITES}
+    random_goals = dict(by_suite["random goals"])
+    assert list(random_goals)[:4] == ["reference", "paper", "zero", "random"]
+    assert random_goals[f"ppo:{tmp_path}/ppo/Underactuated2R-v0/model.zip"] == "Underactuated2R-v0"
+    assert random_goals[f"sac:{tmp_path}/sac/Underactuated2RGoal-v0/model.zip"] == "Underactuated2RGoal-v0"
+    assert f"td3:{tmp_path}/td3/Underactuated2RPaper-v0/model.zip" in dict(by_suite["paper goal"])
+    assert len(by_suite["near goals"]) == len(by_suite["random goals"])

@@ -4,9 +4,9 @@
 
 Runs the reference controller (improved and paper designs), the trivial baselines and
 every committed agent (``agents/<algo>/<env id>/model.zip``) through
-``training.evaluate`` on ``Underactuated2R-v0`` and ``Underactuated2RPaper-v0``, and writes
-a markdown table (and the per-policy JSON files beside it). An agent is evaluated on the
-env it was trained on. Success = all four errors below 1e-3 (rad, rad/s) from the settling
+``training.evaluate`` on the suites of :data:`SUITES` (random goals, the paper's goal, near
+goals) and writes a markdown table (and the per-policy JSON files beside it). An agent is
+evaluated on the env it was trained on. Success = all four errors below 1e-3 (rad, rad/s) from the settling
 time to the end of a 200 s episode, settled at least 10 s before the end; the "coarse"
 column applies the same test at 0.05 (from the same rollouts).
 """
@@ -16,20 +16,53 @@ from __future__ import annotations
 import argparse
 import shlex
 import sys
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from training.evaluate import EvalConfig, evaluate, write_results
 from underactuated_env.io import atomic_write_text
 
-ENV_IDS = ("Underactuated2R-v0", "Underactuated2RPaper-v0", "Underactuated2RGoal-v0")
-"""The goal variant has the same episodes as Underactuated2R-v0 (only observation and reward differ)."""
 BASELINES = ("reference", "paper", "zero", "random")
+GOAL_ENV_ID = "Underactuated2RGoal-v0"
+
+
+@dataclass(frozen=True)
+class Suite:
+    """A set of seeded episodes: an env id and the kwargs that shape its starts and goals."""
+
+    name: str
+    env_id: str
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+
+
+SUITES = (
+    Suite("random goals", "Underactuated2R-v0"),
+    Suite("paper goal", "Underactuated2RPaper-v0"),
+    Suite("near goals", "Underactuated2R-v0", {"goal_range": 0.3, "init_velocity_range": 0.0}),
+)
+"""The benchmark: random goals is the task; the paper's fixed goal; and near goals (each within 0.3 rad
+of a start at rest), the easy end of the curriculum, where learned agents can show what they learned."""
 
 
 def committed_agents(root: Path) -> list[tuple[str, str, Path]]:
     """``(algo, env_id, model path)`` of every ``agents/<algo>/<env_id>/model.zip``."""
     return sorted((p.parent.parent.name, p.parent.name, p) for p in root.glob("*/*/model.zip"))
+
+
+def suite_policies(suite: Suite, agents: Path) -> list[tuple[str, str]]:
+    """``(spec, env_id)`` to run on a suite: the baselines, and every agent trained on its env id.
+
+    Agents trained on the goal variant run on it with the suite's kwargs (same episodes as
+    ``Underactuated2R-v0``), so they join the suites of that env id.
+    """
+    out = [(spec, suite.env_id) for spec in BASELINES]
+    for algo, env_id, path in committed_agents(agents):
+        if env_id == suite.env_id:
+            out.append((f"{algo}:{path}", env_id))
+        elif env_id == GOAL_ENV_ID and suite.env_id == "Underactuated2R-v0":
+            out.append((f"{algo}:{path}", GOAL_ENV_ID))
+    return out
 
 
 def _fmt(value: Any, unit: str = "") -> str:
@@ -46,16 +79,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args(argv)
     rows: list[str] = []
-    for env_id in ENV_IDS:
-        agents = [f"{a}:{p}" for a, e, p in committed_agents(args.agents) if e == env_id]
-        specs = (list(BASELINES) if env_id in ENV_IDS[:2] else []) + agents
-        for spec in specs:
-            cfg = EvalConfig(policy=spec, env_id=env_id, episodes=args.episodes, seed=args.seed, horizon=args.horizon)
+    for suite in SUITES:
+        for spec, env_id in suite_policies(suite, args.agents):
+            cfg = EvalConfig(
+                policy=spec,
+                env_id=env_id,
+                episodes=args.episodes,
+                seed=args.seed,
+                horizon=args.horizon,
+                env_kwargs=dict(suite.env_kwargs),
+            )
             summary, records = evaluate(cfg, workers=args.workers)
             name = spec.replace(":", "_").replace("/", "_")
-            write_results(args.out.parent / "leaderboard" / f"{env_id}_{name}.json", cfg, summary, records)
+            tag = "" if not suite.env_kwargs else "_near"
+            write_results(args.out.parent / "leaderboard" / f"{env_id}{tag}_{name}.json", cfg, summary, records)
             rows.append(
-                f"| {env_id} | `{spec}` | {summary['success_rate']:.0%} "
+                f"| {suite.name} | `{spec}` | {summary['success_rate']:.0%} "
                 f"| {_fmt(summary['settling_time_median'], ' s')} "
                 f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
                 f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
@@ -66,10 +105,12 @@ def main(argv: list[str] | None = None) -> int:
         [
             "# Leaderboard",
             "",
-            f"Made by `{command}`: {args.episodes} episodes per env from seed {args.seed}, "
-            f"{args.horizon:.0f} s each, the same episodes for every policy.",
+            f"Made by `{command}`: {args.episodes} episodes per suite from seed {args.seed}, "
+            f"{args.horizon:.0f} s each, the same episodes for every policy. Suites: "
+            + "; ".join(f"{s.name} = `{s.env_id}` {s.env_kwargs or ''}".rstrip() for s in SUITES)
+            + ". Agents trained on the goal variant run on it with the same episodes.",
             "",
-            "| env | policy | success (1e-3) | settling median | p90 | success (0.05) | median int u^2 dt "
+            "| suite | policy | success (1e-3) | settling median | p90 | success (0.05) | median int u^2 dt "
             "| mean return |",
             "|-----|--------|---:|---:|---:|---:|---:|---:|",
             *rows,
