@@ -10,7 +10,7 @@ import pytest
 from stable_baselines3.common.env_util import make_vec_env
 
 import underactuated_env  # noqa: F401
-from training.policies import TransformedPolicy, load_policy
+from training.policies import ActionScaledPolicy, TransformedPolicy, load_policy
 from training.train import curriculum_goal_range, main, parse_curriculum
 from underactuated_env import Underactuated2REnv, dynamics, state_to_obs
 from underactuated_env.wrappers import GoalRelativeObservation, goal_relative, load_wrapper
@@ -79,9 +79,29 @@ def test_curriculum_schedule() -> None:
     assert curriculum_goal_range(cur, 0.25) == pytest.approx(1.65)
     assert curriculum_goal_range(cur, 0.5) is None  # reached pi: goals anywhere
     assert curriculum_goal_range(parse_curriculum([0.1, 1.0, 0.5]), 0.9) == pytest.approx(1.0)
-    for bad in ("1:2", "a:b:c", "2:1:0.5", "0.1:1:0"):
+    assert parse_curriculum("success:0.05:3.2:0.5") == {"mode": "success", "start": 0.05, "end": 3.2, "threshold": 0.5}
+    assert parse_curriculum(parse_curriculum("success:0.05:3.2:0.5")) == parse_curriculum("success:0.05:3.2:0.5")
+    for bad in ("1:2", "a:b:c", "2:1:0.5", "0.1:1:0", "success:0.1:1"):
         with pytest.raises(ValueError, match="curriculum"):
             parse_curriculum(bad)
+
+
+def test_success_gated_curriculum_grows_only_on_success() -> None:
+    from training.train import GoalCurriculum
+
+    cb = GoalCurriculum(parse_curriculum("success:0.1:1.0:0.5"), 1000)
+    from stable_baselines3.common.logger import Logger
+
+    cb.model = type("Model", (), {"logger": Logger(folder=None, output_formats=[])})()
+    cb.outcomes = [False] * 64
+    assert cb._target() == pytest.approx(0.1)
+    cb.outcomes = [True] * 40 + [False] * 24
+    assert cb._target() == pytest.approx(0.125) and cb.outcomes == []
+    cb.outcomes = [True] * 10  # too few episodes at the new range
+    assert cb._target() == pytest.approx(0.125)
+    cb.level = 0.9
+    cb.outcomes = [True] * 64
+    assert cb._target() == pytest.approx(1.0)  # capped at END
 
 
 def test_goal_relative_observation_is_invariant_to_rotating_the_arm() -> None:
@@ -116,12 +136,15 @@ def test_agent_trained_behind_wrapper_and_curriculum_is_evaluated_on_the_plain_e
     out = tmp_path / "ppo"
     args = ["--algo", "ppo", "--total-timesteps", "256", "--seed", "1", "--out", str(out), "--n-envs", "2"]
     args += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeObservation"]
-    args += ["--goal-curriculum", "0.1:1.0:0.5", "--eval-freq", "128", "--eval-episodes", "1", "--no-progress-bar"]
-    args += ["--env-kwargs", "max_episode_steps=40", "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
+    args += ["--goal-curriculum", "success:0.1:1.0:0.5", "--eval-freq", "128", "--eval-episodes", "1"]
+    args += ["--no-progress-bar"]
+    args += ["--env-kwargs", "max_episode_steps=40", "u_max=4.0"]
+    args += ["--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
     assert main(args) == 0
     env = gym.make("Underactuated2R-v0")
     policy = load_policy(f"ppo:{out / 'model.zip'}", env)
-    assert isinstance(policy, TransformedPolicy)
+    assert isinstance(policy, ActionScaledPolicy) and policy.scale == pytest.approx(0.4)  # trained at u_max = 4
+    assert isinstance(policy.policy, TransformedPolicy)
     obs = np.stack([env.reset(seed=s)[0] for s in range(4)])
     # the same as the bare model on the wrapped, normalized observations
     from stable_baselines3 import PPO
@@ -131,6 +154,9 @@ def test_agent_trained_behind_wrapper_and_curriculum_is_evaluated_on_the_plain_e
     wrapped = GoalRelativeObservation(gym.make("Underactuated2R-v0"))
     norm = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: wrapped]))
     expected, _ = model.predict(norm.normalize_obs(goal_relative(obs)), deterministic=True)
-    np.testing.assert_array_equal(policy.predict(obs, deterministic=True)[0], expected)
+    np.testing.assert_allclose(policy.predict(obs, deterministic=True)[0], 0.4 * expected, rtol=1e-6)
+    with pytest.raises(ValueError, match="u_max"):  # an env with less authority than the agent learned with
+        load_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0", u_max=2.0))
     assert main([*args[:7], str(tmp_path / "bad"), "--env-wrapper", "no.such.Wrapper"]) == 2
+    assert main([*args[:7], str(tmp_path / "bad"), "--goal-curriculum", "1:2"]) == 2
     assert not (tmp_path / "bad").exists()

@@ -21,7 +21,15 @@ from controllers import ThreePhaseController
 from controllers.paper_case import PAPER_CONFIG
 from underactuated_env.wrappers import load_wrapper
 
-__all__ = ["SB3_ALGOS", "ConstantPolicy", "NormalizedPolicy", "RandomPolicy", "TransformedPolicy", "load_policy"]
+__all__ = [
+    "SB3_ALGOS",
+    "ActionScaledPolicy",
+    "ConstantPolicy",
+    "NormalizedPolicy",
+    "RandomPolicy",
+    "TransformedPolicy",
+    "load_policy",
+]
 
 SB3_ALGOS = ("ppo", "sac", "td3", "a2c", "ddpg")
 
@@ -77,7 +85,8 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
             raise ValueError(f"model {path} (HER) does not fit this env: {err2}") from err2
     except Exception as err:  # SB3 raises many kinds on a wrong algorithm or a damaged archive
         raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
-    wrapper = _trained_wrapper(path)
+    config = _trained_config(path)
+    wrapper = _trained_wrapper(config, path)
     seen: gym.Env[Any, Any] = env if wrapper is None else wrapper(env)
     if model.observation_space.shape != seen.observation_space.shape:
         raise ValueError(
@@ -98,30 +107,67 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
         model = NormalizedPolicy(model, norm)
     if wrapper is not None:
         transform = wrapper.transform
-        return TransformedPolicy(model, lambda obs: transform(obs, env))
+        model = TransformedPolicy(model, lambda obs: transform(obs, env))
+    trained_u_max = (config.get("env_kwargs") or {}).get("u_max")
+    env_u_max = float(env.unwrapped.u_max)  # type: ignore[attr-defined]
+    if trained_u_max is not None and float(trained_u_max) != env_u_max:
+        if not 0 < float(trained_u_max) <= env_u_max:
+            raise ValueError(
+                f"model {path} was trained with u_max={trained_u_max} rad/s^2, beyond this env's u_max={env_u_max}"
+            )
+        model = ActionScaledPolicy(model, float(trained_u_max) / env_u_max)
     return model
 
 
-def _trained_wrapper(path: Path) -> Any:
-    """The observation wrapper the model at ``path`` was trained behind (``config.yaml``'s ``env_wrapper``)."""
+def _trained_config(path: Path) -> dict[str, Any]:
+    """``config.yaml`` beside the model (written by ``training.train``), or {} without one."""
     config = path.with_name("config.yaml")
     if not config.is_file():
-        return None
+        return {}
     import yaml
 
     try:
-        name = (yaml.safe_load(config.read_text()) or {}).get("env_wrapper")
+        loaded = yaml.safe_load(config.read_text()) or {}
     except yaml.YAMLError as err:
         raise ValueError(f"could not read {config}: {err}") from err
+    if not isinstance(loaded, dict):
+        raise ValueError(f"{config} is not a training configuration")
+    return loaded
+
+
+def _trained_wrapper(config: dict[str, Any], path: Path) -> Any:
+    """The observation wrapper the model was trained behind (``config.yaml``'s ``env_wrapper``)."""
+    name = config.get("env_wrapper")
     if not name:
         return None
     wrapper = load_wrapper(str(name))
     if not callable(getattr(wrapper, "transform", None)):
         raise ValueError(
-            f"{config} names env_wrapper {name!r}, which has no transform(obs, env) to apply it to a plain env's "
-            "observations"
+            f"{path.with_name('config.yaml')} names env_wrapper {name!r}, which has no transform(obs, env) to "
+            "apply it to a plain env's observations"
         )
     return wrapper
+
+
+class ActionScaledPolicy:
+    """A policy trained with a smaller ``u_max``: its normalized actions rescaled to this env's.
+
+    ``u = a u_max_trained = (a scale) u_max_env`` with ``scale = u_max_trained / u_max_env <= 1``,
+    so the agent commands the same accelerations it learned with.
+    """
+
+    def __init__(self, policy: Any, scale: float) -> None:
+        self.policy = policy
+        self.scale = scale
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        action, state = self.policy.predict(
+            observation, state=state, episode_start=episode_start, deterministic=deterministic
+        )
+        scaled = np.clip(np.asarray(action, dtype=np.float32), -1.0, 1.0) * np.float32(self.scale)
+        return scaled, state
 
 
 class TransformedPolicy:
