@@ -100,6 +100,10 @@ class ControllerConfig:
     max_slow_coast: float = 25.0
     """Inside the region, a coast longer than this [s] is replaced by a nudge (or going out and
     back in); outside it, by speeding up."""
+    qa_brake_zone: float = 0.5
+    """Crossing Qa too slowly, the arm speeds up until this close [rad] to the region, then brakes ..."""
+    qa_approach_time: float = 5.0
+    """... in stages, each aiming at reaching the region in this time [s] (not below the entry speed)."""
     nudge_distance: float = 0.05
     """Stopped short of the goal by less than this [rad], try one cycle toward it first."""
     creep_time: float = 10.0
@@ -536,10 +540,14 @@ class ThreePhaseController:
                 return self._coast(to_line / abs(v), "to the last braking quadrant")
             if role == "Qb":
                 return self._brake_late(q2, v, v_entry, d)
-            # Qa: nothing can brake this motion any more; coast into the region
+            # Qa: eq. 9 cannot brake this motion any more; coast into the region
             if cfg.shape_speed and abs(v) < 0.7 * v_entry:
                 return self._shaping_cycle(q2, v, d * v_entry, "speed up to entry speed")
             distance = (p - self._entry_depth(q2_goal, d, gap, abs(v))) % (2.0 * math.pi)
+            if cfg.planner == "model" and cfg.shape_speed:
+                late = self._qa_slow_entry(q2, v, v_entry, d, distance, to_line)
+                if late is not None:
+                    return late
             return self._coast(distance / abs(v), "into the contraction region")
         # motion against d: reverse in Qa (next to the region), elsewhere prepare for it
         if role == "Qa":
@@ -551,6 +559,34 @@ class ThreePhaseController:
         if cfg.shape_speed and to_line / abs(v) > cfg.max_slow_coast:
             return self._shaping_cycle(q2, v, -d * v_back, "speed up (coasting too slow)")
         return self._coast(to_line / abs(v), "toward the reversal quadrant")
+
+    def _qa_slow_entry(
+        self, q2: float, v: float, v_entry: float, d: int, distance: float, to_line: float
+    ) -> tuple[str, str, NDArray[np.float64]] | None:
+        """Crossing Qa at a tiny entry speed (a goal next to a singular line) would take too long.
+
+        Far from the region, speed up (eq. 9 accelerates the approach in Qa); within
+        ``qa_brake_zone`` of it, brake to the entry speed with a cycle the true model finds (the
+        four-segment mixtures brake here where eq. 9 cannot), if one gets halfway there at least.
+        None: just coast.
+        """
+        cfg = self.config
+        # brake in stages: aim at reaching the line in qa_approach_time, never below the entry speed
+        target = max(v_entry, to_line / cfg.qa_approach_time)
+        if abs(v) > 1.05 * target and to_line < cfg.qa_brake_zone:
+            cycle = 8 * self.dt
+            T2 = max(cycle, math.floor(cfg.transit_T2 / cycle) * cycle)
+            inputs, label, _ = self._cycle_for_velocity(q2, v, T2, d * target, False)
+            end = self._simulate(q2, v, inputs[None, :])[0]
+            same_quadrant = _quadrant_index(float(end[1])) == _quadrant_index(q2)
+            if abs(end[3] - d * target) <= 0.5 * abs(v - d * target) and same_quadrant:
+                return "transition", f"brake in Qa T2={T2:.3f}s {label}", inputs
+            return None
+        if distance / abs(v) > cfg.max_slow_coast and to_line > cfg.qa_brake_zone:
+            v_travel = self._back_speed(v_entry)
+            if abs(v) < 0.7 * v_travel:
+                return self._shaping_cycle(q2, v, d * v_travel, "speed up across Qa")
+        return None
 
     def _back_speed(self, v_entry: float) -> float:
         """Speed [rad/s] of the motion away from the region toward the reversal quadrant.

@@ -220,11 +220,12 @@ def test_goals_near_singular_lines_settle(q2_goal: float) -> None:
     assert t is not None and t < 140.0
 
 
-@pytest.mark.parametrize("seed", [75, 112, 122, 183])
+@pytest.mark.parametrize("seed", [75, 112, 122, 183, 100239, 100534])
 def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> None:
-    """The episodes of the 200-episode benchmark whose goals lie within 0.035 rad of a singular
-    line (they failed before the nudge, the four-segment cycles at low speed and the travel-speed
-    floor): settled with all four errors below 1e-3, and still there at the end, 10 s later or more."""
+    """Episodes of the 200- and 1000-episode evaluations whose goals lie within 0.035 rad of a
+    singular line (they failed before the nudge, the four-segment cycles at low speed, the
+    travel-speed floor and the staged braking across Qa; 100534's goal is 0.0019 rad from
+    -pi/2): settled with all four errors below 1e-3, and still there 10 s later or more."""
     states, goal, _ = run_episode(seed, 200.0)
     assert min(abs(goal[1] - k * math.pi / 2) for k in range(-2, 3)) < 0.035
     t = settle(states, goal)
