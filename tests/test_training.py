@@ -113,10 +113,14 @@ def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
     ):
         (tmp_path / algo / env_id).mkdir(parents=True)
         (tmp_path / algo / env_id / "model.zip").write_bytes(b"")
+    (tmp_path / "ppo" / "curriculum").mkdir()  # a second run of one algorithm: env id from its config
+    (tmp_path / "ppo" / "curriculum" / "model.zip").write_bytes(b"")
+    (tmp_path / "ppo" / "curriculum" / "config.yaml").write_text("env_id: Underactuated2R-v0\n")
     by_suite = {suite.name: suite_policies(suite, tmp_path) for suite in SUITES}
     random_goals = dict(by_suite["random goals"])
     assert list(random_goals)[:4] == ["reference", "paper", "zero", "random"]
     assert random_goals[f"ppo:{tmp_path}/ppo/Underactuated2R-v0/model.zip"] == "Underactuated2R-v0"
+    assert random_goals[f"ppo:{tmp_path}/ppo/curriculum/model.zip"] == "Underactuated2R-v0"
     assert random_goals[f"sac:{tmp_path}/sac/Underactuated2RGoal-v0/model.zip"] == "Underactuated2RGoal-v0"
     assert f"td3:{tmp_path}/td3/Underactuated2RPaper-v0/model.zip" in dict(by_suite["paper goal"])
     assert len(by_suite["near goals"]) == len(by_suite["random goals"])

@@ -46,8 +46,21 @@ of a start at rest), the easy end of the curriculum, where learned agents can sh
 
 
 def committed_agents(root: Path) -> list[tuple[str, str, Path]]:
-    """``(algo, env_id, model path)`` of every ``agents/<algo>/<env_id>/model.zip``."""
-    return sorted((p.parent.parent.name, p.parent.name, p) for p in root.glob("*/*/model.zip"))
+    """``(algo, env_id, model path)`` of every ``agents/<algo>/<run>/model.zip``.
+
+    The algorithm is the top folder's name; the env id comes from the run's ``config.yaml``
+    (``training.train`` writes it), else from the run folder's name.
+    """
+    import yaml
+
+    found = []
+    for path in root.glob("*/*/model.zip"):
+        config = path.with_name("config.yaml")
+        env_id = path.parent.name
+        if config.is_file():
+            env_id = str((yaml.safe_load(config.read_text()) or {}).get("env_id", env_id))
+        found.append((path.parent.parent.name, env_id, path))
+    return sorted(found)
 
 
 def suite_policies(suite: Suite, agents: Path) -> list[tuple[str, str]]:
