@@ -76,9 +76,18 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.goal[i] = dynamics.wrap_angle(goal)
         self.steps[i] = 0
 
-    def _obs(self) -> NDArray[np.float32]:
-        obs = state_to_obs(self.state, self.goal)
-        np.clip(obs, self._obs_low, self._obs_high, out=obs)
+    def _obs(self, goals_changed: bool = True) -> NDArray[np.float32]:
+        if goals_changed:  # the goal half of the observation only changes on resets
+            self._goal_obs = state_to_obs(np.zeros((self.num_envs, 4)), self.goal)[:, 6:]
+        s = self.state
+        obs = np.empty((self.num_envs, 10), dtype=np.float32)
+        obs[:, 0] = np.cos(s[:, 0])
+        obs[:, 1] = np.sin(s[:, 0])
+        obs[:, 2] = np.cos(s[:, 1])
+        obs[:, 3] = np.sin(s[:, 1])
+        obs[:, 4:6] = s[:, 2:4]
+        obs[:, 6:] = self._goal_obs
+        np.clip(obs[:, 4:6], self._obs_low[4:6], self._obs_high[4:6], out=obs[:, 4:6])
         return obs
 
     def _errors(self) -> NDArray[np.float64]:
@@ -178,4 +187,4 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             limit[resetting] = False
         self._needs_reset = terminated | truncated
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
-        return self._obs(), reward, terminated, truncated, info
+        return self._obs(goals_changed=len(resetting) > 0), reward, terminated, truncated, info
