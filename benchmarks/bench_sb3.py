@@ -1,6 +1,6 @@
 """PPO training throughput on the native vector env against DummyVecEnv of single envs.
 
-    python benchmarks/bench_sb3.py [--repeats 3] [--n-envs 16] [--timesteps 16384]
+    python -m benchmarks.bench_sb3 [--repeats 3] [--n-envs 16 256] [--rollouts 8]
 
 Same PPO hyperparameters on both; medians of alternating runs of ``model.learn``.
 """
@@ -31,17 +31,19 @@ def rate(venv: VecEnv, timesteps: int) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--n-envs", type=int, default=16)
-    parser.add_argument("--timesteps", type=int, default=16384)
+    parser.add_argument("--n-envs", type=int, nargs="+", default=[16, 256])
+    parser.add_argument("--rollouts", type=int, default=8, help="PPO rollouts (of 128 steps per env) per run")
     args = parser.parse_args()
     torch.set_num_threads(1)
     print(f"machine: {machine()}, torch {torch.__version__} (1 thread)")
-    native, dummy = [], []
-    for _ in range(args.repeats):
-        native.append(rate(NativeVecEnv(num_envs=args.n_envs, seed=0), args.timesteps))
-        dummy.append(rate(DummyVecEnv([lambda: gym.make("Underactuated2R-v0")] * args.n_envs), args.timesteps))
-    a, b = statistics.median(native), statistics.median(dummy)
-    print(f"| PPO env-steps/s, {args.n_envs} envs | NativeVecEnv {a:,.0f} | DummyVecEnv {b:,.0f} | ratio {a / b:.2f} |")
+    for n in args.n_envs:
+        timesteps = args.rollouts * 128 * n
+        native, dummy = [], []
+        for _ in range(args.repeats):
+            native.append(rate(NativeVecEnv(num_envs=n, seed=0), timesteps))
+            dummy.append(rate(DummyVecEnv([lambda: gym.make("Underactuated2R-v0")] * n), timesteps))
+        a, b = statistics.median(native), statistics.median(dummy)
+        print(f"| PPO env-steps/s, {n} envs | NativeVecEnv {a:,.0f} | DummyVecEnv {b:,.0f} | ratio {a / b:.2f} |")
 
 
 if __name__ == "__main__":

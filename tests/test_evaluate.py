@@ -100,3 +100,44 @@ def test_parse_key_values() -> None:
     }
     with pytest.raises(ValueError, match="key=value"):
         parse_key_values(["K"])
+
+
+def test_batched_rollout_equals_single_rollouts_for_the_controller() -> None:
+    import gymnasium as gym
+
+    from controllers import ThreePhaseController
+    from underactuated_env.evaluation import rollout, rollout_batch
+
+    def make() -> gym.Env:  # type: ignore[type-arg]
+        return gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=400)
+
+    seeds = [3, 4, 5]
+    envs = [make() for _ in seeds]
+    batch = rollout_batch(envs, ThreePhaseController.from_env(envs[0]), seeds)
+    for seed, traj in zip(seeds, batch, strict=True):
+        env = make()
+        single = rollout(env, ThreePhaseController.from_env(env), seed=seed)
+        np.testing.assert_array_equal(traj.states, single.states)
+        np.testing.assert_array_equal(traj.u, single.u)
+        np.testing.assert_array_equal(traj.goal, single.goal)
+
+
+def test_batched_rollout_freezes_envs_that_end_early() -> None:
+    import gymnasium as gym
+
+    from training.policies import ConstantPolicy
+    from underactuated_env.evaluation import rollout_batch
+
+    # full acceleration: the base speed passes 10 rad/s after 1 s (40 steps); a 20-step episode ends first
+    envs = [gym.make("Underactuated2R-v0", max_episode_steps=k) for k in (20, 400)]
+    short, long = rollout_batch(envs, ConstantPolicy(1.0), [0, 1])
+    assert len(short.u) == 20 and short.truncated and not short.velocity_limit_exceeded
+    assert short.terminated is False
+    assert long.velocity_limit_exceeded and long.terminated and len(long.u) < 60
+
+
+def test_results_do_not_depend_on_the_worker_count() -> None:
+    cfg = EvalConfig(policy="random", episodes=6, seed=9, horizon=3.0, hold=1.0, batch_size=2)
+    one, _ = evaluate(cfg, workers=1)
+    two, _ = evaluate(cfg, workers=2)
+    assert one == two

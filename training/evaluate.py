@@ -4,7 +4,9 @@
         --episodes 200 --seed 0 --out results/eval/reference.json
 
 Episode ``i`` resets the env with ``seed + i``, so every policy meets the same starts and
-goals. Episodes run for ``--horizon`` seconds without stopping at the first success
+goals. Episodes run in blocks of ``batch_size`` consecutive indices, stepped together with one
+batched ``predict`` per step (the blocks do not depend on ``--workers``, so neither do the results).
+Episodes run for ``--horizon`` seconds without stopping at the first success
 (``terminate_on_success=False``) so that "staying there" can be checked: an episode
 succeeds when all four errors are inside the tolerances (default 1e-3 rad, 1e-3 rad/s)
 from its settling time to its end, and it settled at least ``--hold`` seconds before the
@@ -33,7 +35,7 @@ import numpy as np
 
 import underactuated_env
 from training.policies import load_policy
-from underactuated_env.evaluation import rollout, settling_time
+from underactuated_env.evaluation import Trajectory, rollout_batch, settling_time
 from underactuated_env.io import atomic_write_text
 
 __all__ = ["EpisodeRecord", "evaluate", "main", "summarize"]
@@ -74,6 +76,8 @@ class EvalConfig:
     velocity_tolerance: float = 1e-3
     coarse_tolerance: float = 0.05
     env_kwargs: dict[str, Any] = field(default_factory=dict)
+    batch_size: int = 25
+    """Episodes stepped together, one batched ``predict`` per step (blocks of consecutive indices)."""
 
 
 def _make_env(cfg: EvalConfig) -> gym.Env[Any, Any]:
@@ -81,42 +85,53 @@ def _make_env(cfg: EvalConfig) -> gym.Env[Any, Any]:
     return gym.make(cfg.env_id, terminate_on_success=False, max_episode_steps=round(cfg.horizon / dt), **cfg.env_kwargs)
 
 
+def _blocks(episodes: Sequence[int], size: int) -> list[list[int]]:
+    """Episode indices grouped in fixed blocks of ``size`` by index (the same whatever the worker count)."""
+    by_block: dict[int, list[int]] = {}
+    for i in episodes:
+        by_block.setdefault(i // size, []).append(i)
+    return [by_block[k] for k in sorted(by_block)]
+
+
 def _run_episodes(cfg: EvalConfig, episodes: Sequence[int]) -> list[EpisodeRecord]:
     if ":" in cfg.policy:  # a torch model: one thread per worker (threads oversubscribe 2 cores badly)
         import torch
 
         torch.set_num_threads(1)
-    env = _make_env(cfg)
     records = []
-    for i in episodes:
-        seed = cfg.seed + i
-        policy = load_policy(cfg.policy, env, seed=seed)
-        traj = rollout(env, policy, seed=seed)
-        errors = traj.errors
-        t_settle = settling_time(traj.times, errors, cfg.angle_tolerance, cfg.velocity_tolerance)
-        t_coarse = settling_time(traj.times, errors, cfg.coarse_tolerance, cfg.coarse_tolerance)
-        end = float(traj.times[-1])
-        limit = traj.velocity_limit_exceeded
-        dt = float(traj.times[1] - traj.times[0]) if len(traj.times) > 1 else 0.0
-        records.append(
-            EpisodeRecord(
-                episode=i,
-                seed=seed,
-                start=traj.states[0].tolist(),
-                goal=traj.goal.tolist(),
-                success=t_settle is not None and t_settle <= end - cfg.hold and not limit,
-                settling_time=t_settle,
-                success_coarse=t_coarse is not None and t_coarse <= end - cfg.hold and not limit,
-                final_errors=errors[-1].tolist(),
-                control_effort=float(np.sum(traj.u**2) * dt),
-                max_abs_u=float(np.max(np.abs(traj.u), initial=0.0)),
-                episode_return=float(np.sum(traj.rewards)),
-                steps=len(traj.u),
-                velocity_limit_exceeded=traj.velocity_limit_exceeded,
-            )
-        )
-    env.close()
+    for block in _blocks(episodes, cfg.batch_size):
+        envs = [_make_env(cfg) for _ in block]
+        seeds = [cfg.seed + i for i in block]
+        policy = load_policy(cfg.policy, envs[0], seed=seeds[0])
+        for i, seed, traj in zip(block, seeds, rollout_batch(envs, policy, seeds), strict=True):
+            records.append(_record(cfg, i, seed, traj))
+        for env in envs:
+            env.close()
     return records
+
+
+def _record(cfg: EvalConfig, i: int, seed: int, traj: Trajectory) -> EpisodeRecord:
+    errors = traj.errors
+    t_settle = settling_time(traj.times, errors, cfg.angle_tolerance, cfg.velocity_tolerance)
+    t_coarse = settling_time(traj.times, errors, cfg.coarse_tolerance, cfg.coarse_tolerance)
+    end = float(traj.times[-1])
+    limit = traj.velocity_limit_exceeded
+    dt = float(traj.times[1] - traj.times[0]) if len(traj.times) > 1 else 0.0
+    return EpisodeRecord(
+        episode=i,
+        seed=seed,
+        start=traj.states[0].tolist(),
+        goal=traj.goal.tolist(),
+        success=t_settle is not None and t_settle <= end - cfg.hold and not limit,
+        settling_time=t_settle,
+        success_coarse=t_coarse is not None and t_coarse <= end - cfg.hold and not limit,
+        final_errors=errors[-1].tolist(),
+        control_effort=float(np.sum(traj.u**2) * dt),
+        max_abs_u=float(np.max(np.abs(traj.u), initial=0.0)),
+        episode_return=float(np.sum(traj.rewards)),
+        steps=len(traj.u),
+        velocity_limit_exceeded=traj.velocity_limit_exceeded,
+    )
 
 
 def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
@@ -152,10 +167,11 @@ def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[Ep
     load_policy(cfg.policy, env, seed=cfg.seed)
     env.close()
     indices = list(range(cfg.episodes))
-    if workers <= 1 or cfg.episodes < 2:
+    blocks = _blocks(indices, cfg.batch_size)
+    if workers <= 1 or len(blocks) < 2:
         records = _run_episodes(cfg, indices)
     else:
-        chunks = [indices[w::workers] for w in range(workers)]
+        chunks = [[i for b in blocks[w::workers] for i in b] for w in range(workers)]
         # spawn, not fork: a forked child of a process that has started torch's threads can hang
         with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
             parts = list(pool.map(_run_episodes, [cfg] * workers, chunks))
@@ -213,10 +229,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--velocity-tolerance", type=float, default=1e-3, help="[rad/s]")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
     parser.add_argument("--workers", type=int, default=1, help="processes")
+    parser.add_argument("--batch-size", type=int, default=25, help="episodes stepped together (one predict per step)")
     args = parser.parse_args(argv)
     try:
-        if args.episodes < 1:
-            raise ValueError(f"--episodes must be >= 1, got {args.episodes}")
+        if args.episodes < 1 or args.batch_size < 1:
+            raise ValueError(f"--episodes and --batch-size must be >= 1, got {args.episodes}, {args.batch_size}")
         if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
             raise ValueError(f"need horizon > hold >= 0, got horizon={args.horizon}, hold={args.hold}")
         cfg = EvalConfig(
@@ -229,6 +246,7 @@ def main(argv: list[str] | None = None) -> int:
             angle_tolerance=args.angle_tolerance,
             velocity_tolerance=args.velocity_tolerance,
             env_kwargs=parse_key_values(args.env_kwargs),
+            batch_size=args.batch_size,
         )
         t0 = time.perf_counter()
         summary, records = evaluate(cfg, workers=args.workers)

@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.observation import state_to_obs
 
-__all__ = ["Policy", "Trajectory", "goal_errors", "rollout", "settling_time"]
+__all__ = ["Policy", "Trajectory", "goal_errors", "rollout", "rollout_batch", "settling_time"]
 
 
 class Policy(Protocol):
@@ -134,3 +134,79 @@ def rollout(
         truncated=bool(truncated),
         velocity_limit_exceeded=limit,
     )
+
+
+def _stack(observations: list[Any]) -> Any:
+    if isinstance(observations[0], dict):  # the goal variant's Dict observations
+        return {key: np.stack([o[key] for o in observations]) for key in observations[0]}
+    return np.stack(observations)
+
+
+def rollout_batch(
+    envs: list[gym.Env[Any, Any]],
+    policy: Policy,
+    seeds: list[int],
+    deterministic: bool = True,
+) -> list[Trajectory]:
+    """Run one episode per env, all stepped together, with one batched ``predict`` per step.
+
+    Env ``i`` is reset with ``seeds[i]``; the policy sees the batch ``(n, ...)`` with
+    ``episode_start`` True on the first step. An env whose episode has ended stays frozen
+    (its last observation stays in the batch, its actions are ignored) until all have ended.
+    A policy that treats the envs independently (the reference controller) gives each the
+    trajectory :func:`rollout` would; a neural network may differ in the last bits of its
+    float32 arithmetic between batch sizes.
+    """
+    if len(envs) != len(seeds) or not envs:
+        raise ValueError(f"need one seed per env and at least one env, got {len(envs)} envs, {len(seeds)} seeds")
+    n = len(envs)
+    observations: list[Any] = []
+    states: list[list[NDArray[np.float64]]] = []
+    for env, seed in zip(envs, seeds, strict=True):
+        obs, info = env.reset(seed=seed)
+        observations.append(obs)
+        states.append([np.asarray(info["state"], dtype=np.float64)])
+    actions: list[list[float]] = [[] for _ in range(n)]
+    us: list[list[float]] = [[] for _ in range(n)]
+    rewards: list[list[float]] = [[] for _ in range(n)]
+    ends: list[tuple[bool, bool, bool, NDArray[np.float64]] | None] = [None] * n
+    goals = [np.asarray(env.unwrapped.goal, dtype=np.float64).copy() for env in envs]  # type: ignore[attr-defined]
+    policy_state = None
+    start = np.ones(n, dtype=bool)
+    while any(end is None for end in ends):
+        batch_actions, policy_state = policy.predict(
+            _stack(observations), state=policy_state, episode_start=start, deterministic=deterministic
+        )
+        start = np.zeros(n, dtype=bool)
+        batch_actions = np.asarray(batch_actions, dtype=np.float32).reshape(n, -1)
+        for i, env in enumerate(envs):
+            if ends[i] is not None:
+                continue
+            obs, reward, terminated, truncated, info = env.step(batch_actions[i])
+            observations[i] = obs
+            states[i].append(np.asarray(info["state"], dtype=np.float64))
+            actions[i].append(float(batch_actions[i][0]))
+            us[i].append(float(info["u"]))
+            rewards[i].append(float(reward))
+            if terminated or truncated:
+                goal = np.asarray(info["goal"], dtype=np.float64)
+                ends[i] = (bool(terminated), bool(truncated), bool(info["velocity_limit_exceeded"]), goal)
+    out = []
+    for i, env in enumerate(envs):
+        end = ends[i]
+        assert end is not None
+        dt = float(env.unwrapped.dt)  # type: ignore[attr-defined]
+        out.append(
+            Trajectory(
+                times=dt * np.arange(len(states[i]), dtype=np.float64),
+                states=np.array(states[i]),
+                goal=end[3] if len(actions[i]) else goals[i],
+                actions=np.array(actions[i]),
+                u=np.array(us[i]),
+                rewards=np.array(rewards[i]),
+                terminated=end[0],
+                truncated=end[1],
+                velocity_limit_exceeded=end[2],
+            )
+        )
+    return out
