@@ -190,10 +190,9 @@ PLAN_PHASE_STEP = 0.4
 
 
 def _plan_step(s: NDArray[np.float64], u: NDArray[np.float64], K: float, dt: float) -> NDArray[np.float64]:
-    """:func:`dynamics.step` of a batch of candidates with one substep count for all (no compaction)."""
+    """:func:`dynamics.step` of a batch of candidates with the planners' coarser substep rule."""
     speed = np.maximum(np.abs(s[:, 2]) + np.abs(u) * dt, np.abs(s[:, 3]))
-    omega = max(1.0, K) * speed + 2.0 * np.sqrt(K * np.abs(u))  # as dynamics.substeps_for
-    n = np.maximum(1, np.ceil(dt * omega / PLAN_PHASE_STEP)).astype(np.int64)
+    n = dynamics.substeps_for(speed, np.abs(u), dt, K, phase_step=PLAN_PHASE_STEP)
     return dynamics.step(s, u, K, dt, substeps=n)
 
 

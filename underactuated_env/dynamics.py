@@ -122,29 +122,36 @@ def reduced_rhs(state: ArrayLike, u: ArrayLike, K: KLike) -> FloatArray:
 # --------------------------------------------------------------------------- integration
 
 
-def substeps_for(speed: ArrayLike, u_abs: ArrayLike, dt: float, K: ArrayLike = 1.0) -> Any:
+PHASE_STEP = 0.125
+"""Largest phase advance [rad] of the q2 dynamics per substep in :func:`step`."""
+
+
+def substeps_for(
+    speed: ArrayLike, u_abs: ArrayLike, dt: float, K: ArrayLike = 1.0, phase_step: float = PHASE_STEP
+) -> Any:
     """Number of substeps :func:`step` uses for a control period (elementwise for arrays).
 
     ``speed`` is the largest joint speed [rad/s] over the period, ``u_abs`` = ``|u|``
     [rad/s^2] and ``K`` the coupling constant. The fastest phase rate of the q2 dynamics is
     bounded by ``omega = max(1, K) speed + 2 sqrt(K |u|)`` [rad/s] (the linearized elbow
     oscillates at ``sqrt(K |u|)`` at most; the coupling ``K sin(q2) dq1^2`` sweeps q2 faster
-    for large K), and each substep advances it by at most 0.125 rad, which keeps the per-step
-    error under 1e-9 rad (tested against DOP853 up to 10 rad/s, ``|u| <= 10`` rad/s^2,
-    dt = 0.025 s and K from 0.1 to 10).
+    for large K), and each substep advances it by at most ``phase_step`` rad; the default 0.125
+    keeps the per-step error under 1e-9 rad (tested against DOP853 up to 10 rad/s,
+    ``|u| <= 10`` rad/s^2, dt = 0.025 s and K from 0.1 to 10). A coarser ``phase_step`` trades
+    accuracy for speed (the controller's planners use 0.4).
     """
     K_arr = np.asarray(K, dtype=np.float64)
     omega = np.maximum(1.0, K_arr) * np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(
         K_arr * np.asarray(u_abs, dtype=np.float64)
     )
-    n = np.maximum(1, np.ceil(dt * omega / 0.125)).astype(np.int64)
+    n = np.maximum(1, np.ceil(dt * omega / phase_step)).astype(np.int64)
     return int(n) if n.ndim == 0 else n
 
 
 def _substeps_scalar(dq1: float, dq2: float, u: float, dt: float, K: float) -> int:
     speed = max(abs(dq1) + abs(u) * dt, abs(dq2))
     omega = (K if K > 1.0 else 1.0) * speed + 2.0 * math.sqrt(K * abs(u))
-    return max(1, math.ceil(dt * omega / 0.125))
+    return max(1, math.ceil(dt * omega / PHASE_STEP))
 
 
 def _rkn4(q2: Any, dq2: Any, dq1: Any, u: Any, K: Any, h: Any, sin: Trig, cos: Trig, k1: Any = None) -> tuple[Any, Any]:
@@ -287,19 +294,18 @@ def step(
     if c > 0:
         n = _friction_substeps(n, c, dt)
     h = dt / n
+
+    def substep(q2: Any, dq2: Any, w: Any, u: Any, K: Any, h: Any) -> tuple[Any, Any]:
+        if c == 0:
+            return _substep(q2, dq2, w, u, K, h, np.sin, np.cos)
+        return _substep_damped(q2, dq2, w, u, K, c, h, np.sin, np.cos)
+
     # first substep for every state, later ones only for the states that need them
-    if c == 0:
-        q2, dq2 = _substep(q2, dq2, dq1, u_arr, K_arr, h, np.sin, np.cos)
-    else:
-        q2, dq2 = _substep_damped(q2, dq2, dq1, u_arr, K_arr, c, h, np.sin, np.cos)
+    q2, dq2 = substep(q2, dq2, dq1, u_arr, K_arr, h)
     for i in range(1, int(np.max(n, initial=1))):
         idx = np.flatnonzero(n > i)
         hi = h[idx]
-        wi = dq1[idx] + (i * hi) * u_arr[idx]
-        if c == 0:
-            q2[idx], dq2[idx] = _substep(q2[idx], dq2[idx], wi, u_arr[idx], K_arr[idx], hi, np.sin, np.cos)
-        else:
-            q2[idx], dq2[idx] = _substep_damped(q2[idx], dq2[idx], wi, u_arr[idx], K_arr[idx], c, hi, np.sin, np.cos)
+        q2[idx], dq2[idx] = substep(q2[idx], dq2[idx], dq1[idx] + (i * hi) * u_arr[idx], u_arr[idx], K_arr[idx], hi)
     out = np.empty((len(u_arr), 4))
     out[:, 0] = q1 + dq1 * dt + 0.5 * u_arr * dt * dt
     out[:, 1] = q2

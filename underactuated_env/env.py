@@ -324,7 +324,10 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     # ------------------------------------------------------------------ helpers
     def _obs(self) -> NDArray[np.float32]:
-        q1, q2, dq1, dq2 = self.state.tolist()
+        return self._encode(*self.state.tolist())
+
+    def _encode(self, q1: float, q2: float, dq1: float, dq2: float) -> NDArray[np.float32]:
+        """The observation ``(10,)`` of a state given as floats (velocities clipped to the bound)."""
         v = self.max_velocity
         cg1, sg1, cg2, sg2 = self._goal_trig
         return np.array(
@@ -333,8 +336,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                 math.sin(q1),
                 math.cos(q2),
                 math.sin(q2),
-                min(max(dq1, -v), v),
-                min(max(dq2, -v), v),
+                dq1 if -v <= dq1 <= v else math.copysign(v, dq1),
+                dq2 if -v <= dq2 <= v else math.copysign(v, dq2),
                 cg1,
                 sg1,
                 cg2,
@@ -361,7 +364,10 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         }
 
     def _success(self, errors: NDArray[np.float64]) -> bool:
-        e1, e2, w1, w2 = errors.tolist()
+        return self._inside(*errors.tolist())
+
+    def _inside(self, e1: float, e2: float, w1: float, w2: float) -> bool:
+        """All four errors inside the success tolerances."""
         at, vt = self.angle_tolerance, self.velocity_tolerance
         return abs(e1) < at and abs(e2) < at and abs(w1) < vt and abs(w2) < vt
 
@@ -496,8 +502,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         )
         if limit:  # without it, ending the episode early would pay under a negative reward
             reward -= self.velocity_limit_penalty
-        at, vt = self.angle_tolerance, self.velocity_tolerance
-        success = abs(e1) < at and abs(e2) < at and abs(dq1) < vt and abs(dq2) < vt
+        success = self._inside(e1, e2, dq1, dq2)
         if success and self.success_bonus:
             reward += self.success_bonus
         info = {
@@ -509,22 +514,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             "tau": tau,
             "velocity_limit_exceeded": limit,
         }
-        cg1, sg1, cg2, sg2 = self._goal_trig
-        obs = np.array(
-            [
-                math.cos(q1),
-                math.sin(q1),
-                math.cos(q2),
-                math.sin(q2),
-                dq1 if -vmax <= dq1 <= vmax else math.copysign(vmax, dq1),
-                dq2 if -vmax <= dq2 <= vmax else math.copysign(vmax, dq2),
-                cg1,
-                sg1,
-                cg2,
-                sg2,
-            ],
-            dtype=np.float32,
-        )
+        obs = self._encode(q1, q2, dq1, dq2)
         if self.disturbed:
             self._obs_queue.append(self._measure(obs))
             obs = self._obs_queue[0].copy()  # the measurement from observation_delay steps ago
