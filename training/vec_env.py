@@ -51,13 +51,14 @@ class NativeVecEnv(VecEnv):
         obs, rewards, terminated, truncated, info = self.venv.step(self._actions)
         dones = terminated | truncated
         infos: list[dict[str, Any]] = [{"is_success": bool(s)} for s in info["is_success"]]
-        for i in np.flatnonzero(dones):
+        ended = np.flatnonzero(dones)
+        for i in ended:
             infos[i]["terminal_observation"] = obs[i].copy()
             infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
-            self.venv._draw(int(i))  # reset now (SB3 semantics), not on the next step
-        if dones.any():
+        if len(ended):
+            self.venv._draw(ended)  # reset now (SB3 semantics), not on the next step
             self.venv._needs_reset[dones] = False
-            obs = self.venv._obs()
+            obs = self.venv._obs(goals_changed=ended)
         return obs, rewards.astype(np.float32), dones, infos
 
     def close(self) -> None:

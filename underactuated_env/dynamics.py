@@ -25,7 +25,9 @@ Full model (paper, Sect. 2.1): ``B(q) ddq + h(q, dq) = (tau, 0)`` with joint 2 p
 
 from __future__ import annotations
 
+import importlib
 import math
+import os
 from collections.abc import Callable
 from typing import Any
 
@@ -34,18 +36,31 @@ from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env.params import ArmParameters
 
+_kernels: Any
+try:  # the optional compiled kernels (underactuated_env/_kernels.c): same results, bit for bit
+    _kernels = importlib.import_module("underactuated_env._kernels")
+except ImportError:  # pragma: no cover - the extension was not built
+    _kernels = None
+if os.environ.get("UNDERACTUATED_ENV_NO_KERNELS"):  # force the numpy implementation
+    _kernels = None
+
 __all__ = [
     "STATE_DIM",
     "angular_momentum",
     "full_rhs",
+    "get_num_threads",
     "h_vector",
     "inertia_matrix",
+    "kernels_available",
     "kinetic_energy",
     "linearizing_torque",
     "linearizing_torque_scalar",
     "paper_to_state",
     "passive_acceleration",
     "reduced_rhs",
+    "set_num_threads",
+    "sincos",
+    "sincos_scalar",
     "state_to_paper",
     "step",
     "step_scalar",
@@ -65,6 +80,44 @@ def wrap_angle(angle: ArrayLike) -> FloatArray:
     a = np.asarray(angle, dtype=np.float64)
     inside = (a >= -np.pi) & (a < np.pi)
     return np.where(inside, a, np.mod(a + np.pi, 2.0 * np.pi) - np.pi)
+
+
+def kernels_available() -> bool:
+    """Whether the compiled kernels are in use (they are built at install where a C compiler is found).
+
+    Without them every function computes the same results with numpy, only slower. Setting the
+    environment variable ``UNDERACTUATED_ENV_NO_KERNELS=1`` before the import turns them off.
+    """
+    return _kernels is not None
+
+
+def set_num_threads(threads: int) -> None:
+    """Threads the compiled kernels split a batch of at least 8192 states across (default: the CPUs
+    this process may run on, or ``UNDERACTUATED_ENV_THREADS``). Results do not depend on it.
+
+    Raises:
+        ValueError: unless ``1 <= threads <= 64``.
+    """
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 64:
+        raise ValueError(f"threads must be an int between 1 and 64, got {threads!r}")
+    if _kernels is not None:
+        _kernels.set_num_threads(threads)
+
+
+def get_num_threads() -> int:
+    """Threads the compiled kernels use for large batches (1 without the kernels)."""
+    return int(_kernels.get_num_threads()) if _kernels is not None else 1
+
+
+def _default_threads() -> int:
+    env = os.environ.get("UNDERACTUATED_ENV_THREADS")
+    if env:
+        try:
+            return int(env)
+        except ValueError:
+            raise ValueError(f"UNDERACTUATED_ENV_THREADS must be an int between 1 and 64, got {env!r}") from None
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(64, cpus))
 
 
 def state_to_paper(state: ArrayLike) -> FloatArray:
@@ -144,37 +197,256 @@ def substeps_for(
     omega = np.maximum(1.0, K_arr) * np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(
         K_arr * np.asarray(u_abs, dtype=np.float64)
     )
-    n = np.maximum(1, np.ceil(dt * omega / phase_step)).astype(np.int64)
+    n = np.ceil(dt * omega / phase_step)
+    n = np.where((n > 1.0) & (n < 9.0e18), n, 1.0).astype(np.int64)  # a non-finite state: one substep
     return int(n) if n.ndim == 0 else n
 
 
 def _substeps_scalar(dq1: float, dq2: float, u: float, dt: float, K: float) -> int:
     speed = max(abs(dq1) + abs(u) * dt, abs(dq2))
     omega = (K if K > 1.0 else 1.0) * speed + 2.0 * math.sqrt(K * abs(u))
-    return max(1, math.ceil(dt * omega / PHASE_STEP))
+    n = dt * omega / PHASE_STEP
+    return math.ceil(n) if 1.0 < n < 9.0e18 else 1  # a non-finite state: one substep
 
 
-def _rkn4(q2: Any, dq2: Any, dq1: Any, u: Any, K: Any, h: Any, sin: Trig, cos: Trig, k1: Any = None) -> tuple[Any, Any]:
-    """One classical 4th-order Runge-Kutta-Nystrom step of ``ddq2 = F(t, q2)``.
+SINCOS_MAX_ARG = 1.0e5
+"""Largest ``|x|`` [rad] for which the integrator's :func:`_sincos` reduces ``x`` itself (libm beyond)."""
+_TWO_OVER_PI = float.fromhex("0x1.45f306dc9c883p-1")
+_PIO2_1 = float.fromhex("0x1.921fb548p+0")  # pi/2 in three parts: 30, 30 and 53 bits
+_PIO2_2 = float.fromhex("-0x1.de973dc8p-31")
+_PIO2_3 = float.fromhex("-0x1.9d9cceba3f91fp-62")
+_ROUND_MAGIC = float.fromhex("0x1.8p52")  # (v + M) - M rounds v to the nearest integer, ties to even
 
-    ``F`` does not depend on dq2, which is what lets RKN use three evaluations; the base
-    velocity is the exact ``dq1 + u t`` of the double integrator. ``k1``, if given, is
-    ``F`` at the start (shared by the two steps that start from the same point).
+
+def _sincos_reduced(x: Any) -> tuple[Any, Any]:
+    """``sin x, cos x`` for ``|x| <= SINCOS_MAX_ARG``, floats or arrays; within 2 ulp of libm.
+
+    Cody-Waite reduction by pi/2 (``k P1``, ``k P2`` exact) and Taylor polynomials on
+    [-pi/4, pi/4] (truncation below 1e-19). Plain multiply-adds and selections, so the compiled
+    kernels evaluate it in SIMD lanes, and every implementation gets the same bits.
     """
-    if k1 is None:
-        k1 = _accel(q2, dq1, u, K, sin, cos)
-    k2 = _accel(q2 + 0.5 * h * dq2 + (h * h / 8.0) * k1, dq1 + 0.5 * h * u, u, K, sin, cos)
-    k3 = _accel(q2 + h * dq2 + (h * h / 2.0) * k2, dq1 + h * u, u, K, sin, cos)
-    return q2 + h * dq2 + (h * h / 6.0) * (k1 + 2.0 * k2), dq2 + (h / 6.0) * (k1 + 4.0 * k2 + k3)
+    k = (x * _TWO_OVER_PI + _ROUND_MAGIC) - _ROUND_MAGIC
+    r = ((x - k * _PIO2_1) - k * _PIO2_2) - k * _PIO2_3
+    r2 = r * r
+    sp = r + (r * r2) * (
+        -1.0 / 6.0
+        + r2
+        * (
+            1.0 / 120.0
+            + r2
+            * (
+                -1.0 / 5040.0
+                + r2
+                * (
+                    1.0 / 362880.0
+                    + r2
+                    * (
+                        -1.0 / 39916800.0
+                        + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0)))
+                    )
+                )
+            )
+        )
+    )
+    cp = 1.0 + r2 * (
+        -0.5
+        + r2
+        * (
+            1.0 / 24.0
+            + r2
+            * (
+                -1.0 / 720.0
+                + r2
+                * (
+                    1.0 / 40320.0
+                    + r2
+                    * (
+                        -1.0 / 3628800.0
+                        + r2
+                        * (
+                            1.0 / 479001600.0
+                            + r2
+                            * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0 + r2 * (-1.0 / 6402373705728000.0)))
+                        )
+                    )
+                )
+            )
+        )
+    )
+    k4 = k * 0.25
+    t = (k4 + _ROUND_MAGIC) - _ROUND_MAGIC
+    if isinstance(x, float):
+        q = k - 4.0 * (t - 1.0 if t > k4 else t)  # k mod 4 (floor), exactly
+        if q == 0.0:
+            return sp, cp
+        if q == 1.0:
+            return cp, -sp
+        if q == 2.0:
+            return -sp, -cp
+        return -cp, sp
+    q = k - 4.0 * np.where(t > k4, t - 1.0, t)
+    quadrant = [q == 0.0, q == 1.0, q == 2.0]
+    return np.select(quadrant, [sp, cp, -sp], -cp), np.select(quadrant, [cp, -sp, -cp], sp)
 
 
-def _substep(q2: Any, dq2: Any, w: Any, u: Any, K: Any, h: Any, sin: Trig, cos: Trig) -> tuple[Any, Any]:
-    """One Richardson-extrapolated RKN substep (6th order): one step of h against two of h/2."""
-    k1 = _accel(q2, w, u, K, sin, cos)
-    coarse_q2, coarse_dq2 = _rkn4(q2, dq2, w, u, K, h, sin, cos, k1)
-    half_q2, half_dq2 = _rkn4(q2, dq2, w, u, K, 0.5 * h, sin, cos, k1)
-    half_q2, half_dq2 = _rkn4(half_q2, half_dq2, w + 0.5 * h * u, u, K, 0.5 * h, sin, cos)
-    return half_q2 + (half_q2 - coarse_q2) / 15.0, half_dq2 + (half_dq2 - coarse_dq2) / 15.0
+def sincos(x: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """``sin x, cos x`` of angles ``x`` [rad] (any shape) as the whole project computes them.
+
+    The integrator, the observation encoders and the compiled kernels all use this one
+    function (within 2 ulp of libm), so their results agree bit for bit.
+    """
+    a = np.asarray(x, dtype=np.float64)
+    if _kernels is not None:
+        sn, cs = np.empty(a.shape), np.empty(a.shape)
+        _kernels.sincos_batch(np.ascontiguousarray(a), sn, cs)
+        return sn, cs
+    sn, cs = _sincos_array(a.reshape(-1))
+    return sn.reshape(a.shape), cs.reshape(a.shape)
+
+
+def sincos_scalar(x: float) -> tuple[float, float]:
+    """:func:`sincos` of one float."""
+    if _kernels is not None:
+        return _kernels.sincos(x)
+    return _sincos_scalar(x)
+
+
+def _sincos_scalar(x: float) -> tuple[float, float]:
+    """``sin x, cos x`` as the integrator computes them: :func:`_sincos_reduced`, libm for huge ``|x|``."""
+    if abs(x) <= SINCOS_MAX_ARG:
+        return _sincos_reduced(x)
+    return math.sin(x), math.cos(x)
+
+
+def _sincos_array(x: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """:func:`_sincos_scalar` elementwise."""
+    near = np.abs(x) <= SINCOS_MAX_ARG
+    sn, cs = _sincos_reduced(np.where(near, x, 0.0))
+    if not np.all(near):
+        far = ~near
+        sn[far], cs[far] = np.sin(x[far]), np.cos(x[far])
+    return sn, cs
+
+
+ROT_MAX = 0.75
+"""Largest offset ``|d|`` [rad] from a substep's start angle for which the integrator gets
+``sin, cos`` at ``q2 + d`` by rotation (:func:`_rotate`) instead of from libm."""
+
+
+def _rotate(S: Any, C: Any, d: Any) -> tuple[Any, Any]:
+    """``sin(Q + d), cos(Q + d)`` from ``S = sin Q``, ``C = cos Q`` and Taylor polynomials in ``d``.
+
+    ``sin d`` to ``d^15`` and ``cos d - 1`` to ``d^16``: truncation below 3e-17 for ``|d| <= ROT_MAX``.
+    A multiply-add chain instead of two libm calls (the compiled kernels run it in SIMD lanes);
+    every implementation evaluates exactly this expression, so all give the same bits.
+    """
+    d2 = d * d
+    sp = d + (d * d2) * (
+        -1.0 / 6.0
+        + d2
+        * (
+            1.0 / 120.0
+            + d2
+            * (
+                -1.0 / 5040.0
+                + d2
+                * (
+                    1.0 / 362880.0
+                    + d2 * (-1.0 / 39916800.0 + d2 * (1.0 / 6227020800.0 + d2 * (-1.0 / 1307674368000.0)))
+                )
+            )
+        )
+    )
+    cm = d2 * (
+        -0.5
+        + d2
+        * (
+            1.0 / 24.0
+            + d2
+            * (
+                -1.0 / 720.0
+                + d2
+                * (
+                    1.0 / 40320.0
+                    + d2
+                    * (
+                        -1.0 / 3628800.0
+                        + d2 * (1.0 / 479001600.0 + d2 * (-1.0 / 87178291200.0 + d2 * (1.0 / 20922789888000.0)))
+                    )
+                )
+            )
+        )
+    )
+    return S + (S * cm + C * sp), C + (C * cm - S * sp)
+
+
+def _trig_scalar(Q: float, S: float, C: float, d: float) -> tuple[float, float]:
+    """``sin, cos`` at ``Q + d``: the rotation for ``|d| <= ROT_MAX``, libm beyond."""
+    if abs(d) <= ROT_MAX:
+        return _rotate(S, C, d)
+    return _sincos_scalar(Q + d)
+
+
+def _trig_array(Q: FloatArray, S: FloatArray, C: FloatArray, d: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """:func:`_trig_scalar` elementwise."""
+    sn, cs = _rotate(S, C, d)
+    far = np.abs(d) > ROT_MAX
+    if np.any(far):
+        sn[far], cs[far] = _sincos_array(Q[far] + d[far])
+    return sn, cs
+
+
+def _substep(q2: Any, dq2: Any, w: Any, u: Any, K: Any, h: Any, sincos: Any, trig: Any) -> tuple[Any, Any]:
+    """One Richardson-extrapolated RKN substep (6th order) of ``ddq2 = F(t, q2)``.
+
+    A classical 4th-order Runge-Kutta-Nystrom step of ``h`` against two of ``h / 2``, each
+    three evaluations of ``F`` (RKN applies as ``F`` does not depend on dq2; the base velocity
+    is the exact ``w + u t`` of the double integrator), the first shared: eight in all.
+    ``sincos`` (:func:`_sincos_scalar` or :func:`_sincos_array`) runs once, at the start angle;
+    the stages get theirs from ``trig`` (:func:`_trig_scalar` or :func:`_trig_array`), by rotation. The compiled kernel
+    (``_kernels.c``) performs the same operations in the same order.
+    """
+    Q, V = q2, dq2
+    S, C = sincos(Q)
+    negK = -K
+    k1 = negK * S * w * w - (1.0 + K * C) * u
+    # one step of h
+    d = 0.5 * h * V + (h * h / 8.0) * k1
+    y = w + 0.5 * h * u
+    sn, cs = trig(Q, S, C, d)
+    k2 = negK * sn * y * y - (1.0 + K * cs) * u
+    d = h * V + (h * h / 2.0) * k2
+    y = w + h * u
+    sn, cs = trig(Q, S, C, d)
+    k3 = negK * sn * y * y - (1.0 + K * cs) * u
+    coarse_q2 = Q + (h * V + (h * h / 6.0) * (k1 + 2.0 * k2))
+    coarse_dq2 = V + (h / 6.0) * (k1 + 4.0 * k2 + k3)
+    # two steps of h / 2 (offsets from Q throughout)
+    g = 0.5 * h
+    d = 0.5 * g * V + (g * g / 8.0) * k1
+    y = w + 0.5 * g * u
+    sn, cs = trig(Q, S, C, d)
+    k2 = negK * sn * y * y - (1.0 + K * cs) * u
+    d = g * V + (g * g / 2.0) * k2
+    y = w + g * u
+    sn, cs = trig(Q, S, C, d)
+    k3 = negK * sn * y * y - (1.0 + K * cs) * u
+    da = g * V + (g * g / 6.0) * (k1 + 2.0 * k2)
+    a_dq2 = V + (g / 6.0) * (k1 + 4.0 * k2 + k3)
+    w2 = w + 0.5 * h * u
+    sn, cs = trig(Q, S, C, da)
+    k1 = negK * sn * w2 * w2 - (1.0 + K * cs) * u
+    d = da + 0.5 * g * a_dq2 + (g * g / 8.0) * k1
+    y = w2 + 0.5 * g * u
+    sn, cs = trig(Q, S, C, d)
+    k2 = negK * sn * y * y - (1.0 + K * cs) * u
+    d = da + g * a_dq2 + (g * g / 2.0) * k2
+    y = w2 + g * u
+    sn, cs = trig(Q, S, C, d)
+    k3 = negK * sn * y * y - (1.0 + K * cs) * u
+    b_q2 = Q + (da + (g * a_dq2 + (g * g / 6.0) * (k1 + 2.0 * k2)))
+    b_dq2 = a_dq2 + (g / 6.0) * (k1 + 4.0 * k2 + k3)
+    return b_q2 + (b_q2 - coarse_q2) / 15.0, b_dq2 + (b_dq2 - coarse_dq2) / 15.0
 
 
 def _rk4_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: Trig, cos: Trig) -> tuple[Any, Any]:
@@ -195,48 +467,6 @@ def _substep_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, s
     half_q2, half_dq2 = _rk4_damped(q2, dq2, w, u, K, c, 0.5 * h, sin, cos)
     half_q2, half_dq2 = _rk4_damped(half_q2, half_dq2, w + 0.5 * h * u, u, K, c, 0.5 * h, sin, cos)
     return half_q2 + (half_q2 - coarse_q2) / 15.0, half_dq2 + (half_dq2 - coarse_dq2) / 15.0
-
-
-def _substep_flat(q2: float, dq2: float, w: float, u: float, K: float, h: float) -> tuple[float, float]:
-    """:func:`_substep` on floats with its calls written out (the single env's hot loop).
-
-    The same operations in the same order as ``_substep`` -> ``_rkn4`` -> ``_accel``, so the
-    result is bit for bit the batched one (tested); only the Python call overhead is gone.
-    """
-    sin, cos = math.sin, math.cos
-    negK = -K
-    # k1 at the start, shared by the full step and the first half step
-    k1 = negK * sin(q2) * w * w - (1.0 + K * cos(q2)) * u
-    # one step of h
-    x = q2 + 0.5 * h * dq2 + (h * h / 8.0) * k1
-    y = w + 0.5 * h * u
-    k2 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
-    x = q2 + h * dq2 + (h * h / 2.0) * k2
-    y = w + h * u
-    k3 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
-    coarse_q2 = q2 + h * dq2 + (h * h / 6.0) * (k1 + 2.0 * k2)
-    coarse_dq2 = dq2 + (h / 6.0) * (k1 + 4.0 * k2 + k3)
-    # two steps of h / 2
-    g = 0.5 * h
-    x = q2 + 0.5 * g * dq2 + (g * g / 8.0) * k1
-    y = w + 0.5 * g * u
-    k2 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
-    x = q2 + g * dq2 + (g * g / 2.0) * k2
-    y = w + g * u
-    k3 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
-    a_q2 = q2 + g * dq2 + (g * g / 6.0) * (k1 + 2.0 * k2)
-    a_dq2 = dq2 + (g / 6.0) * (k1 + 4.0 * k2 + k3)
-    w2 = w + 0.5 * h * u
-    k1 = negK * sin(a_q2) * w2 * w2 - (1.0 + K * cos(a_q2)) * u
-    x = a_q2 + 0.5 * g * a_dq2 + (g * g / 8.0) * k1
-    y = w2 + 0.5 * g * u
-    k2 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
-    x = a_q2 + g * a_dq2 + (g * g / 2.0) * k2
-    y = w2 + g * u
-    k3 = negK * sin(x) * y * y - (1.0 + K * cos(x)) * u
-    b_q2 = a_q2 + g * a_dq2 + (g * g / 6.0) * (k1 + 2.0 * k2)
-    b_dq2 = a_dq2 + (g / 6.0) * (k1 + 4.0 * k2 + k3)
-    return b_q2 + (b_q2 - coarse_q2) / 15.0, b_dq2 + (b_dq2 - coarse_dq2) / 15.0
 
 
 def _friction_substeps(n: Any, c: float, dt: float) -> Any:
@@ -282,8 +512,11 @@ def step(
     K_arr = np.broadcast_to(np.asarray(K, dtype=np.float64), batch).reshape(-1)
     q1, q2, dq1, dq2 = flat[:, 0], flat[:, 1], flat[:, 2], flat[:, 3]
     if substeps is None:
-        speed = np.maximum(np.abs(dq1) + np.abs(u_arr) * dt, np.abs(dq2))
-        n = np.atleast_1d(substeps_for(speed, np.abs(u_arr), dt, K_arr))
+        if friction == 0 and _kernels is not None:  # the kernel chooses the substeps itself
+            n = np.zeros(0, dtype=np.int64)
+        else:
+            speed = np.maximum(np.abs(dq1) + np.abs(u_arr) * dt, np.abs(dq2))
+            n = np.atleast_1d(substeps_for(speed, np.abs(u_arr), dt, K_arr))
     else:
         if np.any(np.asarray(substeps) < 1):
             raise ValueError(f"substeps must be >= 1, got {substeps}")
@@ -291,13 +524,24 @@ def step(
     c = float(friction)
     if not math.isfinite(c) or c < 0:
         raise ValueError(f"friction must be a finite number >= 0, got {friction!r}")
+    if c == 0 and _kernels is not None:
+        out = np.empty((len(u_arr), 4))
+        _kernels.step_batch(
+            np.ascontiguousarray(flat),
+            np.ascontiguousarray(u_arr),
+            np.ascontiguousarray(K_arr),
+            None if substeps is None else np.ascontiguousarray(n, dtype=np.int64),
+            float(dt),
+            out,
+        )
+        return out.reshape(*batch, 4)
     if c > 0:
         n = _friction_substeps(n, c, dt)
     h = dt / n
 
     def substep(q2: Any, dq2: Any, w: Any, u: Any, K: Any, h: Any) -> tuple[Any, Any]:
         if c == 0:
-            return _substep(q2, dq2, w, u, K, h, np.sin, np.cos)
+            return _substep(q2, dq2, w, u, K, h, _sincos_array, _trig_array)
         return _substep_damped(q2, dq2, w, u, K, c, h, np.sin, np.cos)
 
     # first substep for every state, later ones only for the states that need them
@@ -321,12 +565,14 @@ def step_scalar(
 
     Returns ``(q1, q2, dq1, dq2)`` after one period [rad, rad, rad/s, rad/s].
     """
+    if friction == 0.0 and _kernels is not None:
+        return _kernels.step_scalar(q1, q2, dq1, dq2, u, K, dt)
     n = _substeps_scalar(dq1, dq2, u, dt, K)
     if friction == 0.0:
         h = dt / n
         for i in range(n):
             w = dq1 + (i * h) * u
-            q2, dq2 = _substep_flat(q2, dq2, w, u, K, h)
+            q2, dq2 = _substep(q2, dq2, w, u, K, h, _sincos_scalar, _trig_scalar)
     else:
         if not math.isfinite(friction) or friction < 0:
             raise ValueError(f"friction must be a finite number >= 0, got {friction!r}")
@@ -441,3 +687,7 @@ def angular_momentum(state: ArrayLike, params: ArmParameters) -> FloatArray:
     s = np.asarray(state, dtype=np.float64)
     B = inertia_matrix(s[..., 1], params)
     return B[..., 0, 0] * s[..., 2] + B[..., 0, 1] * s[..., 3]
+
+
+if _kernels is not None:
+    _kernels.set_num_threads(_default_threads())

@@ -330,12 +330,14 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         """The observation ``(10,)`` of a state given as floats (velocities clipped to the bound)."""
         v = self.max_velocity
         cg1, sg1, cg2, sg2 = self._goal_trig
+        s1, c1 = dynamics.sincos_scalar(q1)
+        s2, c2 = dynamics.sincos_scalar(q2)
         return np.array(
             [
-                math.cos(q1),
-                math.sin(q1),
-                math.cos(q2),
-                math.sin(q2),
+                c1,
+                s1,
+                c2,
+                s2,
                 dq1 if -v <= dq1 <= v else math.copysign(v, dq1),
                 dq2 if -v <= dq2 <= v else math.copysign(v, dq2),
                 cg1,
@@ -390,15 +392,40 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     def sample_start_and_goal(self, rng: np.random.Generator) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """A start state ``(4,)`` and goal ``(2,)`` as ``reset`` draws them (the vector env calls it too)."""
-        v = self.init_velocity_range
-        state = np.concatenate([rng.uniform(-np.pi, np.pi, size=2), rng.uniform(-v, v, size=2)])
+        q1, q2, dq1, dq2, g1, g2 = self._sample_floats(rng)
+        return np.array([q1, q2, dq1, dq2]), np.array([g1, g2])
+
+    def _sample_floats(self, rng: np.random.Generator) -> tuple[float, float, float, float, float, float]:
+        """:meth:`sample_start_and_goal` as floats ``(q1, q2, dq1, dq2, g1, g2)``, from one call of the generator."""
+        return self._scale_draws(*rng.random(self._draws_per_reset).tolist())
+
+    @property
+    def _draws_per_reset(self) -> int:
+        return 4 if self._fixed_goal is not None else 6
+
+    def _scale_draws(self, *r: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
+        """Start and goal ``(q1, q2, dq1, dq2, g1, g2)`` from uniform draws ``r`` in [0, 1) (floats or arrays).
+
+        ``Generator.uniform(low, high)`` is ``low + (high - low) * rng.random()``, one double each;
+        drawing the doubles at once and scaling them here gives the same numbers, bit for bit
+        (tested), at a fraction of the cost of several ``uniform`` calls. The vector env scales
+        the draws of many sub-envs at once with the same expressions.
+        """
+        pi, v = math.pi, self.init_velocity_range
+        q1 = -pi + (pi - -pi) * r[0]
+        q2 = -pi + (pi - -pi) * r[1]
+        dq1 = -v + (v - -v) * r[2]
+        dq2 = -v + (v - -v) * r[3]
         if self._fixed_goal is not None:
-            goal = self._fixed_goal.copy()
+            g1, g2 = self._fixed_goal.tolist()
         elif self.goal_range is None:
-            goal = rng.uniform(-np.pi, np.pi, size=2)
+            g1 = -pi + (pi - -pi) * r[4]
+            g2 = -pi + (pi - -pi) * r[5]
         else:
-            goal = state[:2] + rng.uniform(-self.goal_range, self.goal_range, size=2)
-        return state, goal
+            gr = self.goal_range
+            g1 = q1 + (-gr + (gr - -gr) * r[4])
+            g2 = q2 + (-gr + (gr - -gr) * r[5])
+        return q1, q2, dq1, dq2, g1, g2
 
     # ------------------------------------------------------------------ API
     def reset(
@@ -428,7 +455,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.goal = dynamics.wrap_angle(goal)
         g1, g2 = self.goal.tolist()
         self._goal_floats = (g1, g2)
-        self._goal_trig = (math.cos(g1), math.sin(g1), math.cos(g2), math.sin(g2))
+        (sg1, cg1), (sg2, cg2) = dynamics.sincos_scalar(g1), dynamics.sincos_scalar(g2)
+        self._goal_trig = (cg1, sg1, cg2, sg2)
         self._t = 0
         obs = self._obs()
         if self.disturbed:

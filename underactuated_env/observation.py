@@ -7,13 +7,17 @@
 
 Angles enter as (cos, sin) so the observation is continuous on the torus; the goal is a
 rest configuration (zero goal velocities). :func:`obs_to_state` inverts the encoding, so
-a policy that sees only observations has the full state and goal.
+a policy that sees only observations has the full state and goal. Sines and cosines come
+from :func:`underactuated_env.dynamics.sincos` (within 2 ulp of libm, the same bits in every
+implementation).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from underactuated_env.dynamics import sincos
 
 __all__ = ["OBS_DIM", "obs_to_state", "state_to_obs"]
 
@@ -26,16 +30,20 @@ def state_to_obs(state: ArrayLike, goal: ArrayLike) -> NDArray[np.float32]:
     g = np.asarray(goal, dtype=np.float64)
     shape = np.broadcast_shapes(s.shape[:-1], g.shape[:-1])
     obs = np.empty((*shape, OBS_DIM), dtype=np.float32)
-    obs[..., 0] = np.cos(s[..., 0])
-    obs[..., 1] = np.sin(s[..., 0])
-    obs[..., 2] = np.cos(s[..., 1])
-    obs[..., 3] = np.sin(s[..., 1])
+    s1, c1 = sincos(s[..., 0])
+    s2, c2 = sincos(s[..., 1])
+    g1s, g1c = sincos(g[..., 0])
+    g2s, g2c = sincos(g[..., 1])
+    obs[..., 0] = c1
+    obs[..., 1] = s1
+    obs[..., 2] = c2
+    obs[..., 3] = s2
     obs[..., 4] = s[..., 2]
     obs[..., 5] = s[..., 3]
-    obs[..., 6] = np.cos(g[..., 0])
-    obs[..., 7] = np.sin(g[..., 0])
-    obs[..., 8] = np.cos(g[..., 1])
-    obs[..., 9] = np.sin(g[..., 1])
+    obs[..., 6] = g1c
+    obs[..., 7] = g1s
+    obs[..., 8] = g2c
+    obs[..., 9] = g2s
     return obs
 
 

@@ -66,25 +66,52 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self._needs_reset = np.zeros(num_envs, dtype=bool)
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
         self._obs_low, self._obs_high = t._obs_low, t._obs_high
+        self._goal_obs = np.zeros((num_envs, 4), dtype=np.float32)
+        self._params = (
+            float(t.K), float(t.dt), float(t.u_max), float(t.max_velocity), float(t.angle_tolerance),
+            float(t.velocity_tolerance), float(t.angle_weight), float(t.velocity_weight), float(t.action_weight),
+            float(t.velocity_limit_penalty), float(t.success_bonus),
+        )  # fmt: skip
+        self._obs_bounds = (
+            float(self._obs_low[4]),
+            float(self._obs_high[4]),
+            float(self._obs_low[5]),
+            float(self._obs_high[5]),
+        )
 
     # ------------------------------------------------------------------ helpers
-    def _draw(self, i: int) -> None:
-        """Reset sub-env ``i`` from its own generator, drawing exactly what the single env draws."""
-        state, goal = self._template.sample_start_and_goal(self._rngs[i])
-        state[:2] = dynamics.wrap_angle(state[:2])
-        self.state[i] = state
-        self.goal[i] = dynamics.wrap_angle(goal)
-        self.steps[i] = 0
+    def _draw(self, indices: NDArray[np.intp]) -> None:
+        """Reset the sub-envs ``indices``, each from its own generator, drawing exactly what the single env draws."""
+        if len(indices) == 0:
+            return
+        t = self._template
+        k = t._draws_per_reset
+        r = np.array([self._rngs[i].random(k) for i in indices]).reshape(len(indices), k)
+        q1, q2, dq1, dq2, g1, g2 = t._scale_draws(*r.T)  # the single env's arithmetic, on columns
+        self.state[indices, 0] = dynamics.wrap_angle(q1)
+        self.state[indices, 1] = dynamics.wrap_angle(q2)
+        self.state[indices, 2] = dq1
+        self.state[indices, 3] = dq2
+        self.goal[indices, 0] = dynamics.wrap_angle(g1)
+        self.goal[indices, 1] = dynamics.wrap_angle(g2)
+        self.steps[indices] = 0
 
-    def _obs(self, goals_changed: bool = True) -> NDArray[np.float32]:
-        if goals_changed:  # the goal half of the observation only changes on resets
+    def _obs(self, goals_changed: NDArray[np.intp] | None = None) -> NDArray[np.float32]:
+        """Observations ``(N, 10)``; ``goals_changed`` lists the sub-envs whose goal changed (None: all)."""
+        # the goal half of the observation only changes on resets
+        if goals_changed is None:
             self._goal_obs = state_to_obs(np.zeros((self.num_envs, 4)), self.goal)[:, 6:]
+        elif len(goals_changed):
+            rows = self.goal[goals_changed]
+            self._goal_obs[goals_changed] = state_to_obs(np.zeros((len(rows), 4)), rows)[:, 6:]
         s = self.state
         obs = np.empty((self.num_envs, 10), dtype=np.float32)
-        obs[:, 0] = np.cos(s[:, 0])
-        obs[:, 1] = np.sin(s[:, 0])
-        obs[:, 2] = np.cos(s[:, 1])
-        obs[:, 3] = np.sin(s[:, 1])
+        s1, c1 = dynamics.sincos(s[:, 0])
+        s2, c2 = dynamics.sincos(s[:, 1])
+        obs[:, 0] = c1
+        obs[:, 1] = s1
+        obs[:, 2] = c2
+        obs[:, 3] = s2
         obs[:, 4:6] = s[:, 2:4]
         obs[:, 6:] = self._goal_obs
         np.clip(obs[:, 4:6], self._obs_low[4:6], self._obs_high[4:6], out=obs[:, 4:6])
@@ -125,8 +152,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         unknown = set(options) - {"state", "goal"}
         if unknown:
             raise ValueError(f"unknown reset options {sorted(unknown)}; expected 'state' and/or 'goal'")
-        for i in range(self.num_envs):
-            self._draw(i)
+        self._draw(np.arange(self.num_envs))
         for key, width, target in (("state", 4, self.state), ("goal", 2, self.goal)):
             if key in options:
                 value = np.broadcast_to(np.asarray(options[key], dtype=np.float64), (self.num_envs, width))
@@ -148,6 +174,8 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             raise ValueError(f"actions must have shape ({self.num_envs}, 1), got {a.shape}")
         if not np.all(np.isfinite(a)):
             raise ValueError(f"actions contain NaN or inf at envs {np.flatnonzero(~np.isfinite(a[:, 0])).tolist()}")
+        if dynamics._kernels is not None:
+            return self._step_compiled(np.ascontiguousarray(a[:, 0]))
         t = self._template
         a_clipped = np.clip(a[:, 0], -1.0, 1.0)
         u = a_clipped * self.u_max
@@ -168,23 +196,72 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         if t.success_bonus:
             reward = reward + np.where(success, t.success_bonus, 0.0)
         terminated = limit | (success if t.terminate_on_success else False)
+        truncated = self._truncated()
+        resetting = self._autoreset(e, reward, terminated, truncated, success, limit)
+        info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
+        return self._obs(goals_changed=resetting), reward, terminated, truncated, info
+
+    def _truncated(self) -> NDArray[np.bool_]:
         self.steps += 1
-        truncated = (
-            self.steps >= self.max_episode_steps
-            if self.max_episode_steps is not None
-            else np.zeros(self.num_envs, dtype=bool)
-        )
-        # NEXT_STEP autoreset: the envs that ended last step restart now, with nothing else happening
+        if self.max_episode_steps is None:
+            return np.zeros(self.num_envs, dtype=bool)
+        return self.steps >= self.max_episode_steps
+
+    def _autoreset(
+        self,
+        e: NDArray[np.float64],
+        reward: NDArray[np.float64],
+        terminated: NDArray[np.bool_],
+        truncated: NDArray[np.bool_],
+        success: NDArray[np.bool_],
+        limit: NDArray[np.bool_],
+    ) -> NDArray[np.intp]:
+        """NEXT_STEP autoreset: the envs that ended last step restart now, with nothing else happening.
+
+        Redraws them, overwrites their rows of this step's outputs and returns their indices.
+        """
         resetting = np.flatnonzero(self._needs_reset)
-        for i in resetting:
-            self._draw(int(i))
+        self._draw(resetting)
         if len(resetting):
-            e[resetting] = self._errors()[resetting]
+            e[resetting] = self.state[resetting]
+            e[resetting, :2] = dynamics.wrap_angle(self.state[resetting, :2] - self.goal[resetting])
             reward[resetting] = 0.0
             terminated[resetting] = False
             truncated[resetting] = False
             success[resetting] = False
             limit[resetting] = False
         self._needs_reset = terminated | truncated
+        return resetting
+
+    def _step_compiled(
+        self, a: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float32], NDArray[Any], NDArray[Any], NDArray[Any], dict[str, Any]]:
+        """:meth:`step` in one pass of the compiled kernel (the same operations as the numpy code above)."""
+        t, n = self._template, self.num_envs
+        obs = np.empty((n, 10), dtype=np.float32)
+        obs[:, 6:] = self._goal_obs
+        reward, e = np.empty(n), np.empty((n, 4))
+        terminated, success, limit = np.empty(n, dtype=bool), np.empty(n, dtype=bool), np.empty(n, dtype=bool)
+        dynamics._kernels.vector_step(
+            self.state,
+            self.goal,
+            a,
+            self._needs_reset,
+            obs,
+            reward,
+            terminated,
+            success,
+            limit,
+            e,
+            self._params,
+            self._obs_bounds,
+            t.terminate_on_success,
+        )
+        truncated = self._truncated()
+        resetting = self._autoreset(e, reward, terminated, truncated, success, limit)
+        if len(resetting):
+            self._goal_obs[resetting] = state_to_obs(np.zeros((len(resetting), 4)), self.goal[resetting])[:, 6:]
+            obs[resetting] = state_to_obs(self.state[resetting], self.goal[resetting])
+            np.clip(obs[resetting, 4:6], self._obs_low[4:6], self._obs_high[4:6], out=obs[resetting, 4:6])
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
-        return self._obs(goals_changed=len(resetting) > 0), reward, terminated, truncated, info
+        return obs, reward, terminated, truncated, info

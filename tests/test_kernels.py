@@ -1,0 +1,187 @@
+"""The compiled kernels compute exactly what the numpy / Python implementation computes.
+
+Every test runs the same inputs twice, once through ``underactuated_env._kernels`` and once with
+``dynamics._kernels`` set to None (the pure numpy / Python fallback), and asserts identical bits.
+"""
+
+from __future__ import annotations
+
+import os
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import underactuated_env  # noqa: F401  (registers the ids)
+from underactuated_env import dynamics
+from underactuated_env.env import Underactuated2REnv
+
+KERNELS = dynamics._kernels
+
+
+@pytest.fixture
+def no_kernels(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(dynamics, "_kernels", None)
+
+
+def _states(n: int, seed: int, speed: float = 9.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    s = np.column_stack(
+        [rng.uniform(-3, 3, n), rng.uniform(-3, 3, n), rng.uniform(-speed, speed, n), rng.uniform(-speed, speed, n)]
+    )
+    return s, rng.uniform(-10, 10, n), rng.uniform(0.1, 5.0, n)
+
+
+def test_the_kernels_are_built() -> None:
+    """CI installs with a C compiler: the fast path must be the one under test, not silently the fallback."""
+    if os.environ.get("UNDERACTUATED_ENV_NO_KERNELS"):
+        pytest.skip("kernels turned off on purpose by UNDERACTUATED_ENV_NO_KERNELS")
+    assert dynamics.kernels_available()
+
+
+@pytest.mark.parametrize(
+    ("dt", "substeps"),
+    [(0.025, None), (0.025, 1), (0.025, "random"), (0.3, 1), (0.3, None)],
+)
+def test_kernel_step_equals_numpy_step_bit_for_bit(
+    dt: float, substeps: object, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    s, u, K = _states(5000, 1)
+    n = np.random.default_rng(2).integers(1, 4, len(u)) if substeps == "random" else substeps
+    # dt = 0.3 with one substep puts stage offsets beyond ROT_MAX: the libm branch of both paths
+    fast = dynamics.step(s, u, K, dt, substeps=n)  # type: ignore[arg-type]
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    slow = dynamics.step(s, u, K, dt, substeps=n)  # type: ignore[arg-type]
+    assert KERNELS is not None
+    assert np.array_equal(fast, slow)
+
+
+def test_kernel_step_handles_huge_angles_and_non_finite_states_like_numpy(monkeypatch: pytest.MonkeyPatch) -> None:
+    s, u, K = _states(64, 3)
+    s[:8, 1] += 3e5  # beyond SINCOS_MAX_ARG: libm
+    s[8, 1] = np.nan
+    s[9, 3] = np.inf
+    s[10, 2] = -np.inf
+    fast = dynamics.step(s, u, K, 0.025)
+    scalar = [
+        dynamics.step_scalar(*x, ui, ki, 0.025) for x, ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
+    ]
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    with np.errstate(invalid="ignore"):
+        slow = dynamics.step(s, u, K, 0.025)
+    assert np.array_equal(fast, slow, equal_nan=True)
+    assert np.array_equal(fast, np.array(scalar), equal_nan=True)
+    assert not np.all(np.isfinite(fast[8:11]), axis=1).any()
+
+
+def test_scalar_paths_agree(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Kernel scalar step, Python scalar step and the batched step: one result."""
+    s, u, K = _states(300, 4)
+    batch = dynamics.step(s, u, K, 0.025)
+    kernel = [
+        dynamics.step_scalar(*x, ui, ki, 0.025) for x, ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
+    ]
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    python = [
+        dynamics.step_scalar(*x, ui, ki, 0.025) for x, ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
+    ]
+    assert np.array_equal(np.array(kernel), batch)
+    assert np.array_equal(np.array(python), batch)
+
+
+def test_result_does_not_depend_on_threads() -> None:
+    s, u, K = _states(40000, 5)  # large enough to be split across threads
+    before = dynamics.get_num_threads()
+    try:
+        results = []
+        for threads in (1, 2, 3, 7):
+            dynamics.set_num_threads(threads)
+            assert dynamics.get_num_threads() == (threads if dynamics.kernels_available() else 1)
+            results.append(dynamics.step(s, u, K, 0.025))
+    finally:
+        dynamics.set_num_threads(before)
+    for r in results[1:]:
+        assert np.array_equal(r, results[0])
+
+
+@pytest.mark.parametrize("bad", [0, 65, -1, 2.0, True, "2"])
+def test_set_num_threads_rejects_bad_values(bad: object) -> None:
+    with pytest.raises(ValueError, match="threads"):
+        dynamics.set_num_threads(bad)  # type: ignore[arg-type]
+
+
+def test_sincos_is_within_two_ulp_of_libm_and_the_same_everywhere(monkeypatch: pytest.MonkeyPatch) -> None:
+    rng = np.random.default_rng(6)
+    x = np.concatenate([rng.uniform(-100, 100, 50000), np.linspace(-7, 7, 20001), [0.0, -0.0, 1e5, -1e5, 3e5]])
+    sn, cs = dynamics.sincos(x)
+    for ours, ref in ((sn, np.sin(x)), (cs, np.cos(x))):
+        assert np.all(np.abs(ours - ref) <= 2 * np.spacing(np.abs(ref)) + 1e-300)
+    assert np.array_equal(sn[-1:], np.sin(x[-1:]))  # beyond SINCOS_MAX_ARG: libm itself
+    scalars = np.array([dynamics.sincos_scalar(v) for v in x[:2000].tolist()])
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    sn2, cs2 = dynamics.sincos(x)
+    scalars2 = np.array([dynamics.sincos_scalar(v) for v in x[:2000].tolist()])
+    assert np.array_equal(sn, sn2) and np.array_equal(cs, cs2)
+    assert np.array_equal(scalars, np.column_stack([sn[:2000], cs[:2000]]))
+    assert np.array_equal(scalars2, scalars)
+
+
+def _vector_rollout(**kwargs: object) -> list[tuple[np.ndarray, ...]]:
+    envs = gym.make_vec("Underactuated2R-v0", num_envs=700, vectorization_mode="vector_entry_point", **kwargs)
+    envs.reset(seed=5)
+    rng = np.random.default_rng(3)
+    out = []
+    for _ in range(400):  # random actions past the bounds: velocity-limit ends and autoresets on the way
+        obs, reward, terminated, truncated, info = envs.step(rng.uniform(-1.5, 1.5, (700, 1)))
+        out.append((obs, reward, terminated, truncated, info["errors"], info["is_success"]))
+    return out
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [{}, {"success_bonus": 1.0, "angle_tolerance": 0.5, "velocity_tolerance": 0.5, "terminate_on_success": False}],
+)
+def test_compiled_vector_step_equals_the_numpy_vector_step(
+    kwargs: dict[str, object], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    fast = _vector_rollout(**kwargs)
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    slow = _vector_rollout(**kwargs)
+    assert sum(int(step[2].sum()) for step in fast) > 10  # episodes did end (and reset) along the way
+    for a, b in zip(fast, slow, strict=True):
+        for x, y in zip(a, b, strict=True):
+            assert np.array_equal(x, y)
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [{}, {"goal_range": 0.3}, {"goal_range": 0.3, "init_velocity_range": 0.0}, {"goal": (0.0, 0.7)}],
+)
+def test_start_and_goal_draws_are_the_generators_uniform_draws(kwargs: dict[str, object]) -> None:
+    """One ``rng.random`` call scaled by hand gives exactly ``Generator.uniform``'s numbers."""
+    env = Underactuated2REnv(**kwargs)  # type: ignore[arg-type]
+    v = env.init_velocity_range
+    for seed in range(200):
+        state, goal = env.sample_start_and_goal(np.random.default_rng(seed))
+        ref = np.random.default_rng(seed)
+        expected = np.concatenate([ref.uniform(-np.pi, np.pi, size=2), ref.uniform(-v, v, size=2)])
+        if "goal" in kwargs:
+            expected_goal = np.asarray(kwargs["goal"], dtype=float)
+        elif "goal_range" in kwargs:
+            r = float(kwargs["goal_range"])  # type: ignore[arg-type]
+            expected_goal = expected[:2] + ref.uniform(-r, r, size=2)
+        else:
+            expected_goal = ref.uniform(-np.pi, np.pi, size=2)
+        assert np.array_equal(state, expected) and np.array_equal(goal, expected_goal)
+
+
+def test_kernels_reject_wrong_buffers() -> None:
+    if KERNELS is None:
+        pytest.skip("needs the kernels")
+    s, u, K = _states(10, 7)
+    with pytest.raises(ValueError, match="state"):
+        KERNELS.step_batch(s[:5], u, K, None, 0.025, np.empty((10, 4)))
+    with pytest.raises(ValueError, match="K"):
+        KERNELS.step_batch(s, u, K.astype(np.float32), None, 0.025, np.empty((10, 4)))
+    with pytest.raises(TypeError):
+        KERNELS.step_scalar(1.0, 2.0)
