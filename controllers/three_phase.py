@@ -33,18 +33,17 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 import gymnasium as gym
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from controllers.alignment import bang_bang_alignment, paper_terminal_law
 from controllers.nilpotent import EIGHT_SEGMENT_SIGNS, FOUR_SEGMENT_SIGNS
-from underactuated_env import dynamics, obs_to_state
+from underactuated_env import dynamics
 from underactuated_env.observation import OBS_DIM
 
 __all__ = ["ControllerConfig", "PhaseRecord", "ThreePhaseController"]
@@ -161,7 +160,9 @@ class PhaseRecord:
 
 @dataclass
 class _Episode:
-    plan: deque[float] = field(default_factory=deque)
+    plan: NDArray[np.float32] = field(default_factory=lambda: np.zeros((0, 1), dtype=np.float32))
+    """The planned actions ``(k, 1)`` float32; ``plan[cursor]`` is the next."""
+    cursor: int = 0
     steps: int = 0
     phase: str = "start"
     history: list[PhaseRecord] = field(default_factory=list)
@@ -182,6 +183,10 @@ def _constant_runs(inputs: NDArray[np.float64]) -> list[tuple[int, int]]:
     return list(itertools.pairwise(bounds))
 
 
+_EIGHT = np.asarray(EIGHT_SEGMENT_SIGNS, dtype=np.float64)
+_FOUR_BY_SEGMENT = np.repeat(np.asarray(FOUR_SEGMENT_SIGNS, dtype=np.float64), 2)
+"""The four-segment profile's sign on each of the eight segments of a cycle."""
+
 FOUR_SEGMENT_MIN_SPEED = 0.0
 """The model planner tries four-segment mixtures when |dq2| [rad/s] exceeds this."""
 
@@ -191,9 +196,14 @@ PLAN_PHASE_STEP = 0.4
 
 def _plan_step(s: NDArray[np.float64], u: NDArray[np.float64], K: float, dt: float) -> NDArray[np.float64]:
     """:func:`dynamics.step` of a batch of candidates with the planners' coarser substep rule."""
-    speed = np.maximum(np.abs(s[:, 2]) + np.abs(u) * dt, np.abs(s[:, 3]))
-    n = dynamics.substeps_for(speed, np.abs(u), dt, K, phase_step=PLAN_PHASE_STEP)
-    return dynamics.step(s, u, K, dt, substeps=n)
+    return dynamics.step(s, u, K, dt, phase_step=PLAN_PHASE_STEP)
+
+
+def _decode(obs: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`obs_to_state` of one observation ``(10,)``, on floats (a replan's first step)."""
+    c1, s1, c2, s2, dq1, dq2, gc1, gs1, gc2, gs2 = obs.tolist()
+    state = np.array([math.atan2(s1, c1), math.atan2(s2, c2), dq1, dq2])
+    return state, np.array([math.atan2(gs1, gc1), math.atan2(gs2, gc2)])
 
 
 def _quadrant_bounds(q2: float) -> tuple[float, float]:
@@ -210,7 +220,7 @@ def _distance_to_line(q2: float, v: float) -> float:
 
 def _quadrant_index(q2: float) -> int:
     """0..3 for Q1..Q4 (Q1 = [0, pi/2), Q2 = [pi/2, pi), Q3 = [-pi, -pi/2), Q4 = [-pi/2, 0))."""
-    return math.floor(float(dynamics.wrap_angle(q2)) / HALF_PI) % 4
+    return math.floor(dynamics.wrap_angle_scalar(float(q2)) / HALF_PI) % 4
 
 
 def _quadrant_role(q2: float, q2_goal: float, d: int) -> str:
@@ -264,6 +274,8 @@ class ThreePhaseController:
         self._episodes: list[_Episode] = []
         self._episode = _Episode()
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
+        self._profile_cache: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
+        self._candidate_cache: dict[bool, NDArray[np.float64]] = {}
 
     @classmethod
     def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
@@ -306,6 +318,20 @@ class ThreePhaseController:
         ``(n_envs,)`` clears the plan of each env where it is True. ``deterministic`` is ignored:
         the controller is deterministic.
         """
+        if (
+            type(observation) is np.ndarray
+            and observation.shape == (OBS_DIM,)
+            and episode_start is None
+            and len(self._episodes) == 1
+            and self._episodes[0].cursor < len(self._episodes[0].plan)
+        ):  # the common case between replans: the next planned input (the state is not needed)
+            # a finite dot product proves every entry finite (cheaper than np.isfinite(...).all())
+            if not math.isfinite(observation @ observation) and not np.isfinite(observation).all():
+                raise ValueError("observation contains NaN or inf")
+            ep = self._episodes[0]
+            ep.steps += 1
+            ep.cursor += 1
+            return ep.plan[ep.cursor - 1], state
         obs = np.asarray(observation, dtype=np.float64)
         single = obs.ndim == 1
         batch = obs.reshape(1, -1) if single else obs
@@ -320,33 +346,34 @@ class ThreePhaseController:
             starts = np.asarray(episode_start, dtype=bool).reshape(-1)
             for k in np.flatnonzero(starts):
                 self._episodes[k] = _Episode()
-        u = np.empty(n)
+        actions = np.empty((n, 1), dtype=np.float32)
         for i, ep in enumerate(self._episodes):
-            if not ep.plan:  # sampled feedback: the state is read only when a new plan is made
-                st, goal = obs_to_state(batch[i])
+            if ep.cursor >= len(ep.plan):  # sampled feedback: the state is read only when a new plan is made
+                st, goal = _decode(batch[i])
                 self._replan(ep, st, goal)
             ep.steps += 1
-            u[i] = ep.plan.popleft()
-        actions = np.clip(u / self.u_max, -1.0, 1.0).astype(np.float32).reshape(n, 1)
+            actions[i] = ep.plan[ep.cursor]
+            ep.cursor += 1
         return (actions[0] if single else actions), state
 
     # ------------------------------------------------------------------ planning
     def _replan(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> None:
         self._episode = ep
         phase, detail, inputs = self._plan(state, goal)
-        ep.plan.extend(inputs.tolist())
+        ep.plan = np.clip(inputs / self.u_max, -1.0, 1.0).astype(np.float32).reshape(-1, 1)
+        ep.cursor = 0
         ep.phase = phase
         duration = len(inputs) * self.dt
         ep.history.append(PhaseRecord(ep.steps * self.dt, phase, detail, state.copy(), goal.copy(), duration))
 
     def _plan(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> tuple[str, str, NDArray[np.float64]]:
         cfg = self.config
-        e1 = float(dynamics.wrap_angle(state[0] - goal[0]))
+        e1 = dynamics.wrap_angle_scalar(float(state[0] - goal[0]))
         w = float(state[2])
         if abs(e1) > cfg.align_tolerance or abs(w) > cfg.align_tolerance:
             return "alignment", cfg.alignment, self._alignment(e1, w, float(state[1]), float(state[3]))
         q2, v = float(state[1]), float(state[3])
-        e2 = float(dynamics.wrap_angle(q2 - goal[1]))
+        e2 = dynamics.wrap_angle_scalar(float(q2 - goal[1]))
         if abs(e2) < cfg.hold_angle:
             return self._end_game(q2, v, e2)
         return self._phase_two(q2, v, float(goal[1]))
@@ -408,7 +435,7 @@ class ThreePhaseController:
         d = self._approach_side(q2_goal, v)
         gap = _region_depth(q2_goal, d)
         # p: distance still to travel towards the goal along d (> 0: goal ahead) [rad]
-        p = -d * float(dynamics.wrap_angle(q2 - q2_goal))
+        p = -d * dynamics.wrap_angle_scalar(q2 - q2_goal)
         if 0.0 < p < gap and d * v > 0.0:
             depth = self._entry_depth(q2_goal, d, gap, abs(v))
             if p / abs(v) > self.config.max_slow_coast and p > 3.0 * self.config.hold_angle:
@@ -694,11 +721,44 @@ class ThreePhaseController:
         return "transition", f"{label} T2={T2:.3f}s {detail}", inputs
 
     # -- cycle design ----------------------------------------------------------------
-    def _cycle_inputs(self, T2: float, a8: float, a4: float = 0.0) -> NDArray[np.float64]:
+    def _profiles(self, T2: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The eight- and four-segment sign profiles of a cycle of duration T2, one entry per step (cached)."""
         m = round(T2 / (8 * self.dt))
-        eight = np.repeat(np.asarray(EIGHT_SEGMENT_SIGNS, dtype=np.float64), m)
-        four = np.repeat(np.asarray(FOUR_SEGMENT_SIGNS, dtype=np.float64), 2 * m)
+        cached = self._profile_cache.get(m)
+        if cached is None:
+            eight = np.repeat(np.asarray(EIGHT_SEGMENT_SIGNS, dtype=np.float64), m)
+            four = np.repeat(np.asarray(FOUR_SEGMENT_SIGNS, dtype=np.float64), 2 * m)
+            cached = self._profile_cache[m] = (eight, four)
+        return cached
+
+    def _cycle_inputs(self, T2: float, a8: float, a4: float = 0.0) -> NDArray[np.float64]:
+        eight, four = self._profiles(T2)
         return a8 * eight + a4 * four
+
+    def _cycle_matrix(self, T2: float, a8: ArrayLike, a4: ArrayLike = 0.0) -> NDArray[np.float64]:
+        """:meth:`_cycle_inputs` for amplitude arrays ``a8``, ``a4`` ``(M,)`` at once: ``(M, n)``."""
+        eight, four = self._profiles(T2)
+        a8_col = np.asarray(a8, dtype=np.float64).reshape(-1, 1)
+        a4_col = np.broadcast_to(np.asarray(a4, dtype=np.float64), a8_col.shape[:1]).reshape(-1, 1)
+        return a8_col * eight + a4_col * four
+
+    def _simulate_cycles(
+        self, q2: float, v: float, T2: float, a8: ArrayLike, a4: ArrayLike = 0.0
+    ) -> NDArray[np.float64]:
+        """:meth:`_simulate` of ``_cycle_matrix(T2, a8, a4)``, segment by segment without building it.
+
+        The same constant runs and the same per-run inputs, so the same end states ``(M, 4)``.
+        """
+        m = round(T2 / (8 * self.dt))
+        a8_col = np.asarray(a8, dtype=np.float64).reshape(-1, 1)
+        a4_col = np.broadcast_to(np.asarray(a4, dtype=np.float64), a8_col.shape[:1]).reshape(-1, 1)
+        values = a8_col * _EIGHT + a4_col * _FOUR_BY_SEGMENT  # (M, 8): the input on each segment
+        s = np.zeros((values.shape[0], 4))
+        s[:, 1] = q2
+        s[:, 3] = v
+        runs = _constant_runs(values)
+        durations = [((stop - start) * m) * self.dt for start, stop in runs]
+        return dynamics.step_runs(s, values[:, [start for start, _ in runs]], durations, self.K, PLAN_PHASE_STEP)
 
     def _simulate_batch(self, q2s: NDArray[np.float64], v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of one input sequence ``(n,)`` from ``(0, q2s[i], 0, v)``, true model."""
@@ -714,9 +774,9 @@ class ThreePhaseController:
         s = np.zeros((inputs.shape[0], 4))
         s[:, 1] = q2
         s[:, 3] = v
-        for start, stop in _constant_runs(inputs):
-            s = _plan_step(s, inputs[:, start], self.K, (stop - start) * self.dt)
-        return s
+        runs = _constant_runs(inputs)
+        durations = [(stop - start) * self.dt for start, stop in runs]
+        return dynamics.step_runs(s, inputs[:, [start for start, _ in runs]], durations, self.K, PLAN_PHASE_STEP)
 
     def _cycle_for_velocity(
         self,
@@ -759,6 +819,20 @@ class ThreePhaseController:
             return np.zeros(n), "A=0 (no admissible cycle)", False
         return inputs, label, bool(value <= 0.1 * abs(wanted))
 
+    def _candidates(self, four_segment: bool) -> NDArray[np.float64]:
+        """The model planner's candidate amplitudes ``(M, 2)``: (eight-segment, four-segment) [rad/s^2] (cached)."""
+        cached = self._candidate_cache.get(four_segment)
+        if cached is None:
+            magnitudes = np.concatenate([[0.0], self.a_max * np.logspace(-4.0, 0.0, 49)])
+            cands = [(a, 0.0) for a in magnitudes] + [(-a, 0.0) for a in magnitudes[1:]]
+            if four_segment:
+                for frac in (0.25, 0.5, 0.75, 1.0):
+                    for sign in (1.0, -1.0):
+                        a4 = sign * frac * self.a_max
+                        cands.extend((a, a4) for a in np.linspace(-(self.a_max - abs(a4)), self.a_max - abs(a4), 7))
+            cached = self._candidate_cache[four_segment] = np.array(cands)
+        return cached
+
     def _best_cycle(
         self, q2: float, v: float, T2: float, cost: Callable[[NDArray[np.float64]], NDArray[np.float64]]
     ) -> tuple[NDArray[np.float64], str, float]:
@@ -769,22 +843,16 @@ class ThreePhaseController:
         (``int z3 != 0``, the dq2^2 term of eq. 8). A chosen eight-segment amplitude is refined
         on two zooming grids. ``cost`` maps end states ``(M, 4)`` to ``(M,)`` (inf = inadmissible).
         """
-        magnitudes = np.concatenate([[0.0], self.a_max * np.logspace(-4.0, 0.0, 49)])
-        cands = [(a, 0.0) for a in magnitudes] + [(-a, 0.0) for a in magnitudes[1:]]
-        if self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED:
-            for frac in (0.25, 0.5, 0.75, 1.0):
-                for sign in (1.0, -1.0):
-                    a4 = sign * frac * self.a_max
-                    cands.extend((a, a4) for a in np.linspace(-(self.a_max - abs(a4)), self.a_max - abs(a4), 7))
-        values = cost(self._simulate(q2, v, np.stack([self._cycle_inputs(T2, a, b) for a, b in cands])))
+        amps = self._candidates(self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED)
+        values = cost(self._simulate_cycles(q2, v, T2, amps[:, 0], amps[:, 1]))
         best = int(np.argmin(values))
-        a, b = cands[best]
+        a, b = amps[best].tolist()
         value = float(values[best])
         if b == 0.0 and a != 0.0 and math.isfinite(value):
             sign, lo, hi = math.copysign(1.0, a), abs(a) / 1.21, min(abs(a) * 1.21, self.a_max)
             for _ in range(2):
                 grid = np.linspace(lo, hi, 17)
-                refined = cost(self._simulate(q2, v, np.stack([self._cycle_inputs(T2, sign * g) for g in grid])))
+                refined = cost(self._simulate_cycles(q2, v, T2, sign * grid))
                 k = int(np.argmin(refined))
                 if refined[k] <= value:
                     a, value = sign * float(grid[k]), float(refined[k])

@@ -112,7 +112,7 @@ def test_predict_acts_on_observations_only_and_episode_start_clears_plan() -> No
     obs = underactuated_env.state_to_obs([0.0, 0.3, 0.0, 0.2], [0.0, math.pi / 4])
     a1, _ = ctrl.predict(obs)
     assert a1.shape == (1,) and -1 <= a1[0] <= 1
-    assert len(ctrl._episodes[0].plan) > 0  # holds its plan between calls
+    assert ctrl._episodes[0].cursor < len(ctrl._episodes[0].plan)  # holds its plan between calls
     ctrl.predict(obs, episode_start=np.array([True]))
     assert len(ctrl.history) == 1  # cleared, then re-planned from scratch
     ctrl.reset()
@@ -296,3 +296,17 @@ def test_ultimately_bounded_under_persistent_noise() -> None:
     for start in range(40, 160, 40):
         window = e[(t >= start) & (t < start + 40), 1]
         assert window.min() < 1e-3  # and the arm returns to the goal in every 40 s
+
+
+def test_cycle_simulation_segment_by_segment_equals_the_step_by_step_inputs() -> None:
+    """The planner simulates cycles from their eight segment values; same end states as from full input rows."""
+    from controllers.three_phase import ThreePhaseController
+
+    ctrl = ThreePhaseController(K=1.0, dt=0.025, u_max=10.0)
+    rng = np.random.default_rng(0)
+    a8, a4 = rng.uniform(-8, 8, 40), np.concatenate([np.zeros(20), rng.uniform(-2, 2, 20)])
+    for T2 in (0.2, 0.6, 1.0):
+        direct = ctrl._simulate_cycles(0.7, -0.3, T2, a8, a4)
+        rows = ctrl._cycle_matrix(T2, a8, a4)
+        assert rows.shape == (40, round(T2 / 0.025))
+        assert np.array_equal(direct, ctrl._simulate(0.7, -0.3, rows))

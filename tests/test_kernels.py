@@ -185,3 +185,35 @@ def test_kernels_reject_wrong_buffers() -> None:
         KERNELS.step_batch(s, u, K.astype(np.float32), None, 0.025, np.empty((10, 4)))
     with pytest.raises(TypeError):
         KERNELS.step_scalar(1.0, 2.0)
+
+
+@pytest.mark.parametrize("K_kind", ["float", "array"])
+def test_phase_step_argument_is_the_substep_rule(K_kind: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """``phase_step`` picks the substeps exactly as ``substeps_for(..., phase_step)`` does, on either path."""
+    s, u, K = _states(2000, 8)
+    Kx: float | np.ndarray = 0.7 if K_kind == "float" else K
+    speed = np.maximum(np.abs(s[:, 2]) + np.abs(u) * 0.1, np.abs(s[:, 3]))
+    n = dynamics.substeps_for(speed, np.abs(u), 0.1, Kx, phase_step=0.4)
+    assert n.min() >= 1 and n.max() > 1
+    fast = dynamics.step(s, u, Kx, 0.1, phase_step=0.4)
+    assert np.array_equal(fast, dynamics.step(s, u, Kx, 0.1, substeps=n))
+    assert not np.array_equal(fast, dynamics.step(s, u, Kx, 0.1))  # the default rule differs
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    assert np.array_equal(fast, dynamics.step(s, u, Kx, 0.1, phase_step=0.4))
+
+
+def test_step_runs_is_successive_steps(monkeypatch: pytest.MonkeyPatch) -> None:
+    s, _, _ = _states(300, 9, speed=3.0)
+    rng = np.random.default_rng(10)
+    values, durations = rng.uniform(-8, 8, (300, 5)), np.array([0.1, 0.025, 0.3, 0.05, 0.2])
+    expected = s
+    for r in range(5):
+        expected = dynamics.step(expected, values[:, r], 0.8, float(durations[r]), phase_step=0.4)
+    fast = dynamics.step_runs(s, values, durations, 0.8, phase_step=0.4)
+    assert np.array_equal(fast, expected)
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    assert np.array_equal(dynamics.step_runs(s, values, durations, 0.8, phase_step=0.4), expected)
+    with pytest.raises(ValueError, match="values"):
+        dynamics.step_runs(s, values[:, :3], durations, 0.8)
+    with pytest.raises(ValueError, match="durations"):
+        dynamics.step_runs(s, values, -durations, 0.8)

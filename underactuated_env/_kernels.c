@@ -175,13 +175,13 @@ static inline void substep(double *q2p, double *dq2p, double w, double u, double
 }
 
 /* dynamics.substeps_for / _substeps_scalar with the default phase step. */
-static inline int64_t substeps(double dq1, double dq2, double u, double K, double dt)
+static inline int64_t substeps(double dq1, double dq2, double u, double K, double dt, double phase_step)
 {
     double speed = fabs(dq1) + fabs(u) * dt;
     if (fabs(dq2) > speed)
         speed = fabs(dq2);
     const double omega = (K > 1.0 ? K : 1.0) * speed + 2.0 * sqrt(K * fabs(u));
-    const double n = ceil(dt * omega / PHASE_STEP);
+    const double n = ceil(dt * omega / phase_step);
     return (n > 1.0 && n < 9.0e18) ? (int64_t)n : 1; /* a non-finite state gets one (non-finite) substep */
 }
 
@@ -191,7 +191,7 @@ static inline void step_one(const double *s, double u, double K, double dt, int6
     const double q1 = s[0], dq1 = s[2];
     double q2 = s[1], dq2 = s[3];
     if (n <= 0)
-        n = substeps(dq1, dq2, u, K, dt);
+        n = substeps(dq1, dq2, u, K, dt, PHASE_STEP);
     const double h = dt / (double)n;
     for (int64_t i = 0; i < n; i++) {
         const double w = i == 0 ? dq1 : dq1 + ((double)i * h) * u;
@@ -211,8 +211,8 @@ static inline void step_one(const double *s, double u, double K, double dt, int6
 #define BUCKETS 8
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) static void
-step_range(const double *s, const double *uu, const double *KK, const int64_t *nn, double dt, double *out,
-           Py_ssize_t lo, Py_ssize_t hi)
+step_range(const double *s, const double *uu, const double *KK, const int64_t *nn, double dt, double phase_step,
+           double *out, Py_ssize_t lo, Py_ssize_t hi)
 {
     int64_t n_c[SORT_CHUNK];
     int order[SORT_CHUNK];
@@ -221,7 +221,7 @@ step_range(const double *s, const double *uu, const double *KK, const int64_t *n
         int start[BUCKETS + 1] = {0};
         for (int k = 0; k < mc; k++) {
             const Py_ssize_t i = c0 + k;
-            n_c[k] = nn ? nn[i] : substeps(s[4 * i + 2], s[4 * i + 3], uu[i], KK[i], dt);
+            n_c[k] = nn ? nn[i] : substeps(s[4 * i + 2], s[4 * i + 3], uu[i], KK[i], dt, phase_step);
             start[n_c[k] < BUCKETS ? n_c[k] : BUCKETS]++;
         }
         for (int bk = 0, total = 0; bk <= BUCKETS; bk++) { /* counting sort by substeps */
@@ -414,23 +414,27 @@ static PyObject *py_step_scalar(PyObject *self, PyObject *const *args, Py_ssize_
 typedef struct {
     const double *s, *u, *K;
     const int64_t *n;
-    double dt;
+    double dt, phase_step;
     double *out;
 } batch_ctx;
 
 static void batch_range(void *p, Py_ssize_t lo, Py_ssize_t hi)
 {
     batch_ctx *c = (batch_ctx *)p;
-    step_range(c->s, c->u, c->K, c->n, c->dt, c->out, lo, hi);
+    step_range(c->s, c->u, c->K, c->n, c->dt, c->phase_step, c->out, lo, hi);
 }
 
 static PyObject *py_step_batch(PyObject *self, PyObject *args)
 {
     (void)self;
     PyObject *o_s, *o_u, *o_K, *o_n, *o_out;
-    double dt;
-    if (!PyArg_ParseTuple(args, "OOOOdO", &o_s, &o_u, &o_K, &o_n, &dt, &o_out))
+    double dt, phase_step = PHASE_STEP;
+    if (!PyArg_ParseTuple(args, "OOOOdO|d", &o_s, &o_u, &o_K, &o_n, &dt, &o_out, &phase_step))
         return NULL;
+    if (!(phase_step > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "phase_step must be > 0");
+        return NULL;
+    }
     Py_buffer bu, bs, bK, bn, bo;
     if (PyObject_GetBuffer(o_u, &bu, PyBUF_C_CONTIGUOUS) < 0)
         return NULL;
@@ -447,7 +451,7 @@ static PyObject *py_step_batch(PyObject *self, PyObject *args)
         goto fail_K;
     if (get_buffer(o_out, &bo, "out", "d", 8, 4 * m, 1) < 0)
         goto fail_n;
-    batch_ctx c = {bs.buf, bu.buf, bK.buf, has_n ? bn.buf : NULL, dt, bo.buf};
+    batch_ctx c = {bs.buf, bu.buf, bK.buf, has_n ? bn.buf : NULL, dt, phase_step, bo.buf};
     Py_BEGIN_ALLOW_THREADS parallel_for(batch_range, &c, m);
     Py_END_ALLOW_THREADS PyBuffer_Release(&bo);
     if (has_n)
@@ -465,6 +469,78 @@ fail_s:
     PyBuffer_Release(&bs);
 fail_u:
     PyBuffer_Release(&bu);
+    return NULL;
+}
+
+/* ------------------------------------------------------------------ step_runs */
+
+/* dynamics.step_runs: state (m, 4) through R constant-input runs, values (m, R) [rad/s^2] held for
+ * durations (R,) [s], substeps by the rule with phase_step; K per state. */
+static PyObject *py_step_runs(PyObject *self, PyObject *args)
+{
+    (void)self;
+    PyObject *o_s, *o_v, *o_d, *o_K, *o_out;
+    double phase_step;
+    if (!PyArg_ParseTuple(args, "OOOOdO", &o_s, &o_v, &o_d, &o_K, &phase_step, &o_out))
+        return NULL;
+    if (!(phase_step > 0.0)) {
+        PyErr_SetString(PyExc_ValueError, "phase_step must be > 0");
+        return NULL;
+    }
+    Py_buffer bK, bd, bs, bv, bo;
+    if (PyObject_GetBuffer(o_K, &bK, PyBUF_C_CONTIGUOUS) < 0)
+        return NULL;
+    const Py_ssize_t m = bK.len / 8;
+    PyBuffer_Release(&bK);
+    if (PyObject_GetBuffer(o_d, &bd, PyBUF_C_CONTIGUOUS) < 0)
+        return NULL;
+    const Py_ssize_t R = bd.len / 8;
+    PyBuffer_Release(&bd);
+    if (get_buffer(o_K, &bK, "K", "d", 8, m, 0) < 0)
+        return NULL;
+    if (get_buffer(o_d, &bd, "durations", "d", 8, R, 0) < 0)
+        goto fail_K;
+    if (get_buffer(o_s, &bs, "state", "d", 8, 4 * m, 0) < 0)
+        goto fail_d;
+    if (get_buffer(o_v, &bv, "values", "d", 8, m * R, 0) < 0)
+        goto fail_s;
+    if (get_buffer(o_out, &bo, "out", "d", 8, 4 * m, 1) < 0)
+        goto fail_v;
+    double *work = PyMem_RawMalloc(sizeof(double) * (size_t)(5 * m + 1));
+    if (!work) {
+        PyErr_NoMemory();
+        goto fail_o;
+    }
+    {
+        const double *K = bK.buf, *dur = bd.buf, *vals = bv.buf;
+        double *cur = bo.buf, *next = work, *u = work + 4 * m;
+        memcpy(cur, bs.buf, sizeof(double) * (size_t)(4 * m));
+        Py_BEGIN_ALLOW_THREADS for (Py_ssize_t r = 0; r < R; r++)
+        {
+            for (Py_ssize_t i = 0; i < m; i++)
+                u[i] = vals[i * R + r];
+            step_range(cur, u, K, NULL, dur[r], phase_step, next, 0, m);
+            memcpy(cur, next, sizeof(double) * (size_t)(4 * m));
+        }
+        Py_END_ALLOW_THREADS
+    }
+    PyMem_RawFree(work);
+    PyBuffer_Release(&bo);
+    PyBuffer_Release(&bv);
+    PyBuffer_Release(&bs);
+    PyBuffer_Release(&bd);
+    PyBuffer_Release(&bK);
+    Py_RETURN_NONE;
+fail_o:
+    PyBuffer_Release(&bo);
+fail_v:
+    PyBuffer_Release(&bv);
+fail_s:
+    PyBuffer_Release(&bs);
+fail_d:
+    PyBuffer_Release(&bd);
+fail_K:
+    PyBuffer_Release(&bK);
     return NULL;
 }
 
@@ -564,7 +640,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) static void vector_
             u_c[k] = a * c->u_max;
             K_c[k] = c->K;
         }
-        step_range(c->state + 4 * j0, u_c, K_c, NULL, c->dt, nx_c, 0, m);
+        step_range(c->state + 4 * j0, u_c, K_c, NULL, c->dt, PHASE_STEP, nx_c, 0, m);
         int slow[VEC_CHUNK];
 #pragma omp simd
         for (Py_ssize_t k = 0; k < m; k++) /* everything but the rare angle beyond -5 pi .. 3 pi, in SIMD */
@@ -723,9 +799,12 @@ static PyMethodDef methods[] = {
     {"step_scalar", (PyCFunction)(void (*)(void))py_step_scalar, METH_FASTCALL,
      "step_scalar(q1, q2, dq1, dq2, u, K, dt) -> (q1, q2, dq1, dq2): dynamics.step_scalar, frictionless."},
     {"step_batch", py_step_batch, METH_VARARGS,
-     "step_batch(state (m,4), u (m,), K (m,), substeps (m,) int64 or None, dt, out (m,4)): dynamics.step."},
+     "step_batch(state (m,4), u (m,), K (m,), substeps (m,) int64 or None, dt, out (m,4), phase_step=0.125): "
+     "dynamics.step."},
     {"sincos", py_sincos, METH_O, "sincos(x) -> (sin x, cos x) as dynamics.sincos_scalar computes them."},
     {"sincos_batch", py_sincos_batch, METH_VARARGS, "sincos_batch(x, sin_out, cos_out): dynamics.sincos."},
+    {"step_runs", py_step_runs, METH_VARARGS,
+     "step_runs(state (m,4), values (m,R), durations (R,), K (m,), phase_step, out (m,4)): dynamics.step_runs."},
     {"vector_step", py_vector_step, METH_VARARGS, "The native vector env's step for every sub-env (vector.py)."},
     {"set_num_threads", py_set_num_threads, METH_O, "Threads for batches of 8192 states or more."},
     {"get_num_threads", py_get_num_threads, METH_NOARGS, "Threads for batches of 8192 states or more."},

@@ -63,6 +63,7 @@ __all__ = [
     "sincos_scalar",
     "state_to_paper",
     "step",
+    "step_runs",
     "step_scalar",
     "substeps_for",
     "wrap_angle",
@@ -481,6 +482,7 @@ def step(
     dt: float,
     substeps: ArrayLike | None = None,
     friction: float = 0.0,
+    phase_step: float = PHASE_STEP,
 ) -> FloatArray:
     """Advance the reduced model by one control period with ``u`` held constant (ZOH).
 
@@ -501,10 +503,30 @@ def step(
             (``ddq2`` gains ``-c dq2``; ``c = b / B22`` for a joint friction torque ``-b dq2``).
             The paper's model, and the default, is frictionless; with ``c > 0`` the elbow is
             integrated with Richardson-extrapolated RK4 substeps instead.
+        phase_step: the substep rule's phase advance (:func:`substeps_for`) when ``substeps`` is
+            None; a coarser one trades accuracy for speed (the controller's planners use 0.4).
 
     Returns:
         ``(..., 4)`` next state (angles are not wrapped).
     """
+    if (
+        _kernels is not None
+        and substeps is None
+        and friction == 0.0
+        and type(state) is np.ndarray
+        and type(u) is np.ndarray
+        and state.dtype == np.float64
+        and u.dtype == np.float64
+        and state.ndim == 2
+        and state.shape[1] == 4
+        and u.shape == state.shape[:1]
+        and state.flags.c_contiguous
+        and (type(K) is float or (type(K) is np.ndarray and K.shape == u.shape and K.dtype == np.float64))
+    ):  # the common batched call (the planners'), without the broadcasting below
+        out = np.empty(state.shape)
+        K_arr = np.full(len(u), K) if type(K) is float else np.ascontiguousarray(K)
+        _kernels.step_batch(state, np.ascontiguousarray(u), K_arr, None, float(dt), out, float(phase_step))
+        return out
     s = np.asarray(state, dtype=np.float64)
     batch = np.broadcast_shapes(s.shape[:-1], np.shape(u), np.shape(K))
     flat = np.broadcast_to(s, (*batch, 4)).reshape(-1, 4)
@@ -516,7 +538,7 @@ def step(
             n = np.zeros(0, dtype=np.int64)
         else:
             speed = np.maximum(np.abs(dq1) + np.abs(u_arr) * dt, np.abs(dq2))
-            n = np.atleast_1d(substeps_for(speed, np.abs(u_arr), dt, K_arr))
+            n = np.atleast_1d(substeps_for(speed, np.abs(u_arr), dt, K_arr, phase_step))
     else:
         if np.any(np.asarray(substeps) < 1):
             raise ValueError(f"substeps must be >= 1, got {substeps}")
@@ -533,6 +555,7 @@ def step(
             None if substeps is None else np.ascontiguousarray(n, dtype=np.int64),
             float(dt),
             out,
+            float(phase_step),
         )
         return out.reshape(*batch, 4)
     if c > 0:
@@ -556,6 +579,39 @@ def step(
     out[:, 2] = dq1 + u_arr * dt
     out[:, 3] = dq2
     return out.reshape(*batch, 4)
+
+
+def step_runs(
+    state: ArrayLike, values: ArrayLike, durations: ArrayLike, K: float, phase_step: float = PHASE_STEP
+) -> FloatArray:
+    """:func:`step` through a sequence of constant-input runs, in one call (the planners' simulations).
+
+    Args:
+        state: ``(M, 4)`` start states [rad, rad/s].
+        values: ``(M, R)`` input of each state in each run [rad/s^2].
+        durations: ``(R,)`` length of each run [s] (> 0).
+        K: coupling constant.
+        phase_step: the substep rule's phase advance (:func:`substeps_for`).
+
+    Returns:
+        ``(M, 4)`` end states, exactly ``step(... step(step(state, values[:, 0], K, durations[0],
+        phase_step=phase_step), values[:, 1], ...) ...)``.
+    """
+    s = np.ascontiguousarray(state, dtype=np.float64)
+    v = np.ascontiguousarray(values, dtype=np.float64)
+    d = np.ascontiguousarray(durations, dtype=np.float64).reshape(-1)
+    if s.ndim != 2 or s.shape[1] != 4 or v.shape != (s.shape[0], len(d)):
+        raise ValueError(f"need state (M, 4), values (M, R) and durations (R,), got {s.shape}, {v.shape}, {d.shape}")
+    if not np.all(d > 0):
+        raise ValueError(f"durations must be > 0, got {d}")
+    K = float(K)
+    if _kernels is not None:
+        out = np.empty(s.shape)
+        _kernels.step_runs(s, v, d, np.full(len(s), K), float(phase_step), out)
+        return out
+    for r in range(len(d)):
+        s = step(s, v[:, r], K, float(d[r]), phase_step=phase_step)
+    return s
 
 
 def step_scalar(
