@@ -38,31 +38,41 @@ static int num_threads = 1;
 #define PIO2_3 (-0x1.9d9cceba3f91fp-62)
 #define ROUND_MAGIC 0x1.8p52
 
+/* sin r and cos r - 1 by their Taylor polynomials to r^17 and r^18 (dynamics._sin_taylor,
+ * _cos_taylor_m1; r2 = r * r): truncation below 1e-19 for |r| <= pi/4. */
+static inline double sin_taylor(double r, double r2)
+{
+    return r + (r * r2) *
+                   (-1.0 / 6.0 +
+                    r2 * (1.0 / 120.0 +
+                          r2 * (-1.0 / 5040.0 +
+                                r2 * (1.0 / 362880.0 +
+                                      r2 * (-1.0 / 39916800.0 +
+                                            r2 * (1.0 / 6227020800.0 +
+                                                  r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0))))))));
+}
+
+static inline double cos_taylor_m1(double r2)
+{
+    return r2 * (-0.5 +
+                 r2 * (1.0 / 24.0 +
+                       r2 * (-1.0 / 720.0 +
+                             r2 * (1.0 / 40320.0 +
+                                   r2 * (-1.0 / 3628800.0 +
+                                         r2 * (1.0 / 479001600.0 +
+                                               r2 * (-1.0 / 87178291200.0 +
+                                                     r2 * (1.0 / 20922789888000.0 +
+                                                           r2 * (-1.0 / 6402373705728000.0)))))))));
+}
+
 static inline void sincos_reduced(double x, double *sn, double *cs)
 {
     /* round to nearest (ties to even) by the 1.5 * 2^52 trick: exact for |x| < 2^50, and vectorizable */
     const double k = (x * TWO_OVER_PI + ROUND_MAGIC) - ROUND_MAGIC;
     const double r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
     const double r2 = r * r;
-    const double sp =
-        r + (r * r2) *
-                (-1.0 / 6.0 +
-                 r2 * (1.0 / 120.0 +
-                       r2 * (-1.0 / 5040.0 +
-                             r2 * (1.0 / 362880.0 +
-                                   r2 * (-1.0 / 39916800.0 +
-                                         r2 * (1.0 / 6227020800.0 +
-                                               r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0))))))));
-    const double cp =
-        1.0 + r2 * (-0.5 +
-                    r2 * (1.0 / 24.0 +
-                          r2 * (-1.0 / 720.0 +
-                                r2 * (1.0 / 40320.0 +
-                                      r2 * (-1.0 / 3628800.0 +
-                                            r2 * (1.0 / 479001600.0 +
-                                                  r2 * (-1.0 / 87178291200.0 +
-                                                        r2 * (1.0 / 20922789888000.0 +
-                                                              r2 * (-1.0 / 6402373705728000.0)))))))));
+    const double sp = sin_taylor(r, r2);
+    const double cp = 1.0 + cos_taylor_m1(r2);
     const double k4 = k * 0.25, t = (k4 + ROUND_MAGIC) - ROUND_MAGIC;
     const double q = k - 4.0 * (t > k4 ? t - 1.0 : t); /* k mod 4 (floor), exactly: 0, 1, 2 or 3 */
     *sn = q == 0.0 ? sp : (q == 1.0 ? cp : (q == 2.0 ? -sp : -cp));
@@ -85,24 +95,11 @@ static inline void sincos_any(double x, double *sn, double *cs)
 #define BLOCK 16 /* states integrated side by side (SIMD lanes) */
 
 /* sin(Q + d), cos(Q + d) from S = sin Q, C = cos Q and Taylor polynomials of sin d, cos d - 1
- * (dynamics._rotate; truncation < 3e-17 for |d| <= ROT_MAX). */
+ * (dynamics._rotate; truncation < 1e-19 for |d| <= ROT_MAX). */
 static inline void rotate(double S, double C, double d, double *sn, double *cs)
 {
     const double d2 = d * d;
-    const double sp =
-        d + (d * d2) * (-1.0 / 6.0 +
-                        d2 * (1.0 / 120.0 +
-                              d2 * (-1.0 / 5040.0 +
-                                    d2 * (1.0 / 362880.0 +
-                                          d2 * (-1.0 / 39916800.0 +
-                                                d2 * (1.0 / 6227020800.0 + d2 * (-1.0 / 1307674368000.0)))))));
-    const double cm =
-        d2 * (-0.5 + d2 * (1.0 / 24.0 +
-                           d2 * (-1.0 / 720.0 +
-                                 d2 * (1.0 / 40320.0 +
-                                       d2 * (-1.0 / 3628800.0 +
-                                             d2 * (1.0 / 479001600.0 +
-                                                   d2 * (-1.0 / 87178291200.0 + d2 * (1.0 / 20922789888000.0))))))));
+    const double sp = sin_taylor(d, d2), cm = cos_taylor_m1(d2);
     *sn = S + (S * cm + C * sp);
     *cs = C + (C * cm - S * sp);
 }

@@ -229,51 +229,8 @@ def _sincos_reduced(x: Any) -> tuple[Any, Any]:
     k = (x * _TWO_OVER_PI + _ROUND_MAGIC) - _ROUND_MAGIC
     r = ((x - k * _PIO2_1) - k * _PIO2_2) - k * _PIO2_3
     r2 = r * r
-    sp = r + (r * r2) * (
-        -1.0 / 6.0
-        + r2
-        * (
-            1.0 / 120.0
-            + r2
-            * (
-                -1.0 / 5040.0
-                + r2
-                * (
-                    1.0 / 362880.0
-                    + r2
-                    * (
-                        -1.0 / 39916800.0
-                        + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0)))
-                    )
-                )
-            )
-        )
-    )
-    cp = 1.0 + r2 * (
-        -0.5
-        + r2
-        * (
-            1.0 / 24.0
-            + r2
-            * (
-                -1.0 / 720.0
-                + r2
-                * (
-                    1.0 / 40320.0
-                    + r2
-                    * (
-                        -1.0 / 3628800.0
-                        + r2
-                        * (
-                            1.0 / 479001600.0
-                            + r2
-                            * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0 + r2 * (-1.0 / 6402373705728000.0)))
-                        )
-                    )
-                )
-            )
-        )
-    )
+    sp = _sin_taylor(r, r2)
+    cp = 1.0 + _cos_taylor_m1(r2)
     k4 = k * 0.25
     t = (k4 + _ROUND_MAGIC) - _ROUND_MAGIC
     if isinstance(x, float):
@@ -334,50 +291,69 @@ ROT_MAX = 0.75
 ``sin, cos`` at ``q2 + d`` by rotation (:func:`_rotate`) instead of from libm."""
 
 
-def _rotate(S: Any, C: Any, d: Any) -> tuple[Any, Any]:
-    """``sin(Q + d), cos(Q + d)`` from ``S = sin Q``, ``C = cos Q`` and Taylor polynomials in ``d``.
-
-    ``sin d`` to ``d^15`` and ``cos d - 1`` to ``d^16``: truncation below 3e-17 for ``|d| <= ROT_MAX``.
-    A multiply-add chain instead of two libm calls (the compiled kernels run it in SIMD lanes);
-    every implementation evaluates exactly this expression, so all give the same bits.
-    """
-    d2 = d * d
-    sp = d + (d * d2) * (
+def _sin_taylor(r: Any, r2: Any) -> Any:
+    """``sin r`` by its Taylor polynomial to ``r^17`` (``r2 = r * r``); truncation below 1e-19 for ``|r| <= pi/4``."""
+    return r + (r * r2) * (
         -1.0 / 6.0
-        + d2
+        + r2
         * (
             1.0 / 120.0
-            + d2
+            + r2
             * (
                 -1.0 / 5040.0
-                + d2
+                + r2
                 * (
                     1.0 / 362880.0
-                    + d2 * (-1.0 / 39916800.0 + d2 * (1.0 / 6227020800.0 + d2 * (-1.0 / 1307674368000.0)))
-                )
-            )
-        )
-    )
-    cm = d2 * (
-        -0.5
-        + d2
-        * (
-            1.0 / 24.0
-            + d2
-            * (
-                -1.0 / 720.0
-                + d2
-                * (
-                    1.0 / 40320.0
-                    + d2
+                    + r2
                     * (
-                        -1.0 / 3628800.0
-                        + d2 * (1.0 / 479001600.0 + d2 * (-1.0 / 87178291200.0 + d2 * (1.0 / 20922789888000.0)))
+                        -1.0 / 39916800.0
+                        + r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0)))
                     )
                 )
             )
         )
     )
+
+
+def _cos_taylor_m1(r2: Any) -> Any:
+    """``cos r - 1`` by its Taylor polynomial to ``r^18`` (``r2 = r * r``); below 1e-20 for ``|r| <= pi/4``."""
+    return r2 * (
+        -0.5
+        + r2
+        * (
+            1.0 / 24.0
+            + r2
+            * (
+                -1.0 / 720.0
+                + r2
+                * (
+                    1.0 / 40320.0
+                    + r2
+                    * (
+                        -1.0 / 3628800.0
+                        + r2
+                        * (
+                            1.0 / 479001600.0
+                            + r2
+                            * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0 + r2 * (-1.0 / 6402373705728000.0)))
+                        )
+                    )
+                )
+            )
+        )
+    )
+
+
+def _rotate(S: Any, C: Any, d: Any) -> tuple[Any, Any]:
+    """``sin(Q + d), cos(Q + d)`` from ``S = sin Q``, ``C = cos Q`` and Taylor polynomials in ``d``.
+
+    A multiply-add chain instead of two libm calls (the compiled kernels run it in SIMD lanes);
+    every implementation evaluates exactly this expression, so all give the same bits. The
+    polynomials are :func:`_sincos_reduced`'s, accurate to 1e-19 for ``|d| <= ROT_MAX``.
+    """
+    d2 = d * d
+    sp = _sin_taylor(d, d2)
+    cm = _cos_taylor_m1(d2)
     return S + (S * cm + C * sp), C + (C * cm - S * sp)
 
 
