@@ -135,10 +135,11 @@ def paper_to_state(Q: ArrayLike) -> FloatArray:
 
 # --------------------------------------------------------------------------- reduced model
 #
-# The kernels below are written once and run on numpy arrays (with np.sin, np.cos) or on
-# Python floats (with math.sin, math.cos): the same operations in the same order, so a single
-# state stepped with floats and the same state stepped inside a batch give identical bits
-# (numpy's float64 sin/cos agree with libm's, which the tests check).
+# The integrator below is written once and runs on numpy arrays or on Python floats, and once
+# more in C (_kernels.c): the same operations in the same order everywhere, so a single state
+# stepped with floats, inside a numpy batch or by the compiled kernel gives identical bits
+# (tests/test_kernels.py). Its sines and cosines are the project's own (_sincos_reduced,
+# _rotate: multiply-adds only, so that the kernel can run them in SIMD lanes), not libm's.
 
 Trig = Callable[[Any], Any]
 
@@ -467,7 +468,9 @@ def step(
     Richardson-extrapolated 4th-order Runge-Kutta-Nystrom substeps (6th order overall). Each
     state gets its own number of substeps from its own speed (:func:`substeps_for`) unless
     ``substeps`` fixes it (an int, or one per state), so a state's update never depends on
-    the rest of its batch; :func:`step_scalar` computes exactly the same for one state.
+    the rest of its batch; :func:`step_scalar` computes exactly the same for one state. With
+    the compiled kernels (:func:`kernels_available`) the frictionless step runs in C, large
+    batches on several threads (:func:`set_num_threads`), with the same results.
 
     Args:
         state: ``(..., 4)``: q1, q2, dq1, dq2 [rad, rad, rad/s, rad/s].
