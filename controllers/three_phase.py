@@ -183,6 +183,7 @@ def _constant_runs(inputs: NDArray[np.float64]) -> list[tuple[int, int]]:
     return list(itertools.pairwise(bounds))
 
 
+_OBS_SHAPE = (OBS_DIM,)
 _EIGHT = np.asarray(EIGHT_SEGMENT_SIGNS, dtype=np.float64)
 _FOUR_BY_SEGMENT = np.repeat(np.asarray(FOUR_SEGMENT_SIGNS, dtype=np.float64), 2)
 """The four-segment profile's sign on each of the eight segments of a cycle."""
@@ -318,20 +319,18 @@ class ThreePhaseController:
         ``(n_envs,)`` clears the plan of each env where it is True. ``deterministic`` is ignored:
         the controller is deterministic.
         """
-        if (
-            type(observation) is np.ndarray
-            and observation.shape == (OBS_DIM,)
-            and episode_start is None
-            and len(self._episodes) == 1
-            and self._episodes[0].cursor < len(self._episodes[0].plan)
-        ):  # the common case between replans: the next planned input (the state is not needed)
-            # a finite dot product proves every entry finite (cheaper than np.isfinite(...).all())
-            if not math.isfinite(observation @ observation) and not np.isfinite(observation).all():
-                raise ValueError("observation contains NaN or inf")
-            ep = self._episodes[0]
-            ep.steps += 1
-            ep.cursor += 1
-            return ep.plan[ep.cursor - 1], state
+        episodes = self._episodes
+        if episode_start is None and len(episodes) == 1 and type(observation) is np.ndarray:
+            ep = episodes[0]
+            k = ep.cursor
+            if k < len(ep.plan) and observation.shape == _OBS_SHAPE:
+                # the common case between replans: the next planned action (the state is not needed);
+                # a finite dot product proves every entry finite (cheaper than np.isfinite(...).all())
+                if not math.isfinite(observation @ observation) and not np.isfinite(observation).all():
+                    raise ValueError("observation contains NaN or inf")
+                ep.steps += 1
+                ep.cursor = k + 1
+                return ep.plan[k], state
         obs = np.asarray(observation, dtype=np.float64)
         single = obs.ndim == 1
         batch = obs.reshape(1, -1) if single else obs
@@ -344,8 +343,8 @@ class ThreePhaseController:
             self._episodes = [_Episode() for _ in range(n)]
         if episode_start is not None:
             starts = np.asarray(episode_start, dtype=bool).reshape(-1)
-            for k in np.flatnonzero(starts):
-                self._episodes[k] = _Episode()
+            for j in np.flatnonzero(starts).tolist():
+                self._episodes[j] = _Episode()
         actions = np.empty((n, 1), dtype=np.float32)
         for i, ep in enumerate(self._episodes):
             if ep.cursor >= len(ep.plan):  # sampled feedback: the state is read only when a new plan is made
