@@ -188,6 +188,20 @@ _EIGHT = np.asarray(EIGHT_SEGMENT_SIGNS, dtype=np.float64)
 _FOUR_BY_SEGMENT = np.repeat(np.asarray(FOUR_SEGMENT_SIGNS, dtype=np.float64), 2)
 """The four-segment profile's sign on each of the eight segments of a cycle."""
 
+
+def _segment_runs(a8: ArrayLike, a4: ArrayLike = 0.0) -> tuple[NDArray[np.float64], list[tuple[int, int]]]:
+    """Cycles of amplitudes ``a8``, ``a4`` ``(M,)`` as constant runs: ``(run_values (M, R), runs)``.
+
+    The input on segment j of a cycle is ``a8 E[j] + a4 F[j]`` (the eight- and four-segment
+    signs); consecutive segments where every candidate's input is the same make one run.
+    """
+    a8_col = np.asarray(a8, dtype=np.float64).reshape(-1, 1)
+    a4_col = np.broadcast_to(np.asarray(a4, dtype=np.float64), a8_col.shape[:1]).reshape(-1, 1)
+    values = a8_col * _EIGHT + a4_col * _FOUR_BY_SEGMENT  # (M, 8): the input on each segment
+    runs = _constant_runs(values)
+    return values[:, [start for start, _ in runs]], runs
+
+
 FOUR_SEGMENT_MIN_SPEED = 0.0
 """The model planner tries four-segment mixtures when |dq2| [rad/s] exceeds this."""
 
@@ -277,6 +291,7 @@ class ThreePhaseController:
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._profile_cache: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._candidate_cache: dict[bool, NDArray[np.float64]] = {}
+        self._candidate_runs_cache: dict[bool, tuple[NDArray[np.float64], list[tuple[int, int]]]] = {}
 
     @classmethod
     def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
@@ -748,16 +763,22 @@ class ThreePhaseController:
 
         The same constant runs and the same per-run inputs, so the same end states ``(M, 4)``.
         """
+        return self._simulate_runs(q2, v, T2, *_segment_runs(a8, a4))
+
+    def _simulate_runs(
+        self, q2: float, v: float, T2: float, run_values: NDArray[np.float64], runs: list[tuple[int, int]]
+    ) -> NDArray[np.float64]:
+        """End states ``(M, 4)`` from ``(0, q2, 0, v)`` of cycles of duration T2 given by their constant runs.
+
+        ``run_values (M, R)``: the input of each candidate on each run; ``runs``: the runs as
+        ``[start, stop)`` segment ranges (:func:`_segment_runs`).
+        """
         m = round(T2 / (8 * self.dt))
-        a8_col = np.asarray(a8, dtype=np.float64).reshape(-1, 1)
-        a4_col = np.broadcast_to(np.asarray(a4, dtype=np.float64), a8_col.shape[:1]).reshape(-1, 1)
-        values = a8_col * _EIGHT + a4_col * _FOUR_BY_SEGMENT  # (M, 8): the input on each segment
-        s = np.zeros((values.shape[0], 4))
+        s = np.zeros((run_values.shape[0], 4))
         s[:, 1] = q2
         s[:, 3] = v
-        runs = _constant_runs(values)
         durations = [((stop - start) * m) * self.dt for start, stop in runs]
-        return dynamics.step_runs(s, values[:, [start for start, _ in runs]], durations, self.K, PLAN_PHASE_STEP)
+        return dynamics.step_runs(s, run_values, durations, self.K, PLAN_PHASE_STEP)
 
     def _simulate_batch(self, q2s: NDArray[np.float64], v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of one input sequence ``(n,)`` from ``(0, q2s[i], 0, v)``, true model."""
@@ -818,6 +839,14 @@ class ThreePhaseController:
             return np.zeros(n), "A=0 (no admissible cycle)", False
         return inputs, label, bool(value <= 0.1 * abs(wanted))
 
+    def _candidate_runs(self, four_segment: bool) -> tuple[NDArray[np.float64], list[tuple[int, int]]]:
+        """:func:`_segment_runs` of :meth:`_candidates` (cached: the candidates do not depend on the state)."""
+        cached = self._candidate_runs_cache.get(four_segment)
+        if cached is None:
+            amps = self._candidates(four_segment)
+            cached = self._candidate_runs_cache[four_segment] = _segment_runs(amps[:, 0], amps[:, 1])
+        return cached
+
     def _candidates(self, four_segment: bool) -> NDArray[np.float64]:
         """The model planner's candidate amplitudes ``(M, 2)``: (eight-segment, four-segment) [rad/s^2] (cached)."""
         cached = self._candidate_cache.get(four_segment)
@@ -842,8 +871,9 @@ class ThreePhaseController:
         (``int z3 != 0``, the dq2^2 term of eq. 8). A chosen eight-segment amplitude is refined
         on two zooming grids. ``cost`` maps end states ``(M, 4)`` to ``(M,)`` (inf = inadmissible).
         """
-        amps = self._candidates(self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED)
-        values = cost(self._simulate_cycles(q2, v, T2, amps[:, 0], amps[:, 1]))
+        four_segment = self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED
+        amps = self._candidates(four_segment)
+        values = cost(self._simulate_runs(q2, v, T2, *self._candidate_runs(four_segment)))
         best = int(np.argmin(values))
         a, b = amps[best].tolist()
         value = float(values[best])
