@@ -290,8 +290,7 @@ class ThreePhaseController:
         self._episode = _Episode()
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._profile_cache: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
-        self._candidate_cache: dict[bool, NDArray[np.float64]] = {}
-        self._candidate_runs_cache: dict[bool, tuple[NDArray[np.float64], list[tuple[int, int]]]] = {}
+        self._candidate_cache: dict[bool, tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[int, int]]]] = {}
 
     @classmethod
     def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
@@ -749,17 +748,10 @@ class ThreePhaseController:
         eight, four = self._profiles(T2)
         return a8 * eight + a4 * four
 
-    def _cycle_matrix(self, T2: float, a8: ArrayLike, a4: ArrayLike = 0.0) -> NDArray[np.float64]:
-        """:meth:`_cycle_inputs` for amplitude arrays ``a8``, ``a4`` ``(M,)`` at once: ``(M, n)``."""
-        eight, four = self._profiles(T2)
-        a8_col = np.asarray(a8, dtype=np.float64).reshape(-1, 1)
-        a4_col = np.broadcast_to(np.asarray(a4, dtype=np.float64), a8_col.shape[:1]).reshape(-1, 1)
-        return a8_col * eight + a4_col * four
-
     def _simulate_cycles(
         self, q2: float, v: float, T2: float, a8: ArrayLike, a4: ArrayLike = 0.0
     ) -> NDArray[np.float64]:
-        """:meth:`_simulate` of ``_cycle_matrix(T2, a8, a4)``, segment by segment without building it.
+        """:meth:`_simulate` of the cycles ``_cycle_inputs(T2, a8[i], a4[i])``, segment by segment.
 
         The same constant runs and the same per-run inputs, so the same end states ``(M, 4)``.
         """
@@ -768,16 +760,15 @@ class ThreePhaseController:
     def _simulate_runs(
         self, q2: float, v: float, T2: float, run_values: NDArray[np.float64], runs: list[tuple[int, int]]
     ) -> NDArray[np.float64]:
-        """End states ``(M, 4)`` from ``(0, q2, 0, v)`` of cycles of duration T2 given by their constant runs.
-
-        ``run_values (M, R)``: the input of each candidate on each run; ``runs``: the runs as
-        ``[start, stop)`` segment ranges (:func:`_segment_runs`).
-        """
+        """End states ``(M, 4)`` of cycles of duration T2 given as constant runs (:func:`_segment_runs`)."""
         m = round(T2 / (8 * self.dt))
+        return self._run(q2, v, run_values, [((stop - start) * m) * self.dt for start, stop in runs])
+
+    def _run(self, q2: float, v: float, run_values: NDArray[np.float64], durations: list[float]) -> NDArray[np.float64]:
+        """End states ``(M, 4)`` from ``(0, q2, 0, v)``, input ``run_values[:, r]`` held for ``durations[r]`` [s]."""
         s = np.zeros((run_values.shape[0], 4))
         s[:, 1] = q2
         s[:, 3] = v
-        durations = [((stop - start) * m) * self.dt for start, stop in runs]
         return dynamics.step_runs(s, run_values, durations, self.K, PLAN_PHASE_STEP)
 
     def _simulate_batch(self, q2s: NDArray[np.float64], v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -791,12 +782,9 @@ class ThreePhaseController:
 
     def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of candidate input sequences ``(M, n)`` from ``(0, q2, 0, v)`` on the true model."""
-        s = np.zeros((inputs.shape[0], 4))
-        s[:, 1] = q2
-        s[:, 3] = v
         runs = _constant_runs(inputs)
         durations = [(stop - start) * self.dt for start, stop in runs]
-        return dynamics.step_runs(s, inputs[:, [start for start, _ in runs]], durations, self.K, PLAN_PHASE_STEP)
+        return self._run(q2, v, inputs[:, [start for start, _ in runs]], durations)
 
     def _cycle_for_velocity(
         self,
@@ -839,16 +827,12 @@ class ThreePhaseController:
             return np.zeros(n), "A=0 (no admissible cycle)", False
         return inputs, label, bool(value <= 0.1 * abs(wanted))
 
-    def _candidate_runs(self, four_segment: bool) -> tuple[NDArray[np.float64], list[tuple[int, int]]]:
-        """:func:`_segment_runs` of :meth:`_candidates` (cached: the candidates do not depend on the state)."""
-        cached = self._candidate_runs_cache.get(four_segment)
-        if cached is None:
-            amps = self._candidates(four_segment)
-            cached = self._candidate_runs_cache[four_segment] = _segment_runs(amps[:, 0], amps[:, 1])
-        return cached
+    def _candidates(self, four_segment: bool) -> tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[int, int]]]:
+        """The model planner's candidate cycles (cached: they do not depend on the state).
 
-    def _candidates(self, four_segment: bool) -> NDArray[np.float64]:
-        """The model planner's candidate amplitudes ``(M, 2)``: (eight-segment, four-segment) [rad/s^2] (cached)."""
+        Returns their amplitudes ``(M, 2)`` (eight-segment, four-segment) [rad/s^2] and, from
+        :func:`_segment_runs`, their constant runs.
+        """
         cached = self._candidate_cache.get(four_segment)
         if cached is None:
             magnitudes = np.concatenate([[0.0], self.a_max * np.logspace(-4.0, 0.0, 49)])
@@ -858,7 +842,8 @@ class ThreePhaseController:
                     for sign in (1.0, -1.0):
                         a4 = sign * frac * self.a_max
                         cands.extend((a, a4) for a in np.linspace(-(self.a_max - abs(a4)), self.a_max - abs(a4), 7))
-            cached = self._candidate_cache[four_segment] = np.array(cands)
+            amps = np.array(cands)
+            cached = self._candidate_cache[four_segment] = (amps, *_segment_runs(amps[:, 0], amps[:, 1]))
         return cached
 
     def _best_cycle(
@@ -871,9 +856,8 @@ class ThreePhaseController:
         (``int z3 != 0``, the dq2^2 term of eq. 8). A chosen eight-segment amplitude is refined
         on two zooming grids. ``cost`` maps end states ``(M, 4)`` to ``(M,)`` (inf = inadmissible).
         """
-        four_segment = self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED
-        amps = self._candidates(four_segment)
-        values = cost(self._simulate_runs(q2, v, T2, *self._candidate_runs(four_segment)))
+        amps, run_values, runs = self._candidates(self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED)
+        values = cost(self._simulate_runs(q2, v, T2, run_values, runs))
         best = int(np.argmin(values))
         a, b = amps[best].tolist()
         value = float(values[best])

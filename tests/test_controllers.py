@@ -307,6 +307,6 @@ def test_cycle_simulation_segment_by_segment_equals_the_step_by_step_inputs() ->
     a8, a4 = rng.uniform(-8, 8, 40), np.concatenate([np.zeros(20), rng.uniform(-2, 2, 20)])
     for T2 in (0.2, 0.6, 1.0):
         direct = ctrl._simulate_cycles(0.7, -0.3, T2, a8, a4)
-        rows = ctrl._cycle_matrix(T2, a8, a4)
+        rows = np.stack([ctrl._cycle_inputs(T2, a, b) for a, b in zip(a8.tolist(), a4.tolist(), strict=True)])
         assert rows.shape == (40, round(T2 / 0.025))
         assert np.array_equal(direct, ctrl._simulate(0.7, -0.3, rows))

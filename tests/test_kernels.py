@@ -90,7 +90,7 @@ def test_scalar_paths_agree(monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 def test_result_does_not_depend_on_threads() -> None:
-    s, u, K = _states(40000, 5)  # large enough to be split across threads
+    s, u, K = _states(5 * getattr(KERNELS, "PARALLEL_MIN", 8192), 5)  # large enough to be split across threads
     before = dynamics.get_num_threads()
     try:
         results = []

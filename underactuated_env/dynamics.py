@@ -212,7 +212,7 @@ def _substeps_scalar(dq1: float, dq2: float, u: float, dt: float, K: float) -> i
 
 
 SINCOS_MAX_ARG = 1.0e5
-"""Largest ``|x|`` [rad] for which the integrator's :func:`_sincos` reduces ``x`` itself (libm beyond)."""
+"""Largest ``|x|`` [rad] for which :func:`sincos` reduces ``x`` itself (libm beyond)."""
 _TWO_OVER_PI = float.fromhex("0x1.45f306dc9c883p-1")
 _PIO2_1 = float.fromhex("0x1.921fb548p+0")  # pi/2 in three parts: 30, 30 and 53 bits
 _PIO2_2 = float.fromhex("-0x1.de973dc8p-31")
@@ -488,24 +488,6 @@ def step(
     Returns:
         ``(..., 4)`` next state (angles are not wrapped).
     """
-    if (
-        _kernels is not None
-        and substeps is None
-        and friction == 0.0
-        and type(state) is np.ndarray
-        and type(u) is np.ndarray
-        and state.dtype == np.float64
-        and u.dtype == np.float64
-        and state.ndim == 2
-        and state.shape[1] == 4
-        and u.shape == state.shape[:1]
-        and state.flags.c_contiguous
-        and (type(K) is float or (type(K) is np.ndarray and K.shape == u.shape and K.dtype == np.float64))
-    ):  # the common batched call (the planners'), without the broadcasting below
-        out = np.empty(state.shape)
-        K_arr = np.full(len(u), K) if type(K) is float else np.ascontiguousarray(K)
-        _kernels.step_batch(state, np.ascontiguousarray(u), K_arr, None, float(dt), out, float(phase_step))
-        return out
     s = np.asarray(state, dtype=np.float64)
     batch = np.broadcast_shapes(s.shape[:-1], np.shape(u), np.shape(K))
     flat = np.broadcast_to(s, (*batch, 4)).reshape(-1, 4)

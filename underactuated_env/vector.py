@@ -96,14 +96,17 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.goal[indices, 1] = dynamics.wrap_angle(g2)
         self.steps[indices] = 0
 
+    def _obs_rows(self, rows: NDArray[np.intp]) -> NDArray[np.float32]:
+        """Full observations ``(len(rows), 10)`` of the sub-envs ``rows``; refreshes their cached goal half."""
+        obs = state_to_obs(self.state[rows], self.goal[rows])
+        np.clip(obs, self._obs_low, self._obs_high, out=obs)
+        self._goal_obs[rows] = obs[:, 6:]
+        return obs
+
     def _obs(self, goals_changed: NDArray[np.intp] | None = None) -> NDArray[np.float32]:
         """Observations ``(N, 10)``; ``goals_changed`` lists the sub-envs whose goal changed (None: all)."""
         # the goal half of the observation only changes on resets
-        if goals_changed is None:
-            self._goal_obs = state_to_obs(np.zeros((self.num_envs, 4)), self.goal)[:, 6:]
-        elif len(goals_changed):
-            rows = self.goal[goals_changed]
-            self._goal_obs[goals_changed] = state_to_obs(np.zeros((len(rows), 4)), rows)[:, 6:]
+        self._obs_rows(np.arange(self.num_envs) if goals_changed is None else goals_changed)
         s = self.state
         obs = np.empty((self.num_envs, 10), dtype=np.float32)
         s1, c1 = dynamics.sincos(s[:, 0])
@@ -117,9 +120,10 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         np.clip(obs[:, 4:6], self._obs_low[4:6], self._obs_high[4:6], out=obs[:, 4:6])
         return obs
 
-    def _errors(self) -> NDArray[np.float64]:
-        e = self.state.copy()
-        e[:, :2] = dynamics.wrap_angle(self.state[:, :2] - self.goal)
+    def _errors(self, rows: NDArray[np.intp] | slice = slice(None)) -> NDArray[np.float64]:
+        """Errors ``(len(rows), 4)``: wrapped angle errors and velocities of the sub-envs ``rows``."""
+        e = self.state[rows].copy()
+        e[:, :2] = dynamics.wrap_angle(self.state[rows, :2] - self.goal[rows])
         return e
 
     def _success(self, e: NDArray[np.float64]) -> NDArray[np.bool_]:
@@ -223,8 +227,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         resetting = np.flatnonzero(self._needs_reset)
         self._draw(resetting)
         if len(resetting):
-            e[resetting] = self.state[resetting]
-            e[resetting, :2] = dynamics.wrap_angle(self.state[resetting, :2] - self.goal[resetting])
+            e[resetting] = self._errors(resetting)
             reward[resetting] = 0.0
             terminated[resetting] = False
             truncated[resetting] = False
@@ -260,8 +263,6 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         truncated = self._truncated()
         resetting = self._autoreset(e, reward, terminated, truncated, success, limit)
         if len(resetting):
-            self._goal_obs[resetting] = state_to_obs(np.zeros((len(resetting), 4)), self.goal[resetting])[:, 6:]
-            obs[resetting] = state_to_obs(self.state[resetting], self.goal[resetting])
-            np.clip(obs[resetting, 4:6], self._obs_low[4:6], self._obs_high[4:6], out=obs[resetting, 4:6])
+            obs[resetting] = self._obs_rows(resetting)
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
         return obs, reward, terminated, truncated, info
