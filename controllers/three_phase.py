@@ -33,9 +33,8 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from typing import Any, Literal
+from typing import Any, Literal, NamedTuple
 
 import gymnasium as gym
 import numpy as np
@@ -202,6 +201,44 @@ def _segment_runs(a8: ArrayLike, a4: ArrayLike = 0.0) -> tuple[NDArray[np.float6
     return values[:, [start for start, _ in runs]], runs
 
 
+class _CycleCost(NamedTuple):
+    """What the end state of a candidate cycle from ``(0, q2, 0, v)`` costs; inf: inadmissible.
+
+    ``kind`` 0, reach a velocity: ``params = (v_target, allow_reversal, has_goal, q2_goal, -d)``;
+    the cost is ``|dq2' - v_target|``, inf where dq2 reversed (unless allowed) or where q2 went
+    past ``q2_goal`` along d (if given).
+
+    ``kind`` 1, a contraction cycle: ``params = (q2_goal, -d, speed, ratio, 0)``; with ``p'`` the
+    distance left to the goal, the cost is ``max(p', ratio |dq2'|)`` plus a penalty for leaving
+    the target line ``p = ratio |dq2|`` on either side, more on the fast side (too fast for the
+    distance left means overshoot); inf where q2 overshot, dq2 reversed or |dq2| grew.
+
+    The compiled search (``_kernels.cycle_search``) evaluates the same expressions in the same order.
+    """
+
+    kind: int
+    v: float
+    params: tuple[float, float, float, float, float]
+
+    def values(self, end: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Costs ``(M,)`` of end states ``(M, 4)``."""
+        v = self.v
+        if self.kind == 0:
+            v_target, allow_reversal, has_goal, q2_goal, minus_d = self.params
+            c = np.abs(end[:, 3] - v_target)
+            if not allow_reversal:
+                c = np.where(end[:, 3] * v > 0, c, np.inf)
+            if has_goal:
+                c = np.where(minus_d * dynamics.wrap_angle(end[:, 1] - q2_goal) > 0, c, np.inf)
+            return c
+        q2_goal, minus_d, speed, ratio, _ = self.params
+        p_end = minus_d * dynamics.wrap_angle(end[:, 1] - q2_goal)
+        ok = (p_end > 0) & (end[:, 3] * v > 0) & (np.abs(end[:, 3]) <= speed)
+        along = ratio * np.abs(end[:, 3])
+        value = np.maximum(p_end, along) + 0.5 * np.abs(p_end - along) + 1.5 * np.maximum(along - p_end, 0.0)
+        return np.where(ok, value, np.inf)
+
+
 FOUR_SEGMENT_MIN_SPEED = 0.0
 """The model planner tries four-segment mixtures when |dq2| [rad/s] exceeds this."""
 
@@ -214,9 +251,9 @@ def _plan_step(s: NDArray[np.float64], u: NDArray[np.float64], K: float, dt: flo
     return dynamics.step(s, u, K, dt, phase_step=PLAN_PHASE_STEP)
 
 
-def _decode(obs: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """:func:`obs_to_state` of one observation ``(10,)``, on floats (a replan's first step)."""
-    c1, s1, c2, s2, dq1, dq2, gc1, gs1, gc2, gs2 = obs.tolist()
+def _decode(obs: list[float]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """:func:`obs_to_state` of one observation's 10 values, on floats: ``(state (4,), goal (2,))``."""
+    c1, s1, c2, s2, dq1, dq2, gc1, gs1, gc2, gs2 = obs
     state = np.array([math.atan2(s1, c1), math.atan2(s2, c2), dq1, dq2])
     return state, np.array([math.atan2(gs1, gc1), math.atan2(gs2, gc2)])
 
@@ -291,6 +328,7 @@ class ThreePhaseController:
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._profile_cache: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._candidate_cache: dict[bool, tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[int, int]]]] = {}
+        self._search_cache: dict[tuple[int, bool], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
 
     @classmethod
     def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
@@ -334,17 +372,25 @@ class ThreePhaseController:
         the controller is deterministic.
         """
         episodes = self._episodes
-        if episode_start is None and len(episodes) == 1 and type(observation) is np.ndarray:
+        if (
+            episode_start is None
+            and len(episodes) == 1
+            and type(observation) is np.ndarray
+            and observation.shape == _OBS_SHAPE
+        ):
+            # one env (the common case): between replans the next planned action, the state unread;
+            # a finite sum proves every entry finite (cheaper than np.isfinite(...).all())
+            values = observation.tolist()
+            if not math.isfinite(sum(values)) and not np.isfinite(observation).all():
+                raise ValueError("observation contains NaN or inf")
             ep = episodes[0]
             k = ep.cursor
-            if k < len(ep.plan) and observation.shape == _OBS_SHAPE:
-                # the common case between replans: the next planned action (the state is not needed);
-                # a finite dot product proves every entry finite (cheaper than np.isfinite(...).all())
-                if not math.isfinite(observation @ observation) and not np.isfinite(observation).all():
-                    raise ValueError("observation contains NaN or inf")
-                ep.steps += 1
-                ep.cursor = k + 1
-                return ep.plan[k], state
+            if k >= len(ep.plan):
+                self._replan(ep, *_decode(values))
+                k = 0
+            ep.steps += 1
+            ep.cursor = k + 1
+            return ep.plan[k], state
         obs = np.asarray(observation, dtype=np.float64)
         single = obs.ndim == 1
         batch = obs.reshape(1, -1) if single else obs
@@ -362,7 +408,7 @@ class ThreePhaseController:
         actions = np.empty((n, 1), dtype=np.float32)
         for i, ep in enumerate(self._episodes):
             if ep.cursor >= len(ep.plan):  # sampled feedback: the state is read only when a new plan is made
-                st, goal = _decode(batch[i])
+                st, goal = _decode(batch[i].tolist())
                 self._replan(ep, st, goal)
             ep.steps += 1
             actions[i] = ep.plan[ep.cursor]
@@ -372,12 +418,14 @@ class ThreePhaseController:
     # ------------------------------------------------------------------ planning
     def _replan(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> None:
         self._episode = ep
+        """Plan from ``state (4,)`` and ``goal (2,)`` (fresh arrays, kept in the history)."""
         phase, detail, inputs = self._plan(state, goal)
-        ep.plan = np.clip(inputs / self.u_max, -1.0, 1.0).astype(np.float32).reshape(-1, 1)
+        actions = inputs / self.u_max
+        np.minimum(np.maximum(actions, -1.0, out=actions), 1.0, out=actions)  # np.clip's bits, faster
+        ep.plan = actions.astype(np.float32).reshape(-1, 1)
         ep.cursor = 0
         ep.phase = phase
-        duration = len(inputs) * self.dt
-        ep.history.append(PhaseRecord(ep.steps * self.dt, phase, detail, state.copy(), goal.copy(), duration))
+        ep.history.append(PhaseRecord(ep.steps * self.dt, phase, detail, state, goal, len(inputs) * self.dt))
 
     def _plan(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> tuple[str, str, NDArray[np.float64]]:
         cfg = self.config
@@ -513,15 +561,7 @@ class ThreePhaseController:
         # distance to go measured along the target line, without overshoot, reversal or speed-up
         ratio = t_next / (1.0 - cfg.eta)
 
-        def cost(end: NDArray[np.float64]) -> NDArray[np.float64]:
-            p_end = -d * dynamics.wrap_angle(end[:, 1] - q2_goal)
-            ok = (p_end > 0) & (end[:, 3] * v > 0) & (np.abs(end[:, 3]) <= speed)
-            along = ratio * np.abs(end[:, 3])
-            # the worse of the two, a penalty for leaving the line on either side, and more for
-            # the fast side (too fast for the distance left means overshoot)
-            value = np.maximum(p_end, along) + 0.5 * np.abs(p_end - along) + 1.5 * np.maximum(along - p_end, 0.0)
-            return np.where(ok, value, np.inf)
-
+        cost = _CycleCost(1, v, (q2_goal, float(-d), speed, ratio, 0.0))
         best: tuple[float, float, NDArray[np.float64], str] | None = None
         for T in sorted({T2, longest}):
             inputs, label, value = self._best_cycle(q2, v, T, cost)
@@ -814,14 +854,8 @@ class ThreePhaseController:
             amplitude = min(amplitude, self.a_max)
             return self._cycle_inputs(T2, amplitude), f"A={amplitude:.4g} (eq. 9)", reached
 
-        def cost(end: NDArray[np.float64]) -> NDArray[np.float64]:
-            c = np.abs(end[:, 3] - v_target)
-            if not allow_reversal:
-                c = np.where(end[:, 3] * v > 0, c, np.inf)
-            if q2_goal is not None:
-                c = np.where(-d * dynamics.wrap_angle(end[:, 1] - q2_goal) > 0, c, np.inf)
-            return c
-
+        has_goal = q2_goal is not None
+        cost = _CycleCost(0, v, (v_target, float(allow_reversal), float(has_goal), q2_goal or 0.0, float(-d)))
         inputs, label, value = self._best_cycle(q2, v, T2, cost)
         if not math.isfinite(value):
             return np.zeros(n), "A=0 (no admissible cycle)", False
@@ -843,33 +877,79 @@ class ThreePhaseController:
                         a4 = sign * frac * self.a_max
                         cands.extend((a, a4) for a in np.linspace(-(self.a_max - abs(a4)), self.a_max - abs(a4), 7))
             amps = np.array(cands)
-            cached = self._candidate_cache[four_segment] = (amps, *_segment_runs(amps[:, 0], amps[:, 1]))
+            run_values, runs = _segment_runs(amps[:, 0], amps[:, 1])
+            cached = self._candidate_cache[four_segment] = (amps, np.ascontiguousarray(run_values), runs)
         return cached
 
-    def _best_cycle(
-        self, q2: float, v: float, T2: float, cost: Callable[[NDArray[np.float64]], NDArray[np.float64]]
-    ) -> tuple[NDArray[np.float64], str, float]:
+    def _search_tables(self, T2: float, four_segment: bool) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Run durations ``(R,)`` [s] of the candidate cycles of duration T2, and the refining grids'
+        table ``(3, R8)``: per run of an eight-segment cycle, its sign, 0 x the four-segment sign
+        (the a4 = 0 term of :func:`_segment_runs`) and its duration [s] (cached)."""
+        m = round(T2 / (8 * self.dt))
+        key = (m, four_segment)
+        cached = self._search_cache.get(key)
+        if cached is None:
+            runs = self._candidates(four_segment)[2]
+            durations = np.array([((stop - start) * m) * self.dt for start, stop in runs])
+            eight_runs = _segment_runs(1.0)[1]
+            starts = [start for start, _ in eight_runs]
+            refine = np.array(
+                [
+                    _EIGHT[starts],
+                    0.0 * _FOUR_BY_SEGMENT[starts],
+                    [((stop - start) * m) * self.dt for start, stop in eight_runs],
+                ]
+            )
+            cached = self._search_cache[key] = (durations, refine)
+        return cached
+
+    def _best_cycle(self, q2: float, v: float, T2: float, cost: _CycleCost) -> tuple[NDArray[np.float64], str, float]:
         """Model planner: the candidate cycle of duration T2 whose simulated end state costs least.
 
         Candidates: the eight-segment profile at 49 log-spaced amplitudes of each sign and, when
         ``use_four_segment`` and |dq2| > 0.05 rad/s, mixtures with the four-segment profile
         (``int z3 != 0``, the dq2^2 term of eq. 8). A chosen eight-segment amplitude is refined
-        on two zooming grids. ``cost`` maps end states ``(M, 4)`` to ``(M,)`` (inf = inadmissible).
+        on two zooming grids. With the compiled kernels the whole search is one call
+        (``_kernels.cycle_search``); without them numpy does the same operations.
         """
-        amps, run_values, runs = self._candidates(self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED)
-        values = cost(self._simulate_runs(q2, v, T2, run_values, runs))
+        four_segment = self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED
+        amps, run_values, runs = self._candidates(four_segment)
+        kernels = dynamics._kernels  # the project's compiled kernels, None when turned off
+        if kernels is not None:
+            durations, refine = self._search_tables(T2, four_segment)
+            a, b, value, refined = kernels.cycle_search(
+                q2, v, self.K, PLAN_PHASE_STEP, self.a_max, run_values, durations, amps, refine, cost.kind, *cost.params
+            )
+        else:
+            a, b, value, refined = self._search_numpy(q2, v, T2, cost, amps, run_values, runs)
+        if refined:
+            return self._cycle_inputs(T2, a), f"A={a:.4g} (model)", value
+        return self._cycle_inputs(T2, a, b), f"A8={a:.3f} A4={b:.3f} (model)", value
+
+    def _search_numpy(
+        self,
+        q2: float,
+        v: float,
+        T2: float,
+        cost: _CycleCost,
+        amps: NDArray[np.float64],
+        run_values: NDArray[np.float64],
+        runs: list[tuple[int, int]],
+    ) -> tuple[float, float, float, bool]:
+        """:meth:`_best_cycle`'s search without the kernels: ``(a8, a4, cost, refined)``."""
+        values = cost.values(self._simulate_runs(q2, v, T2, run_values, runs))
         best = int(np.argmin(values))
         a, b = amps[best].tolist()
         value = float(values[best])
-        if b == 0.0 and a != 0.0 and math.isfinite(value):
-            sign, lo, hi = math.copysign(1.0, a), abs(a) / 1.21, min(abs(a) * 1.21, self.a_max)
-            for _ in range(2):
-                grid = np.linspace(lo, hi, 17)
-                refined = cost(self._simulate_cycles(q2, v, T2, sign * grid))
-                k = int(np.argmin(refined))
-                if refined[k] <= value:
-                    a, value = sign * float(grid[k]), float(refined[k])
-                step = grid[1] - grid[0]
-                lo, hi = max(0.0, float(grid[k]) - step), min(self.a_max, float(grid[k]) + step)
-            return self._cycle_inputs(T2, a), f"A={a:.4g} (model)", value
-        return self._cycle_inputs(T2, a, b), f"A8={a:.3f} A4={b:.3f} (model)", value
+        if not (b == 0.0 and a != 0.0 and math.isfinite(value)):
+            return a, b, value, False
+        sign, lo, hi = math.copysign(1.0, a), abs(a) / 1.21, min(abs(a) * 1.21, self.a_max)
+        for _ in range(2):
+            grid = np.linspace(lo, hi, 17)
+            refined = cost.values(self._simulate_cycles(q2, v, T2, sign * grid))
+            k = int(np.argmin(refined))
+            if refined[k] <= value:
+                a, value = sign * float(grid[k]), float(refined[k])
+            step = grid[1] - grid[0]
+            lo, hi = max(0.0, float(grid[k]) - step), min(self.a_max, float(grid[k]) + step)
+        return a, b, value, True

@@ -217,3 +217,83 @@ def test_step_runs_is_successive_steps(monkeypatch: pytest.MonkeyPatch) -> None:
         dynamics.step_runs(s, values[:, :3], durations, 0.8)
     with pytest.raises(ValueError, match="durations"):
         dynamics.step_runs(s, values, -durations, 0.8)
+
+
+def _search_cases(n: int, seed: int) -> list[tuple[float, float, float, object]]:
+    """Random start states, cycle durations and costs of both kinds for the planner's search."""
+    from controllers.three_phase import _CycleCost
+
+    rng = np.random.default_rng(seed)
+    cases: list[tuple[float, float, float, object]] = []
+    for i in range(n):
+        q2 = float(rng.uniform(-4.0, 4.0))
+        v = float(rng.choice([-1.0, 1.0]) * 10.0 ** rng.uniform(-6.0, 0.3))
+        T2 = 0.2 * int(rng.integers(1, 11))  # multiples of 8 dt
+        d = 1 if rng.random() < 0.5 else -1
+        goal = q2 + d * float(rng.uniform(0.001, 1.0))
+        if i % 2 == 0:
+            target = v * float(rng.uniform(-0.5, 1.5))
+            cost = _CycleCost(0, v, (target, float(i % 4 == 0), float(i % 3 == 0), goal, float(-d)))
+        else:
+            cost = _CycleCost(1, v, (goal, float(-d), abs(v), float(rng.uniform(1.0, 6.0)), 0.0))
+        cases.append((q2, v, T2, cost))
+    return cases
+
+
+def test_planner_search_kernel_equals_the_numpy_search(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``_kernels.cycle_search`` picks the same cycle, with the same cost, as the numpy search."""
+    from controllers import ThreePhaseController
+
+    ctrl = ThreePhaseController(K=0.6, dt=0.025, u_max=10.0)
+    cases = _search_cases(60, 11)
+    fast = [ctrl._best_cycle(*case) for case in cases]  # type: ignore[arg-type]
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    slow = [ctrl._best_cycle(*case) for case in cases]  # type: ignore[arg-type]
+    assert KERNELS is not None
+    labels = [label for _, label, _ in fast]
+    assert any("A4=" in label for label in labels) and any(label.startswith("A=") for label in labels)
+    assert any(np.isinf(value) for *_, value in fast) and any(np.isfinite(value) for *_, value in fast)
+    for (fi, fl, fv), (si, sl, sv) in zip(fast, slow, strict=True):
+        assert np.array_equal(fi, si) and fl == sl and fv == sv
+
+
+def test_reference_controller_acts_the_same_without_kernels(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Whole closed-loop episodes: the same actions with the compiled kernels and with numpy."""
+    from controllers import ThreePhaseController
+
+    def actions() -> list[np.ndarray]:
+        env = gym.make("Underactuated2R-v0", max_episode_steps=500)
+        ctrl = ThreePhaseController.from_env(env)
+        out = []
+        for seed in (0, 1):
+            obs, _ = env.reset(seed=seed)
+            ctrl.reset()
+            done = False
+            while not done:
+                action, _ = ctrl.predict(obs)
+                out.append(action.copy())
+                obs, _, terminated, truncated, _ = env.step(action)
+                done = terminated or truncated
+        return out
+
+    fast = actions()
+    monkeypatch.setattr(dynamics, "_kernels", None)
+    slow = actions()
+    assert KERNELS is not None
+    assert len(fast) == len(slow) == 1000
+    assert np.array_equal(np.array(fast), np.array(slow))
+
+
+def test_planner_search_kernel_rejects_bad_arguments() -> None:
+    if KERNELS is None:
+        pytest.skip("needs the kernels")
+    vals, dur, amps, ref = np.zeros((3, 2)), np.full(2, 0.1), np.zeros((3, 2)), np.ones((3, 4))
+    KERNELS.cycle_search(0.3, 0.1, 0.6, 0.4, 9.5, vals, dur, amps, ref, 0, 0.0, 1.0, 0.0, 0.0, -1.0)
+    with pytest.raises(ValueError, match="kind"):
+        KERNELS.cycle_search(0.3, 0.1, 0.6, 0.4, 9.5, vals, dur, amps, ref, 2, 0.0, 1.0, 0.0, 0.0, -1.0)
+    with pytest.raises(ValueError, match="values"):
+        KERNELS.cycle_search(0.3, 0.1, 0.6, 0.4, 9.5, vals[:2], dur, amps, ref, 0, 0.0, 1.0, 0.0, 0.0, -1.0)
+    with pytest.raises(ValueError, match="refine"):
+        KERNELS.cycle_search(
+            0.3, 0.1, 0.6, 0.4, 9.5, vals, dur, amps, ref.reshape(-1)[:10].copy(), 0, 0.0, 1.0, 0.0, 0.0, -1.0
+        )

@@ -541,6 +541,185 @@ fail_K:
     return NULL;
 }
 
+/* ------------------------------------------------------------------ cycle_search */
+
+/* The reference planner's candidate search (controllers/three_phase.py, ThreePhaseController's
+ * _best_cycle with the costs of _CycleCost): simulate every candidate cycle from (0, q2, 0, v),
+ * score the end states, take the best, and refine an eight-segment amplitude on two zooming grids
+ * of 17. The same operations in the same order as the numpy code there, so the same choice. */
+
+typedef struct {
+    int kind; /* 0: reach a velocity; 1: a contraction cycle */
+    double v, c[5];
+} cycle_cost;
+
+/* _CycleCost.values for one end state. kind 0: c = (v_target, allow_reversal, has_goal, q2_goal, -d);
+ * kind 1: c = (q2_goal, -d, speed, ratio, unused). */
+static double cost_of(const cycle_cost *k, const double *end)
+{
+    const double q2e = end[1], ve = end[3];
+    if (k->kind == 0) {
+        double c = fabs(ve - k->c[0]);
+        if (k->c[1] == 0.0 && !(ve * k->v > 0.0))
+            c = INFINITY;
+        if (k->c[2] != 0.0 && !(k->c[4] * wrap(q2e - k->c[3]) > 0.0))
+            c = INFINITY;
+        return c;
+    }
+    const double p_end = k->c[1] * wrap(q2e - k->c[0]);
+    const int ok = p_end > 0.0 && ve * k->v > 0.0 && fabs(ve) <= k->c[2];
+    const double along = k->c[3] * fabs(ve);
+    const double worse = p_end >= along ? p_end : along, fast = along - p_end > 0.0 ? along - p_end : 0.0;
+    const double value = worse + 0.5 * fabs(p_end - along) + 1.5 * fast;
+    return ok ? value : INFINITY;
+}
+
+/* numpy's argmin: the first smallest entry, or the first NaN if there is one. */
+static Py_ssize_t argmin_np(const double *x, Py_ssize_t n)
+{
+    Py_ssize_t best = 0;
+    if (isnan(x[0]))
+        return 0;
+    for (Py_ssize_t i = 1; i < n; i++) {
+        if (isnan(x[i]))
+            return i;
+        if (x[i] < x[best])
+            best = i;
+    }
+    return best;
+}
+
+/* Costs (m,) of m cycles given as runs (values (m, R), durations (R,)) from (0, q2, 0, v).
+ * work: 10 m doubles. */
+static void score_cycles(double q2, double v, double K, double phase_step, const double *vals, const double *dur,
+                         Py_ssize_t m, Py_ssize_t R, const cycle_cost *k, double *work, double *costs)
+{
+    double *cur = work, *next = work + 4 * m, *u = work + 8 * m, *KK = work + 9 * m;
+    for (Py_ssize_t i = 0; i < m; i++) {
+        cur[4 * i] = 0.0;
+        cur[4 * i + 1] = q2;
+        cur[4 * i + 2] = 0.0;
+        cur[4 * i + 3] = v;
+        KK[i] = K;
+    }
+    for (Py_ssize_t r = 0; r < R; r++) {
+        for (Py_ssize_t i = 0; i < m; i++)
+            u[i] = vals[i * R + r];
+        step_range(cur, u, KK, NULL, dur[r], phase_step, next, 0, m);
+        double *t = cur;
+        cur = next;
+        next = t;
+    }
+    for (Py_ssize_t i = 0; i < m; i++)
+        costs[i] = cost_of(k, cur + 4 * i);
+}
+
+#define GRID 17
+
+/* cycle_search(q2, v, K, phase_step, a_max, values (M,R), durations (R,), amps (M,2), refine (3,R8),
+ *              kind, c0, c1, c2, c3, c4) -> (a8, a4, value, refined)
+ * refine rows: the eight-segment sign at each run start of an eight-segment cycle, 0 * the
+ * four-segment sign there (the a4 = 0 term of _segment_runs), and the runs' durations [s]. */
+static PyObject *py_cycle_search(PyObject *self, PyObject *args)
+{
+    (void)self;
+    double q2, v, K, phase_step, a_max;
+    PyObject *o_vals, *o_dur, *o_amps, *o_ref;
+    cycle_cost k;
+    if (!PyArg_ParseTuple(args, "dddddOOOOiddddd", &q2, &v, &K, &phase_step, &a_max, &o_vals, &o_dur, &o_amps,
+                          &o_ref, &k.kind, &k.c[0], &k.c[1], &k.c[2], &k.c[3], &k.c[4]))
+        return NULL;
+    k.v = v;
+    if (!(phase_step > 0.0) || (k.kind != 0 && k.kind != 1)) {
+        PyErr_SetString(PyExc_ValueError, "cycle_search: phase_step must be > 0 and kind 0 or 1");
+        return NULL;
+    }
+    Py_buffer bv, bd, ba, br;
+    if (PyObject_GetBuffer(o_amps, &ba, PyBUF_C_CONTIGUOUS) < 0)
+        return NULL;
+    const Py_ssize_t M = ba.len / 16;
+    PyBuffer_Release(&ba);
+    if (PyObject_GetBuffer(o_dur, &bd, PyBUF_C_CONTIGUOUS) < 0)
+        return NULL;
+    const Py_ssize_t R = bd.len / 8;
+    PyBuffer_Release(&bd);
+    if (PyObject_GetBuffer(o_ref, &br, PyBUF_C_CONTIGUOUS) < 0)
+        return NULL;
+    const Py_ssize_t R8 = br.len / 24;
+    PyBuffer_Release(&br);
+    if (M < 1 || R < 1 || R8 < 1) {
+        PyErr_SetString(PyExc_ValueError, "cycle_search: need at least one candidate, run and refining run");
+        return NULL;
+    }
+    if (get_buffer(o_amps, &ba, "amps", "d", 8, 2 * M, 0) < 0)
+        return NULL;
+    if (get_buffer(o_dur, &bd, "durations", "d", 8, R, 0) < 0)
+        goto fail_a;
+    if (get_buffer(o_vals, &bv, "values", "d", 8, M * R, 0) < 0)
+        goto fail_d;
+    if (get_buffer(o_ref, &br, "refine", "d", 8, 3 * R8, 0) < 0)
+        goto fail_v;
+    const Py_ssize_t big = M > GRID ? M : GRID;
+    double *work = PyMem_RawMalloc(sizeof(double) * (size_t)(11 * big + GRID * R8));
+    if (!work) {
+        PyErr_NoMemory();
+        goto fail_r;
+    }
+    double a, b, value;
+    int refined = 0;
+    Py_BEGIN_ALLOW_THREADS
+    {
+        const double *amps = ba.buf, *ref = br.buf;
+        double *costs = work + 10 * big, *gvals = work + 11 * big;
+        score_cycles(q2, v, K, phase_step, bv.buf, bd.buf, M, R, &k, work, costs);
+        const Py_ssize_t best = argmin_np(costs, M);
+        a = amps[2 * best];
+        b = amps[2 * best + 1];
+        value = costs[best];
+        if (b == 0.0 && a != 0.0 && isfinite(value)) {
+            refined = 1;
+            const double sign = copysign(1.0, a);
+            double lo = fabs(a) / 1.21, hi = fabs(a) * 1.21;
+            hi = a_max < hi ? a_max : hi; /* Python's min(hi, a_max) */
+            for (int it = 0; it < 2; it++) {
+                double grid[GRID];
+                const double delta = hi - lo, step = delta / (GRID - 1);
+                for (int i = 0; i < GRID; i++) /* np.linspace(lo, hi, 17) */
+                    grid[i] = (step == 0.0 ? ((double)i / (GRID - 1)) * delta : (double)i * step) + lo;
+                grid[GRID - 1] = hi;
+                for (int i = 0; i < GRID; i++)
+                    for (Py_ssize_t r = 0; r < R8; r++)
+                        gvals[i * R8 + r] = (sign * grid[i]) * ref[r] + ref[R8 + r];
+                score_cycles(q2, v, K, phase_step, gvals, ref + 2 * R8, GRID, R8, &k, work, costs);
+                const Py_ssize_t j = argmin_np(costs, GRID);
+                if (costs[j] <= value) {
+                    a = sign * grid[j];
+                    value = costs[j];
+                }
+                const double gstep = grid[1] - grid[0], down = grid[j] - gstep, up = grid[j] + gstep;
+                lo = down > 0.0 ? down : 0.0;     /* max(0.0, grid[k] - step) */
+                hi = up < a_max ? up : a_max;     /* min(a_max, grid[k] + step) */
+            }
+        }
+    }
+    Py_END_ALLOW_THREADS
+    PyMem_RawFree(work);
+    PyBuffer_Release(&br);
+    PyBuffer_Release(&bv);
+    PyBuffer_Release(&bd);
+    PyBuffer_Release(&ba);
+    return Py_BuildValue("dddi", a, b, value, refined);
+fail_r:
+    PyBuffer_Release(&br);
+fail_v:
+    PyBuffer_Release(&bv);
+fail_d:
+    PyBuffer_Release(&bd);
+fail_a:
+    PyBuffer_Release(&ba);
+    return NULL;
+}
+
 /* ------------------------------------------------------------------ vector_step */
 
 typedef struct {
@@ -802,6 +981,9 @@ static PyMethodDef methods[] = {
     {"sincos_batch", py_sincos_batch, METH_VARARGS, "sincos_batch(x, sin_out, cos_out): dynamics.sincos."},
     {"step_runs", py_step_runs, METH_VARARGS,
      "step_runs(state (m,4), values (m,R), durations (R,), K (m,), phase_step, out (m,4)): dynamics.step_runs."},
+    {"cycle_search", py_cycle_search, METH_VARARGS,
+     "cycle_search(q2, v, K, phase_step, a_max, values, durations, amps, refine, kind, c0..c4) -> (a8, a4, value, "
+     "refined): the reference planner's candidate search."},
     {"vector_step", py_vector_step, METH_VARARGS, "The native vector env's step for every sub-env (vector.py)."},
     {"set_num_threads", py_set_num_threads, METH_O, "Threads for batches of 8192 states or more."},
     {"get_num_threads", py_get_num_threads, METH_NOARGS, "Threads for batches of 8192 states or more."},
