@@ -18,6 +18,8 @@ import statistics
 import time
 import tracemalloc
 from collections.abc import Callable
+from functools import partial
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -84,18 +86,24 @@ def predict_cost_single(episodes: int, seconds: float) -> tuple[float, float]:
 
 
 def predict_cost(num_envs: int, steps: int) -> tuple[float, float]:
-    """Seconds per call of batched ``predict`` (one action per env) and of the vector env step, same run."""
+    """Seconds per call of batched ``predict`` (one action per env) and of the vector env step, same run.
+
+    Episodes restart as the vector env autoresets (``episode_start`` flags them, as SB3 does).
+    """
     envs = gym.make_vec("Underactuated2R-v0", num_envs=num_envs, vectorization_mode="vector_entry_point")
     obs, _ = envs.reset(seed=0)
-    ctrl = ThreePhaseController(envs.unwrapped.K, envs.unwrapped.dt, envs.unwrapped.u_max)
+    base: Any = envs.unwrapped
+    ctrl = ThreePhaseController(base.K, base.dt, base.u_max)
+    starts, pending = np.ones(num_envs, dtype=bool), np.zeros(num_envs, dtype=bool)
     t_predict = t_step = 0.0
     for _ in range(steps):
         t0 = time.perf_counter()
-        action, _ = ctrl.predict(obs)
+        action, _ = ctrl.predict(obs, episode_start=starts)
         t1 = time.perf_counter()
-        obs, *_ = envs.step(action)
+        obs, _, terminated, truncated, _ = envs.step(action)
         t_step += time.perf_counter() - t1
         t_predict += t1 - t0
+        starts, pending = pending, terminated | truncated  # NEXT_STEP autoreset: the reset comes one step later
     return t_predict / steps, t_step / steps
 
 
@@ -105,6 +113,12 @@ def paired(a: Callable[[], float], b: Callable[[], float], repeats: int) -> tupl
         xs.append(a())
         ys.append(b())
     return statistics.median(xs), statistics.median(ys)
+
+
+def paired_costs(run: Callable[[], tuple[float, float]], repeats: int) -> tuple[float, float]:
+    """Medians over ``repeats`` runs of a case that times two things side by side."""
+    pairs = [run() for _ in range(repeats)]
+    return statistics.median(p[0] for p in pairs), statistics.median(p[1] for p in pairs)
 
 
 def main() -> None:
@@ -124,22 +138,22 @@ def main() -> None:
     print(f"| single env, steps/s | {ours:,.0f} | Acrobot-v1 | {peer:,.0f} | {ours / peer:.2f} |")
     for n, steps in ((1024, 200), (16384, 40)):
         ours, peer = paired(
-            lambda n=n, steps=steps: vector_env_rate("Underactuated2R-v0", n, steps),
-            lambda n=n, steps=steps: vector_env_rate("CartPole-v1", n, steps),
+            partial(vector_env_rate, "Underactuated2R-v0", n, steps),
+            partial(vector_env_rate, "CartPole-v1", n, steps),
             args.repeats,
         )
         print(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
 
-    t_predict, t_step = predict_cost_single(3, 60.0)
+    t_predict, t_step = paired_costs(lambda: predict_cost_single(3, 60.0), args.repeats)
     print(
-        f"| reference predict (3 closed-loop 60 s episodes), us per step | {t_predict * 1e6:,.1f} | single env step "
-        f"| {t_step * 1e6:,.1f} | {t_predict / t_step:.2f} |"
+        f"| reference predict (3 closed-loop 60 s episodes), us per step | {t_predict * 1e6:,.2f} | single env step "
+        f"| {t_step * 1e6:,.2f} | {t_predict / t_step:.2f} |"
     )
-    for n in (16, 256):
-        t_predict, t_step = predict_cost(n, 2400)
+    for n in (16, 256, 1024):
+        t_predict, t_step = paired_costs(partial(predict_cost, n, 2400), 1 if n > 256 else args.repeats)
         print(
-            f"| reference predict, N={n}, us per env per step (60 s) | {t_predict / n * 1e6:,.1f} | vector env step "
-            f"per env | {t_step / n * 1e6:,.2f} | {t_predict / t_step:.0f} |"
+            f"| reference predict, N={n}, us per env per step (60 s) | {t_predict / n * 1e6:,.2f} | vector env step "
+            f"per env | {t_step / n * 1e6:,.2f} | {t_predict / t_step:.1f} |"
         )
 
     envs = gym.make_vec("Underactuated2R-v0", num_envs=16384, vectorization_mode="vector_entry_point")
@@ -149,7 +163,8 @@ def main() -> None:
     envs.step(action)
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    state_bytes = envs.unwrapped.state.nbytes + envs.unwrapped.goal.nbytes
+    vec: Any = envs.unwrapped
+    state_bytes = vec.state.nbytes + vec.goal.nbytes
     print(
         f"\nvector env N=16384: state + goal arrays {state_bytes / 2**20:.2f} MiB; peak allocation in one step "
         f"{peak / 2**20:.1f} MiB (tracemalloc)"

@@ -42,7 +42,7 @@ def continuous_minimum_time(error: float, velocity: float, u_max: float) -> floa
 
 def _extreme_sequence(total: float, n: int, bound: float, earliest_first: bool) -> NDArray[np.float64]:
     """Inputs in [-bound, bound] summing to ``total`` with the mass pushed to one end of the horizon."""
-    x = np.full(n, -float(bound))
+    x = [-float(bound)] * n
     remaining = total + n * bound
     order = range(n) if earliest_first else range(n - 1, -1, -1)
     for k in order:
@@ -51,7 +51,7 @@ def _extreme_sequence(total: float, n: int, bound: float, earliest_first: bool) 
         remaining -= add
         if remaining <= 0.0:
             break
-    return x
+    return np.array(x)
 
 
 def bang_bang_alignment(error: float, velocity: float, u_max: float, dt: float) -> NDArray[np.float64]:

@@ -169,6 +169,52 @@ class _Episode:
     """Shrinks after every approach that could not avoid overshooting the goal."""
 
 
+@dataclass
+class _Batch:
+    """Plans of n envs for batched ``predict``: row j of ``table`` holds env j's plan, ``length[j]`` long.
+
+    While a controller is in batched mode these arrays, not the episodes' ``plan``, ``cursor``
+    and ``steps``, are current; ``ThreePhaseController._unbatch`` writes them back.
+    """
+
+    episodes: list[_Episode]
+    table: NDArray[np.float32]
+    """``(n, L)`` planned actions."""
+    length: NDArray[np.int64]
+    cursor: NDArray[np.int64]
+    steps: NDArray[np.int64]
+    rows: NDArray[np.int64]
+    """``arange(n)``, to look up every env's next action at once."""
+
+    @classmethod
+    def of(cls, episodes: list[_Episode]) -> _Batch:
+        """The batched form of the episodes' current plans (nothing is lost on entering batched mode)."""
+        n = len(episodes)
+        width = max([8, *(len(ep.plan) for ep in episodes)])
+        batch = cls(
+            episodes,
+            np.zeros((n, width), dtype=np.float32),
+            np.zeros(n, dtype=np.int64),
+            np.zeros(n, dtype=np.int64),
+            np.array([ep.steps for ep in episodes], dtype=np.int64),
+            np.arange(n),
+        )
+        for j, ep in enumerate(episodes):
+            batch.store(j, ep.plan, ep.cursor)
+        return batch
+
+    def store(self, j: int, plan: NDArray[np.float32], cursor: int = 0) -> None:
+        """Put env j's plan ``(k, 1)`` in its row (widening the table if needed), its cursor at ``cursor``."""
+        k = len(plan)
+        if k > self.table.shape[1]:
+            wider = np.zeros((len(self.table), max(k, 2 * self.table.shape[1])), dtype=np.float32)
+            wider[:, : self.table.shape[1]] = self.table
+            self.table = wider
+        self.table[j, :k] = plan[:, 0]
+        self.length[j] = k
+        self.cursor[j] = cursor
+
+
 def _constant_runs(inputs: NDArray[np.float64]) -> list[tuple[int, int]]:
     """``[start, stop)`` column ranges over which every row of ``inputs (M, n)`` is constant.
 
@@ -246,11 +292,6 @@ PLAN_PHASE_STEP = 0.4
 """Largest phase advance [rad] per substep in the planners' simulations (the env uses 0.125)."""
 
 
-def _plan_step(s: NDArray[np.float64], u: NDArray[np.float64], K: float, dt: float) -> NDArray[np.float64]:
-    """:func:`dynamics.step` of a batch of candidates with the planners' coarser substep rule."""
-    return dynamics.step(s, u, K, dt, phase_step=PLAN_PHASE_STEP)
-
-
 def _decode(obs: list[float]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """:func:`obs_to_state` of one observation's 10 values, on floats: ``(state (4,), goal (2,))``."""
     c1, s1, c2, s2, dq1, dq2, gc1, gs1, gc2, gs2 = obs
@@ -324,6 +365,8 @@ class ThreePhaseController:
         self.config = config or ControllerConfig()
         self.a_max = self.config.amplitude_fraction * self.u_max
         self._episodes: list[_Episode] = []
+        self._batch: _Batch | None = None
+        """Batched mode: the episodes' plans, cursors and step counts as arrays (see :class:`_Batch`)."""
         self._episode = _Episode()
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._profile_cache: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
@@ -347,6 +390,7 @@ class ThreePhaseController:
     def reset(self) -> None:
         """Forget every plan (start of new episodes)."""
         self._episodes = []
+        self._batch = None
 
     @property
     def history(self) -> list[PhaseRecord]:
@@ -377,49 +421,83 @@ class ThreePhaseController:
             and len(episodes) == 1
             and type(observation) is np.ndarray
             and observation.shape == _OBS_SHAPE
+            and self._batch is None
         ):
             # one env (the common case): between replans the next planned action, the state unread;
             # a finite sum proves every entry finite (cheaper than np.isfinite(...).all())
             values = observation.tolist()
             if not math.isfinite(sum(values)) and not np.isfinite(observation).all():
                 raise ValueError("observation contains NaN or inf")
-            ep = episodes[0]
-            k = ep.cursor
-            if k >= len(ep.plan):
-                self._replan(ep, *_decode(values))
-                k = 0
-            ep.steps += 1
-            ep.cursor = k + 1
-            return ep.plan[k], state
+            return self._next_action(episodes[0], values), state
         obs = np.asarray(observation, dtype=np.float64)
-        single = obs.ndim == 1
-        batch = obs.reshape(1, -1) if single else obs
-        if batch.ndim != 2 or batch.shape[1] != OBS_DIM:
+        if obs.shape != _OBS_SHAPE and (obs.ndim != 2 or obs.shape[1] != OBS_DIM):
             raise ValueError(f"observation must have shape ({OBS_DIM},) or (n_envs, {OBS_DIM}), got {obs.shape}")
-        if not np.all(np.isfinite(batch)):
+        if not np.all(np.isfinite(obs)):
             raise ValueError("observation contains NaN or inf")
-        n = batch.shape[0]
-        if len(self._episodes) != n:
-            self._episodes = [_Episode() for _ in range(n)]
+        n = 1 if obs.ndim == 1 else obs.shape[0]
+        starts: list[int] = []
         if episode_start is not None:
-            starts = np.asarray(episode_start, dtype=bool).reshape(-1)
-            for j in np.flatnonzero(starts).tolist():
-                self._episodes[j] = _Episode()
-        actions = np.empty((n, 1), dtype=np.float32)
-        for i, ep in enumerate(self._episodes):
-            if ep.cursor >= len(ep.plan):  # sampled feedback: the state is read only when a new plan is made
-                st, goal = _decode(batch[i].tolist())
-                self._replan(ep, st, goal)
-            ep.steps += 1
-            actions[i] = ep.plan[ep.cursor]
-            ep.cursor += 1
-        return (actions[0] if single else actions), state
+            flags = np.asarray(episode_start, dtype=bool).reshape(-1)
+            if flags.shape != (n,):
+                raise ValueError(f"episode_start must have one entry per env ({n}), got shape {flags.shape}")
+            starts = np.flatnonzero(flags).tolist()
+        if obs.ndim == 1:
+            self._unbatch()
+            if len(self._episodes) != 1 or starts:
+                self._episodes = [_Episode()]
+            return self._next_action(self._episodes[0], obs.tolist()), state
+        return self._batched_actions(obs, starts), state
+
+    def _next_action(self, ep: _Episode, values: list[float]) -> NDArray[np.float32]:
+        """The next planned action ``(1,)`` of one env, planning anew from ``values`` (its observation) if due."""
+        k = ep.cursor
+        if k >= len(ep.plan):  # sampled feedback: the state is read only when a new plan is made
+            self._replan(ep, *_decode(values))
+            k = 0
+        ep.steps += 1
+        ep.cursor = k + 1
+        return ep.plan[k]
+
+    def _batched_actions(self, obs: NDArray[np.float64], starts: list[int]) -> NDArray[np.float32]:
+        """Actions ``(n, 1)`` for observations ``(n, 10)``: one array lookup for all, a replan only where due."""
+        n = obs.shape[0]
+        batch = self._batch
+        if batch is None or len(batch.episodes) != n:
+            if len(self._episodes) != n:
+                self._episodes = [_Episode() for _ in range(n)]
+            batch = self._batch = _Batch.of(self._episodes)
+        for j in starts:
+            batch.episodes[j] = _Episode()  # the same list as self._episodes
+            batch.length[j] = batch.cursor[j] = batch.steps[j] = 0
+        due = np.flatnonzero(batch.cursor >= batch.length)
+        if len(due):
+            for j, values in zip(due.tolist(), obs[due].tolist(), strict=True):
+                ep = batch.episodes[j]
+                ep.steps = int(batch.steps[j])
+                self._replan(ep, *_decode(values))
+                batch.store(j, ep.plan)
+        actions = batch.table[batch.rows, batch.cursor].reshape(n, 1)
+        batch.cursor += 1
+        batch.steps += 1
+        return actions
+
+    def _unbatch(self) -> None:
+        """Leave batched mode: the plans, cursors and step counts go back to the episodes."""
+        batch = self._batch
+        if batch is None:
+            return
+        for j, ep in enumerate(batch.episodes):
+            ep.plan = batch.table[j, : batch.length[j]].reshape(-1, 1).copy()
+            ep.cursor, ep.steps = int(batch.cursor[j]), int(batch.steps[j])
+        self._batch = None
 
     # ------------------------------------------------------------------ planning
     def _replan(self, ep: _Episode, state: NDArray[np.float64], goal: NDArray[np.float64]) -> None:
-        self._episode = ep
         """Plan from ``state (4,)`` and ``goal (2,)`` (fresh arrays, kept in the history)."""
+        self._episode = ep
         phase, detail, inputs = self._plan(state, goal)
+        if len(inputs) == 0:
+            raise RuntimeError(f"the {phase} planner ({detail}) returned an empty plan")
         actions = inputs / self.u_max
         np.minimum(np.maximum(actions, -1.0, out=actions), 1.0, out=actions)  # np.clip's bits, faster
         ep.plan = actions.astype(np.float32).reshape(-1, 1)
@@ -725,13 +803,14 @@ class ThreePhaseController:
             inputs = self._cycle_inputs(Tb, self.a_max)
             ends = [self._simulate_batch(qs, probe, sign * inputs) for sign in (1.0, -1.0)]
             brake = np.maximum(0.0, np.maximum(*(-d * (end[:, 3] - probe) for end in ends)))
-        v2 = np.zeros_like(ps)
-        for k in range(len(ps) - 1):
+        p_list, b_list = ps.tolist(), brake.tolist()  # the same float64 operations on Python floats (faster)
+        v2 = [0.0] * len(p_list)
+        for k in range(len(p_list) - 1):
             speed = math.sqrt(v2[k])
-            T = Tb if speed == 0.0 else min(Tb, (1.0 - cfg.eta1_min) * ps[k] / speed)
+            T = Tb if speed == 0.0 else min(Tb, (1.0 - cfg.eta1_min) * p_list[k] / speed)
             T = max(T, 8 * self.dt)
-            v2[k + 1] = v2[k] + 2.0 * cfg.entry_safety * brake[k] * (T / Tb) ** 3 / T * (ps[k + 1] - ps[k])
-        profile = (ps, np.sqrt(v2))
+            v2[k + 1] = v2[k] + 2.0 * cfg.entry_safety * b_list[k] * (T / Tb) ** 3 / T * (p_list[k + 1] - p_list[k])
+        profile = (ps, np.sqrt(np.array(v2)))
         self._entry_cache[key] = profile
         return profile
 
@@ -816,9 +895,11 @@ class ThreePhaseController:
         s = np.zeros((len(q2s), 4))
         s[:, 1] = q2s
         s[:, 3] = v
-        for start, stop in _constant_runs(inputs[None, :]):
-            s = _plan_step(s, np.full(len(s), inputs[start]), self.K, (stop - start) * self.dt)
-        return s
+        runs = _constant_runs(inputs[None, :])
+        values = np.repeat(inputs[[start for start, _ in runs]][None, :], len(s), axis=0)
+        return dynamics.step_runs(
+            s, values, [(stop - start) * self.dt for start, stop in runs], self.K, PLAN_PHASE_STEP
+        )
 
     def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of candidate input sequences ``(M, n)`` from ``(0, q2, 0, v)`` on the true model."""

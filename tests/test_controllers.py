@@ -15,6 +15,7 @@ from controllers import ControllerConfig, ThreePhaseController, bang_bang_alignm
 from controllers.alignment import continuous_minimum_time
 from controllers.paper_case import PAPER_CONFIG, PAPER_START
 from controllers.paper_case import run as run_paper_case
+from controllers.three_phase import PhaseRecord
 from underactuated_env.evaluation import goal_errors, rollout, settling_time
 
 DT = underactuated_env.DEFAULT_DT
@@ -105,6 +106,55 @@ def test_predict_single_and_batched_match_independent_controllers() -> None:
         assert a_single.shape == (3, 1)
         np.testing.assert_array_equal(a_batch, a_single)
         obs = np.stack([env.step(a)[0] for env, a in zip(envs, a_batch, strict=True)])
+
+
+def _records(history: list[PhaseRecord]) -> list[tuple[object, ...]]:
+    return [(r.time, r.phase, r.detail, r.state.tolist(), r.goal.tolist(), r.duration) for r in history]
+
+
+def test_batched_predict_with_episode_starts_matches_one_controller_per_env() -> None:
+    """The native vector env with autoresets: batched predict == an independent controller per env."""
+    envs = gym.make_vec(
+        "Underactuated2R-v0", num_envs=4, vectorization_mode="vector_entry_point", max_episode_steps=150
+    )
+    obs, _ = envs.reset(seed=3)
+    base = envs.unwrapped
+    batched = ThreePhaseController(base.K, base.dt, base.u_max)  # type: ignore[attr-defined]
+    singles = [ThreePhaseController(base.K, base.dt, base.u_max) for _ in range(4)]  # type: ignore[attr-defined]
+    starts, pending = np.ones(4, dtype=bool), np.zeros(4, dtype=bool)
+    replans = restarts = 0
+    for _ in range(400):
+        actions, _ = batched.predict(obs, episode_start=starts)
+        assert actions.shape == (4, 1) and actions.dtype == np.float32
+        expected = [c.predict(o, episode_start=np.array([f]))[0] for c, o, f in zip(singles, obs, starts, strict=True)]
+        np.testing.assert_array_equal(actions, np.stack(expected))
+        replans += sum(c._episodes[0].cursor == 1 for c in singles)  # planned anew at this step
+        obs, _, terminated, truncated, _ = envs.step(actions)
+        # NEXT_STEP autoreset: the step after a done returns the reset observation, a new episode
+        starts, pending = pending, terminated | truncated
+        restarts += int(starts.sum())
+    assert replans > 25 and restarts >= 8  # plans ran out and were made anew many times, episodes restarted
+    assert _records(batched.history) == _records(singles[0].history)
+
+
+def test_switching_between_single_and_batched_observations_keeps_the_plan() -> None:
+    env = gym.make("Underactuated2R-v0")
+    obs, _ = env.reset(seed=4)
+    plain, mixed = ThreePhaseController.from_env(env), ThreePhaseController.from_env(env)
+    for t in range(800):
+        expected, _ = plain.predict(obs)
+        batched = (t // 7) % 2 == 1  # alternate runs of (10,) and (1, 10) observations
+        action, _ = mixed.predict(obs[None, :]) if batched else mixed.predict(obs)
+        np.testing.assert_array_equal(action.reshape(1), expected)
+        obs, *_ = env.step(expected)
+    assert len(plain.history) > 5 and _records(mixed.history) == _records(plain.history)
+
+
+def test_predict_rejects_episode_start_of_the_wrong_length() -> None:
+    ctrl = ThreePhaseController(0.5, DT, 10.0)
+    obs = np.stack([underactuated_env.state_to_obs([0.0, 0.3, 0.0, 0.2], [0.0, 0.5])] * 3)
+    with pytest.raises(ValueError, match="episode_start"):
+        ctrl.predict(obs, episode_start=np.array([True, False]))
 
 
 def test_predict_acts_on_observations_only_and_episode_start_clears_plan() -> None:
