@@ -80,7 +80,7 @@ def bang_bang_alignment(error: float, velocity: float, u_max: float, dt: float) 
     while True:
         total = -velocity / dt
         if abs(total) <= n * u_max * (1.0 + 1e-12):
-            total = float(np.clip(total, -n * u_max, n * u_max))
+            total = min(max(total, -n * u_max), n * u_max)  # np.clip on floats
             c = n - np.arange(n) - 0.5
             target = -(error + n * dt * velocity) / dt**2
             hi = _extreme_sequence(total, n, u_max, earliest_first=True)
@@ -88,6 +88,7 @@ def bang_bang_alignment(error: float, velocity: float, u_max: float, dt: float) 
             p_hi, p_lo = float(c @ hi), float(c @ lo)
             slack = 1e-9 * max(1.0, abs(target))
             if p_lo - slack <= target <= p_hi + slack:
-                lam = 0.0 if p_hi - p_lo < 1e-15 else float(np.clip((target - p_lo) / (p_hi - p_lo), 0.0, 1.0))
-                return np.clip(lam * hi + (1.0 - lam) * lo, -u_max, u_max)
+                lam = 0.0 if p_hi - p_lo < 1e-15 else min(max((target - p_lo) / (p_hi - p_lo), 0.0), 1.0)
+                mix = lam * hi + (1.0 - lam) * lo
+                return np.minimum(np.maximum(mix, -u_max, out=mix), u_max, out=mix)  # np.clip's bits
         n += 1

@@ -801,15 +801,17 @@ class ThreePhaseController:
         else:
             probe = 0.05 * d
             inputs = self._cycle_inputs(Tb, self.a_max)
-            ends = [self._simulate_batch(qs, probe, sign * inputs) for sign in (1.0, -1.0)]
+            ends = self._simulate_batch(qs, probe, np.stack([inputs, -inputs]))
             brake = np.maximum(0.0, np.maximum(*(-d * (end[:, 3] - probe) for end in ends)))
-        p_list, b_list = ps.tolist(), brake.tolist()  # the same float64 operations on Python floats (faster)
+        # the same float64 operations, in the same order, on Python floats (faster)
+        p_list, b_list = ps.tolist(), brake.tolist()
         v2 = [0.0] * len(p_list)
+        keep, shortest, gain = 1.0 - cfg.eta1_min, 8 * self.dt, 2.0 * cfg.entry_safety
         for k in range(len(p_list) - 1):
             speed = math.sqrt(v2[k])
-            T = Tb if speed == 0.0 else min(Tb, (1.0 - cfg.eta1_min) * p_list[k] / speed)
-            T = max(T, 8 * self.dt)
-            v2[k + 1] = v2[k] + 2.0 * cfg.entry_safety * b_list[k] * (T / Tb) ** 3 / T * (p_list[k + 1] - p_list[k])
+            T = Tb if speed == 0.0 else min(Tb, keep * p_list[k] / speed)
+            T = max(T, shortest)
+            v2[k + 1] = v2[k] + gain * b_list[k] * (T / Tb) ** 3 / T * (p_list[k + 1] - p_list[k])
         profile = (ps, np.sqrt(np.array(v2)))
         self._entry_cache[key] = profile
         return profile
@@ -891,15 +893,15 @@ class ThreePhaseController:
         return dynamics.step_runs(s, run_values, durations, self.K, PLAN_PHASE_STEP)
 
     def _simulate_batch(self, q2s: NDArray[np.float64], v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
-        """End states ``(M, 4)`` of one input sequence ``(n,)`` from ``(0, q2s[i], 0, v)``, true model."""
-        s = np.zeros((len(q2s), 4))
-        s[:, 1] = q2s
+        """End states ``(S, M, 4)`` of input sequences ``(S, n)`` from each ``(0, q2s[i], 0, v)``, true model."""
+        rows, m = len(inputs), len(q2s)
+        s = np.zeros((rows * m, 4))
+        s[:, 1] = np.tile(q2s, rows)
         s[:, 3] = v
-        runs = _constant_runs(inputs[None, :])
-        values = np.repeat(inputs[[start for start, _ in runs]][None, :], len(s), axis=0)
-        return dynamics.step_runs(
-            s, values, [(stop - start) * self.dt for start, stop in runs], self.K, PLAN_PHASE_STEP
-        )
+        runs = _constant_runs(inputs)
+        values = np.repeat(inputs[:, [start for start, _ in runs]], m, axis=0)
+        durations = [(stop - start) * self.dt for start, stop in runs]
+        return dynamics.step_runs(s, values, durations, self.K, PLAN_PHASE_STEP).reshape(rows, m, 4)
 
     def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of candidate input sequences ``(M, n)`` from ``(0, q2, 0, v)`` on the true model."""
