@@ -1,6 +1,6 @@
 """Throughput of the env and the vector env, side by side with Gymnasium's own.
 
-    python -m benchmarks.bench_env [--repeats 5] [--steps 20000]
+    python -m benchmarks.bench_env [--repeats 5] [--steps 20000] [--predict-envs 16 256 1024]
 
 Each row runs the project's case and its peer alternately in the same process, ``repeats``
 times, and reports medians and the ratio. Single envs use ``gym.make`` with its default
@@ -125,6 +125,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--steps", type=int, default=20000, help="single-env steps per run")
+    parser.add_argument(
+        "--predict-envs", type=int, nargs="+", default=[16, 256, 1024], help="batch sizes for batched predict"
+    )
     args = parser.parse_args()
     print(f"machine: {machine()}")
     print(f"medians of {args.repeats} alternating runs\n")
@@ -149,7 +152,7 @@ def main() -> None:
         f"| reference predict (3 closed-loop 60 s episodes), us per step | {t_predict * 1e6:,.2f} | single env step "
         f"| {t_step * 1e6:,.2f} | {t_predict / t_step:.2f} |"
     )
-    for n in (16, 256, 1024):
+    for n in args.predict_envs:
         t_predict, t_step = paired_costs(partial(predict_cost, n, 2400), 1 if n > 256 else args.repeats)
         print(
             f"| reference predict, N={n}, us per env per step (60 s) | {t_predict / n * 1e6:,.2f} | vector env step "
