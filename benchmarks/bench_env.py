@@ -63,26 +63,32 @@ def vector_env_rate(env_id: str, num_envs: int, steps: int) -> float:
     return steps * num_envs / (time.perf_counter() - start)
 
 
-def predict_cost_single(episodes: int, seconds: float) -> tuple[float, float]:
-    """Seconds per step of ``predict`` and of ``env.step`` over whole closed-loop episodes (single env)."""
+def predict_cost_single(episodes: int, seconds: float) -> tuple[float, ...]:
+    """Closed-loop episodes of one env: seconds per step of ``predict`` and of ``env.step``, seconds per
+    ``predict`` call between replans and per replanning call, and replans per step."""
     env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=round(seconds / 0.025))
     ctrl = ThreePhaseController.from_env(env)
-    t_predict = t_step = 0.0
-    steps = 0
+    t_step = t_fast = t_replan = 0.0
+    steps = replans = 0
     for seed in range(episodes):
         obs, _ = env.reset(seed=seed)
         ctrl.reset()
         done = False
         while not done:
+            records = len(ctrl.history)
             t0 = time.perf_counter()
             action, _ = ctrl.predict(obs)
             t1 = time.perf_counter()
             obs, _, terminated, truncated, _ = env.step(action)
             t_step += time.perf_counter() - t1
-            t_predict += t1 - t0
+            if len(ctrl.history) > records:  # this call made a new plan
+                t_replan += t1 - t0
+                replans += 1
+            else:
+                t_fast += t1 - t0
             steps += 1
             done = terminated or truncated
-    return t_predict / steps, t_step / steps
+    return (t_fast + t_replan) / steps, t_step / steps, t_fast / (steps - replans), t_replan / replans, replans / steps
 
 
 def predict_cost(num_envs: int, steps: int) -> tuple[float, float]:
@@ -115,10 +121,10 @@ def paired(a: Callable[[], float], b: Callable[[], float], repeats: int) -> tupl
     return statistics.median(xs), statistics.median(ys)
 
 
-def paired_costs(run: Callable[[], tuple[float, float]], repeats: int) -> tuple[float, float]:
-    """Medians over ``repeats`` runs of a case that times two things side by side."""
-    pairs = [run() for _ in range(repeats)]
-    return statistics.median(p[0] for p in pairs), statistics.median(p[1] for p in pairs)
+def medians(run: Callable[[], tuple[float, ...]], repeats: int) -> tuple[float, ...]:
+    """Medians, figure by figure, over ``repeats`` runs of a case that times several things side by side."""
+    runs = [run() for _ in range(repeats)]
+    return tuple(statistics.median(figures) for figures in zip(*runs, strict=True))
 
 
 def main() -> None:
@@ -147,18 +153,22 @@ def main() -> None:
         )
         print(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
 
-    t_predict, t_step = paired_costs(lambda: predict_cost_single(3, 60.0), args.repeats)
+    t_predict, t_step, t_fast, t_replan, replan_rate = medians(partial(predict_cost_single, 3, 60.0), args.repeats)
     print(
         f"| reference predict (3 closed-loop 60 s episodes), us per step | {t_predict * 1e6:,.2f} | single env step "
         f"| {t_step * 1e6:,.2f} | {t_predict / t_step:.2f} |"
     )
     for n in args.predict_envs:
-        t_predict, t_step = paired_costs(partial(predict_cost, n, 2400), 1 if n > 256 else args.repeats)
+        t_predict, t_step = medians(partial(predict_cost, n, 2400), 1 if n > 256 else args.repeats)
         print(
             f"| reference predict, N={n}, us per env per step (60 s) | {t_predict / n * 1e6:,.2f} | vector env step "
             f"per env | {t_step / n * 1e6:,.2f} | {t_predict / t_step:.1f} |"
         )
 
+    print(
+        f"\nreference predict, single env: {t_fast * 1e6:.2f} us per call between replans, {t_replan * 1e6:.1f} us "
+        f"per replanning call, one replan per {1 / replan_rate:.1f} steps"
+    )
     envs = gym.make_vec("Underactuated2R-v0", num_envs=16384, vectorization_mode="vector_entry_point")
     envs.reset(seed=0)
     action = envs.action_space.sample()
@@ -169,7 +179,7 @@ def main() -> None:
     vec: Any = envs.unwrapped
     state_bytes = vec.state.nbytes + vec.goal.nbytes
     print(
-        f"\nvector env N=16384: state + goal arrays {state_bytes / 2**20:.2f} MiB; peak allocation in one step "
+        f"vector env N=16384: state + goal arrays {state_bytes / 2**20:.2f} MiB; peak allocation in one step "
         f"{peak / 2**20:.1f} MiB (tracemalloc)"
     )
 
