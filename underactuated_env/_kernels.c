@@ -386,6 +386,17 @@ static int get_buffer(PyObject *obj, Py_buffer *view, const char *name, const ch
     return 0;
 }
 
+/* How many `size`-byte items a C-contiguous buffer holds (to size the checks of get_buffer); -1 on error. */
+static Py_ssize_t buffer_items(PyObject *obj, Py_ssize_t size)
+{
+    Py_buffer view;
+    if (PyObject_GetBuffer(obj, &view, PyBUF_C_CONTIGUOUS) < 0)
+        return -1;
+    const Py_ssize_t n = view.len / size;
+    PyBuffer_Release(&view);
+    return n;
+}
+
 /* ------------------------------------------------------------------ step_scalar */
 
 static PyObject *py_step_scalar(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
@@ -433,10 +444,9 @@ static PyObject *py_step_batch(PyObject *self, PyObject *args)
         return NULL;
     }
     Py_buffer bu, bs, bK, bn, bo;
-    if (PyObject_GetBuffer(o_u, &bu, PyBUF_C_CONTIGUOUS) < 0)
+    Py_ssize_t m = buffer_items(o_u, 8);
+    if (m < 0)
         return NULL;
-    Py_ssize_t m = bu.len / 8;
-    PyBuffer_Release(&bu);
     if (get_buffer(o_u, &bu, "u", "d", 8, m, 0) < 0)
         return NULL;
     if (get_buffer(o_s, &bs, "state", "d", 8, 4 * m, 0) < 0)
@@ -485,14 +495,12 @@ static PyObject *py_step_runs(PyObject *self, PyObject *args)
         return NULL;
     }
     Py_buffer bK, bd, bs, bv, bo;
-    if (PyObject_GetBuffer(o_K, &bK, PyBUF_C_CONTIGUOUS) < 0)
+    const Py_ssize_t m = buffer_items(o_K, 8);
+    if (m < 0)
         return NULL;
-    const Py_ssize_t m = bK.len / 8;
-    PyBuffer_Release(&bK);
-    if (PyObject_GetBuffer(o_d, &bd, PyBUF_C_CONTIGUOUS) < 0)
+    const Py_ssize_t R = buffer_items(o_d, 8);
+    if (R < 0)
         return NULL;
-    const Py_ssize_t R = bd.len / 8;
-    PyBuffer_Release(&bd);
     if (get_buffer(o_K, &bK, "K", "d", 8, m, 0) < 0)
         return NULL;
     if (get_buffer(o_d, &bd, "durations", "d", 8, R, 0) < 0)
@@ -635,18 +643,15 @@ static PyObject *py_cycle_search(PyObject *self, PyObject *args)
         return NULL;
     }
     Py_buffer bv, bd, ba, br;
-    if (PyObject_GetBuffer(o_amps, &ba, PyBUF_C_CONTIGUOUS) < 0)
+    const Py_ssize_t M = buffer_items(o_amps, 16);
+    if (M < 0)
         return NULL;
-    const Py_ssize_t M = ba.len / 16;
-    PyBuffer_Release(&ba);
-    if (PyObject_GetBuffer(o_dur, &bd, PyBUF_C_CONTIGUOUS) < 0)
+    const Py_ssize_t R = buffer_items(o_dur, 8);
+    if (R < 0)
         return NULL;
-    const Py_ssize_t R = bd.len / 8;
-    PyBuffer_Release(&bd);
-    if (PyObject_GetBuffer(o_ref, &br, PyBUF_C_CONTIGUOUS) < 0)
+    const Py_ssize_t R8 = buffer_items(o_ref, 24);
+    if (R8 < 0)
         return NULL;
-    const Py_ssize_t R8 = br.len / 24;
-    PyBuffer_Release(&br);
     if (M < 1 || R < 1 || R8 < 1) {
         PyErr_SetString(PyExc_ValueError, "cycle_search: need at least one candidate, run and refining run");
         return NULL;
@@ -926,10 +931,9 @@ static PyObject *py_sincos_batch(PyObject *self, PyObject *args)
     if (!PyArg_ParseTuple(args, "OOO", &o_x, &o_s, &o_c))
         return NULL;
     Py_buffer bx, bs, bc;
-    if (PyObject_GetBuffer(o_x, &bx, PyBUF_C_CONTIGUOUS) < 0)
+    const Py_ssize_t n = buffer_items(o_x, 8);
+    if (n < 0)
         return NULL;
-    const Py_ssize_t n = bx.len / 8;
-    PyBuffer_Release(&bx);
     if (get_buffer(o_x, &bx, "x", "d", 8, n, 0) < 0)
         return NULL;
     if (get_buffer(o_s, &bs, "sin", "d", 8, n, 1) < 0) {
