@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -24,11 +25,11 @@ DT = underactuated_env.DEFAULT_DT
 def run_episode(
     seed: int,
     seconds: float,
-    options: dict[str, object] | None = None,
-    env_kwargs: dict[str, object] | None = None,
+    options: dict[str, Any] | None = None,
+    env_kwargs: dict[str, Any] | None = None,
     controller_K: float | None = None,
     perturb: Callable[[int, np.ndarray], None] | None = None,
-    **config: object,
+    **config: Any,
 ) -> tuple[np.ndarray, np.ndarray, ThreePhaseController]:
     """Closed loop on Underactuated2R-v0; ``perturb(step, state)`` may edit the plant state in place."""
     env = gym.make(
@@ -42,7 +43,7 @@ def run_episode(
 
 
 def settle(states: np.ndarray, goal: np.ndarray) -> float | None:
-    return settling_time(DT * np.arange(len(states)), goal_errors(states, goal))
+    return settling_time(np.arange(len(states), dtype=np.float64) * DT, goal_errors(states, goal))
 
 
 # --------------------------------------------------------------------------- alignment
@@ -190,6 +191,7 @@ def test_evaluate_policy_accepts_the_controller() -> None:
     venv = make_vec_env("Underactuated2RPaper-v0", n_envs=2, seed=0)
     ctrl = ThreePhaseController.from_env(venv.envs[0])  # type: ignore[attr-defined]
     mean, std = evaluate_policy(ctrl, venv, n_eval_episodes=2, deterministic=True)  # type: ignore[arg-type]
+    assert isinstance(mean, float) and isinstance(std, float)  # return_episode_rewards=False
     assert math.isfinite(mean) and math.isfinite(std)
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -43,7 +44,7 @@ def test_goal_range_is_the_same_in_the_vector_env_and_through_sb3() -> None:
 
 
 def test_success_bonus_is_paid_on_every_step_inside_the_tolerances() -> None:
-    kwargs = {"angle_tolerance": 0.05, "velocity_tolerance": 0.05, "terminate_on_success": False}
+    kwargs: dict[str, Any] = {"angle_tolerance": 0.05, "velocity_tolerance": 0.05, "terminate_on_success": False}
     plain = Underactuated2REnv(**kwargs)
     bonus = Underactuated2REnv(success_bonus=2.5, **kwargs)
     start = {"state": [0.0, 0.3, 0.0, 0.0], "goal": [0.0, 0.3]}
@@ -59,7 +60,7 @@ def test_success_bonus_is_paid_on_every_step_inside_the_tolerances() -> None:
         _, r0, *_ = plain.step(a)
         _, r1, _, _, info = bonus.step(a)
         _, rv, *_ = venv.step(a[None, :])
-        assert r1 == pytest.approx(r0 + (2.5 if info["is_success"] else 0.0), abs=1e-12)
+        assert r1 == pytest.approx(float(r0) + (2.5 if info["is_success"] else 0.0), abs=1e-12)
         assert rv[0] == pytest.approx(r1, abs=1e-9)
         inside += info["is_success"]
     assert inside == 10
@@ -121,7 +122,8 @@ def test_goal_relative_observation_is_invariant_to_rotating_the_arm() -> None:
     env = GoalRelativeObservation(gym.make("Underactuated2R-v0"))
     obs, _ = env.reset(seed=3)
     assert env.observation_space.contains(obs)
-    np.testing.assert_array_equal(obs, GoalRelativeObservation.transform(env.unwrapped._obs(), env))
+    base: Any = env.unwrapped
+    np.testing.assert_array_equal(obs, GoalRelativeObservation.transform(base._obs(), env))
 
 
 def test_load_wrapper_errors() -> None:

@@ -138,7 +138,7 @@ def test_impulses_kick_dq2_at_drawn_times_by_the_stated_magnitude() -> None:
     total = sum(abs(v) for v in env.impulse_schedule.values())
     assert total == pytest.approx(np.abs(jumps[kicked]).sum(), abs=1e-12)
     for k in kicked:
-        assert jumps[k] == pytest.approx(env.impulse_schedule[k + 1], abs=1e-12)
+        assert jumps[k] == pytest.approx(env.impulse_schedule[int(k) + 1], abs=1e-12)
         assert abs(jumps[k]) / 0.25 == pytest.approx(round(abs(jumps[k]) / 0.25), abs=1e-9)
 
 
@@ -171,7 +171,7 @@ def test_friction_step_matches_dop853() -> None:
         ref = solve_ivp(rhs, (0, DT), s, method="DOP853", rtol=1e-12, atol=1e-12).y[:, -1]
         np.testing.assert_allclose(dynamics.step(s, u, 0.5, DT, friction=c), ref, atol=1e-9)
         np.testing.assert_array_equal(
-            dynamics.step(s, u, 0.5, DT, friction=c), dynamics.step_scalar(*s.tolist(), u, 0.5, DT, c)
+            dynamics.step(s, u, 0.5, DT, friction=c), dynamics.step_scalar(s[0], s[1], s[2], s[3], u, 0.5, DT, c)
         )
 
 
@@ -219,7 +219,7 @@ def test_disturbed_env_passes_the_checker_and_never_leaks_nan() -> None:
     rng = np.random.default_rng(0)
     for _ in range(3000):
         obs, reward, terminated, truncated, _ = env.step(rng.uniform(-1, 1, 1).astype(np.float32))
-        assert np.all(np.isfinite(obs)) and np.isfinite(reward)
+        assert np.all(np.isfinite(obs)) and np.isfinite(float(reward))
         assert env.observation_space.contains(obs)
         if terminated or truncated:
             env.reset()

@@ -230,7 +230,10 @@ def test_scalar_step_is_the_batched_step_bit_for_bit() -> None:
     inputs = rng.uniform(-10, 10, 500)
     batched = dynamics.step(states, inputs, K, DT)
     scalar = np.array(
-        [dynamics.step_scalar(*s, u, K, DT) for s, u in zip(states.tolist(), inputs.tolist(), strict=True)]
+        [
+            dynamics.step_scalar(q1, q2, w1, w2, u, K, DT)
+            for (q1, q2, w1, w2), u in zip(states.tolist(), inputs.tolist(), strict=True)
+        ]
     )
     np.testing.assert_array_equal(batched, scalar)
     q2 = states[:, 1]

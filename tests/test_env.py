@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -13,7 +14,8 @@ import underactuated_env
 from underactuated_env import Underactuated2REnv, dynamics, obs_to_state, state_to_obs
 
 
-def make(**kwargs: object) -> gym.Env:
+def make(**kwargs: Any) -> Any:
+    """``gym.make`` of the env, typed Any so that tests can read ``env.unwrapped``'s own attributes."""
     return gym.make("Underactuated2R-v0", **kwargs)
 
 
@@ -77,7 +79,7 @@ def test_default_reset_distributions() -> None:
 
 
 def test_paper_variant_settings() -> None:
-    env = gym.make("Underactuated2RPaper-v0")
+    env: Any = gym.make("Underactuated2RPaper-v0")
     env.reset(seed=0)
     assert env.unwrapped.K == pytest.approx(0.5)
     np.testing.assert_allclose(env.unwrapped.goal, [0.0, math.pi / 4])

@@ -108,7 +108,7 @@ def test_batched_rollout_equals_single_rollouts_for_the_controller() -> None:
     from controllers import ThreePhaseController
     from underactuated_env.evaluation import rollout, rollout_batch
 
-    def make() -> gym.Env:  # type: ignore[type-arg]
+    def make() -> gym.Env:
         return gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=400)
 
     seeds = [3, 4, 5]

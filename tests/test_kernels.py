@@ -7,6 +7,7 @@ Every test runs the same inputs twice, once through ``underactuated_env._kernels
 from __future__ import annotations
 
 import os
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -64,7 +65,8 @@ def test_kernel_step_handles_huge_angles_and_non_finite_states_like_numpy(monkey
     s[10, 2] = -np.inf
     fast = dynamics.step(s, u, K, 0.025)
     scalar = [
-        dynamics.step_scalar(*x, ui, ki, 0.025) for x, ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
+        dynamics.step_scalar(q1, q2, w1, w2, ui, ki, 0.025)
+        for (q1, q2, w1, w2), ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
     ]
     monkeypatch.setattr(dynamics, "_kernels", None)
     with np.errstate(invalid="ignore"):
@@ -79,11 +81,13 @@ def test_scalar_paths_agree(monkeypatch: pytest.MonkeyPatch) -> None:
     s, u, K = _states(300, 4)
     batch = dynamics.step(s, u, K, 0.025)
     kernel = [
-        dynamics.step_scalar(*x, ui, ki, 0.025) for x, ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
+        dynamics.step_scalar(q1, q2, w1, w2, ui, ki, 0.025)
+        for (q1, q2, w1, w2), ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
     ]
     monkeypatch.setattr(dynamics, "_kernels", None)
     python = [
-        dynamics.step_scalar(*x, ui, ki, 0.025) for x, ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
+        dynamics.step_scalar(q1, q2, w1, w2, ui, ki, 0.025)
+        for (q1, q2, w1, w2), ui, ki in zip(s.tolist(), u.tolist(), K.tolist(), strict=True)
     ]
     assert np.array_equal(np.array(kernel), batch)
     assert np.array_equal(np.array(python), batch)
@@ -126,7 +130,7 @@ def test_sincos_is_within_two_ulp_of_libm_and_the_same_everywhere(monkeypatch: p
     assert np.array_equal(scalars2, scalars)
 
 
-def _vector_rollout(**kwargs: object) -> list[tuple[np.ndarray, ...]]:
+def _vector_rollout(**kwargs: Any) -> list[tuple[Any, ...]]:
     envs = gym.make_vec("Underactuated2R-v0", num_envs=700, vectorization_mode="vector_entry_point", **kwargs)
     envs.reset(seed=5)
     rng = np.random.default_rng(3)

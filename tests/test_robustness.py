@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import pytest
@@ -17,7 +18,7 @@ def test_every_category_level_builds_a_disturbed_env() -> None:
         assert len(category.levels) >= 3
         assert list(category.levels) == sorted(category.levels)
         for level in category.levels:
-            env = gym.make("Underactuated2R-v0", **category.kwargs(level))
+            env: Any = gym.make("Underactuated2R-v0", **category.kwargs(level))
             assert env.unwrapped.disturbed, (category.name, level)
             env.reset(seed=0)
             env.close()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -95,7 +96,7 @@ def test_goal_variant_reward_and_episodes() -> None:
     g_obs, _ = goal_env.reset(seed=4)
     b_obs, _ = base_env.reset(seed=4)
     np.testing.assert_array_equal(g_obs["observation"], b_obs)  # same episodes
-    u = goal_env.unwrapped
+    u: Any = goal_env.unwrapped
     achieved = np.array([[1, 0, 1, 0, 0, 0], [1, 0, np.cos(0.2), np.sin(0.2), 0, 0], [1, 0, 1, 0, 0.5, 0]])
     desired = np.tile([1.0, 0, 1, 0, 0, 0], (3, 1))
     np.testing.assert_array_equal(u.compute_reward(achieved, desired, None), [0.0, -1.0, -1.0])

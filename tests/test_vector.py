@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any, SupportsFloat
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -10,12 +12,13 @@ import underactuated_env  # noqa: F401
 from underactuated_env.vector import Underactuated2RVectorEnv
 
 
-def make_vec(n: int, **kwargs: object) -> gym.vector.VectorEnv:
+def make_vec(n: int, **kwargs: Any) -> Any:
+    """The native vector env, typed Any so that tests can read ``unwrapped``'s own attributes."""
     return gym.make_vec("Underactuated2R-v0", num_envs=n, vectorization_mode="vector_entry_point", **kwargs)
 
 
 @pytest.mark.parametrize("env_kwargs", [{}, {"angle_tolerance": 0.3, "velocity_tolerance": 0.5}, {"max_velocity": 1.0}])
-def test_identical_to_single_envs_with_autoreset(env_kwargs: dict[str, object]) -> None:
+def test_identical_to_single_envs_with_autoreset(env_kwargs: dict[str, Any]) -> None:
     """Sub-env i with seed + i follows the single env bit for bit, through terminations, truncations
     and NEXT_STEP autoresets."""
     n, seed = 8, 11
@@ -27,6 +30,7 @@ def test_identical_to_single_envs_with_autoreset(env_kwargs: dict[str, object]) 
     rng = np.random.default_rng(0)
     pending = [False] * n
     ends = 0
+    rew: SupportsFloat
     for _ in range(400):
         actions = rng.uniform(-1.3, 1.3, (n, 1)).astype(np.float32)
         obs_v, rew_v, term_v, trunc_v, _ = venv.step(actions)
@@ -61,7 +65,7 @@ def test_vector_reset_options_and_paper_variant() -> None:
     venv.reset(seed=0, options={"state": [0.1, 0.2, 0.0, 0.0], "goal": [[0.0, 1.0]] * 3})
     np.testing.assert_allclose(venv.unwrapped.state[:, 1], 0.2)
     np.testing.assert_allclose(venv.unwrapped.goal[:, 1], 1.0)
-    paper = gym.make_vec("Underactuated2RPaper-v0", num_envs=2, vectorization_mode="vector_entry_point")
+    paper: Any = gym.make_vec("Underactuated2RPaper-v0", num_envs=2, vectorization_mode="vector_entry_point")
     paper.reset(seed=0)
     np.testing.assert_allclose(paper.unwrapped.goal, [[0.0, np.pi / 4]] * 2)
 
