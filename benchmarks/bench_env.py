@@ -159,7 +159,7 @@ def main() -> None:
         f"| {t_step * 1e6:,.2f} | {t_predict / t_step:.2f} |"
     )
     for n in args.predict_envs:
-        t_predict, t_step = medians(partial(predict_cost, n, 2400), 1 if n > 256 else args.repeats)
+        t_predict, t_step = medians(partial(predict_cost, n, 2400), args.repeats)
         print(
             f"| reference predict, N={n}, us per env per step (60 s) | {t_predict / n * 1e6:,.2f} | vector env step "
             f"per env | {t_step / n * 1e6:,.2f} | {t_predict / t_step:.1f} |"
