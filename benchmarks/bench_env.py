@@ -121,6 +121,27 @@ def paired(a: Callable[[], float], b: Callable[[], float], repeats: int) -> tupl
     return statistics.median(xs), statistics.median(ys)
 
 
+def predict_memory(num_envs: int, steps: int) -> float:
+    """Bytes the batched reference controller holds after ``steps`` closed-loop steps (tracemalloc)."""
+    envs = gym.make_vec(
+        "Underactuated2R-v0",
+        num_envs=num_envs,
+        vectorization_mode="vector_entry_point",
+        terminate_on_success=False,
+        max_episode_steps=steps + 1,
+    )
+    obs, _ = envs.reset(seed=0)
+    base: Any = envs.unwrapped
+    tracemalloc.start()
+    ctrl = ThreePhaseController(base.K, base.dt, base.u_max)
+    for _ in range(steps):
+        action, _ = ctrl.predict(obs)
+        obs, *_ = envs.step(action)
+    held, _ = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    return float(held)
+
+
 def medians(run: Callable[[], tuple[float, ...]], repeats: int) -> tuple[float, ...]:
     """Medians, figure by figure, over ``repeats`` runs of a case that times several things side by side."""
     runs = [run() for _ in range(repeats)]
@@ -169,6 +190,8 @@ def main() -> None:
         f"\nreference predict, single env: {t_fast * 1e6:.2f} us per call between replans, {t_replan * 1e6:.1f} us "
         f"per replanning call, one replan per {1 / replan_rate:.1f} steps"
     )
+    held = predict_memory(256, 4000)
+    print(f"reference predict, N=256: {held / 2**20:.1f} MiB held after 100 s of closed loop (plans, history, caches)")
     envs = gym.make_vec("Underactuated2R-v0", num_envs=16384, vectorization_mode="vector_entry_point")
     envs.reset(seed=0)
     action = envs.action_space.sample()

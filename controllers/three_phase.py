@@ -165,6 +165,8 @@ class _Episode:
     steps: int = 0
     phase: str = "start"
     history: list[PhaseRecord] = field(default_factory=list)
+    keeps_history: bool = True
+    """False for envs 1.. of a batch: only env 0's history is kept (memory would grow with N otherwise)."""
     entry_scale: float = 1.0
     """Shrinks after every approach that could not avoid overshooting the goal."""
 
@@ -394,7 +396,11 @@ class ThreePhaseController:
 
     @property
     def history(self) -> list[PhaseRecord]:
-        """Planned segments of env 0's current episode."""
+        """Planned segments of env 0's current episode (one record per replan).
+
+        Only env 0's history is kept: batched over many envs and long episodes, every env's
+        records would take memory in proportion to N times the episode length.
+        """
         return self._episodes[0].history if self._episodes else []
 
     @property
@@ -464,10 +470,10 @@ class ThreePhaseController:
         batch = self._batch
         if batch is None or len(batch.episodes) != n:
             if len(self._episodes) != n:
-                self._episodes = [_Episode() for _ in range(n)]
+                self._episodes = [_Episode(keeps_history=j == 0) for j in range(n)]
             batch = self._batch = _Batch.of(self._episodes)
         for j in starts:
-            batch.episodes[j] = _Episode()  # the same list as self._episodes
+            batch.episodes[j] = _Episode(keeps_history=j == 0)  # the same list as self._episodes
             batch.length[j] = batch.cursor[j] = batch.steps[j] = 0
         due = np.flatnonzero(batch.cursor >= batch.length)
         if len(due):
@@ -503,7 +509,8 @@ class ThreePhaseController:
         ep.plan = actions.astype(np.float32).reshape(-1, 1)
         ep.cursor = 0
         ep.phase = phase
-        ep.history.append(PhaseRecord(ep.steps * self.dt, phase, detail, state, goal, len(inputs) * self.dt))
+        if ep.keeps_history:
+            ep.history.append(PhaseRecord(ep.steps * self.dt, phase, detail, state, goal, len(inputs) * self.dt))
 
     def _plan(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> tuple[str, str, NDArray[np.float64]]:
         cfg = self.config

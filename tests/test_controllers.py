@@ -136,6 +136,7 @@ def test_batched_predict_with_episode_starts_matches_one_controller_per_env() ->
         restarts += int(starts.sum())
     assert replans > 25 and restarts >= 8  # plans ran out and were made anew many times, episodes restarted
     assert _records(batched.history) == _records(singles[0].history)
+    assert all(ep.history == [] for ep in batched._episodes[1:])  # only env 0's history is kept
 
 
 def test_switching_between_single_and_batched_observations_keeps_the_plan() -> None:
