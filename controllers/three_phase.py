@@ -26,7 +26,8 @@ Two planners choose ``A`` (and ``T2``) for each cycle:
 
 * ``"nilpotent"``: eqs. (7) and (9) in closed form, as in the paper;
 * ``"model"``: the same targets met on the true reduced model, by simulating candidate
-  cycles in one batch (:func:`underactuated_env.dynamics.step`) and taking the best.
+  cycles in one batch and taking the best (one call to the compiled kernels'
+  ``cycle_search``, or the same operations in numpy: :meth:`ThreePhaseController._best_cycle`).
 """
 
 from __future__ import annotations
