@@ -249,10 +249,11 @@ def test_planner_search_kernel_equals_the_numpy_search(monkeypatch: pytest.Monke
     from controllers import ThreePhaseController
 
     ctrl = ThreePhaseController(K=0.6, dt=0.025, u_max=10.0)
+    eight_only = ctrl.with_config(use_four_segment=False)  # the other candidate set
     cases = _search_cases(60, 11)
-    fast = [ctrl._best_cycle(*case) for case in cases]  # type: ignore[arg-type]
+    fast = [c._best_cycle(*case) for case in cases for c in (ctrl, eight_only)]  # type: ignore[arg-type]
     monkeypatch.setattr(dynamics, "_kernels", None)
-    slow = [ctrl._best_cycle(*case) for case in cases]  # type: ignore[arg-type]
+    slow = [c._best_cycle(*case) for case in cases for c in (ctrl, eight_only)]  # type: ignore[arg-type]
     assert KERNELS is not None
     labels = [label for _, label, _ in fast]
     assert any("A4=" in label for label in labels) and any(label.startswith("A=") for label in labels)
