@@ -890,8 +890,12 @@ class ThreePhaseController:
         self, q2: float, v: float, T2: float, run_values: NDArray[np.float64], runs: list[tuple[int, int]]
     ) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of cycles of duration T2 given as constant runs (:func:`_segment_runs`)."""
+        return self._run(q2, v, run_values, self._run_durations(T2, runs))
+
+    def _run_durations(self, T2: float, runs: list[tuple[int, int]]) -> list[float]:
+        """Durations [s] of the constant runs (over a cycle's eight segments) of a cycle of duration T2."""
         m = round(T2 / (8 * self.dt))
-        return self._run(q2, v, run_values, [((stop - start) * m) * self.dt for start, stop in runs])
+        return [((stop - start) * m) * self.dt for start, stop in runs]
 
     def _run(self, q2: float, v: float, run_values: NDArray[np.float64], durations: list[float]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` from ``(0, q2, 0, v)``, input ``run_values[:, r]`` held for ``durations[r]`` [s]."""
@@ -976,21 +980,13 @@ class ThreePhaseController:
         """Run durations ``(R,)`` [s] of the candidate cycles of duration T2, and the refining grids'
         table ``(3, R8)``: per run of an eight-segment cycle, its sign, 0 x the four-segment sign
         (the a4 = 0 term of :func:`_segment_runs`) and its duration [s] (cached)."""
-        m = round(T2 / (8 * self.dt))
-        key = (m, four_segment)
+        key = (round(T2 / (8 * self.dt)), four_segment)
         cached = self._search_cache.get(key)
         if cached is None:
-            runs = self._candidates(four_segment)[2]
-            durations = np.array([((stop - start) * m) * self.dt for start, stop in runs])
+            durations = np.array(self._run_durations(T2, self._candidates(four_segment)[2]))
             eight_runs = _segment_runs(1.0)[1]
             starts = [start for start, _ in eight_runs]
-            refine = np.array(
-                [
-                    _EIGHT[starts],
-                    0.0 * _FOUR_BY_SEGMENT[starts],
-                    [((stop - start) * m) * self.dt for start, stop in eight_runs],
-                ]
-            )
+            refine = np.array([_EIGHT[starts], 0.0 * _FOUR_BY_SEGMENT[starts], self._run_durations(T2, eight_runs)])
             cached = self._search_cache[key] = (durations, refine)
         return cached
 

@@ -495,11 +495,8 @@ static PyObject *py_step_runs(PyObject *self, PyObject *args)
         return NULL;
     }
     Py_buffer bK, bd, bs, bv, bo;
-    const Py_ssize_t m = buffer_items(o_K, 8);
-    if (m < 0)
-        return NULL;
-    const Py_ssize_t R = buffer_items(o_d, 8);
-    if (R < 0)
+    Py_ssize_t m, R;
+    if ((m = buffer_items(o_K, 8)) < 0 || (R = buffer_items(o_d, 8)) < 0)
         return NULL;
     if (get_buffer(o_K, &bK, "K", "d", 8, m, 0) < 0)
         return NULL;
@@ -643,14 +640,9 @@ static PyObject *py_cycle_search(PyObject *self, PyObject *args)
         return NULL;
     }
     Py_buffer bv, bd, ba, br;
-    const Py_ssize_t M = buffer_items(o_amps, 16);
-    if (M < 0)
-        return NULL;
-    const Py_ssize_t R = buffer_items(o_dur, 8);
-    if (R < 0)
-        return NULL;
-    const Py_ssize_t R8 = buffer_items(o_ref, 24);
-    if (R8 < 0)
+    Py_ssize_t M, R, R8;
+    if ((M = buffer_items(o_amps, 16)) < 0 || (R = buffer_items(o_dur, 8)) < 0 ||
+        (R8 = buffer_items(o_ref, 24)) < 0)
         return NULL;
     if (M < 1 || R < 1 || R8 < 1) {
         PyErr_SetString(PyExc_ValueError, "cycle_search: need at least one candidate, run and refining run");
