@@ -26,8 +26,7 @@ Two planners choose ``A`` (and ``T2``) for each cycle:
 
 * ``"nilpotent"``: eqs. (7) and (9) in closed form, as in the paper;
 * ``"model"``: the same targets met on the true reduced model, by simulating candidate
-  cycles in one batch and taking the best (one call to the compiled kernels'
-  ``cycle_search``, or the same operations in numpy: :meth:`ThreePhaseController._best_cycle`).
+  cycles in one batch of the integrator and taking the best (:meth:`ThreePhaseController._best_cycle`).
 """
 
 from __future__ import annotations
@@ -43,7 +42,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from controllers.alignment import bang_bang_alignment, paper_terminal_law
 from controllers.nilpotent import EIGHT_SEGMENT_SIGNS, FOUR_SEGMENT_SIGNS
-from underactuated_env import dynamics
+from underactuated_env import dynamics, integrator
 from underactuated_env.observation import OBS_DIM
 
 __all__ = ["ControllerConfig", "PhaseRecord", "ThreePhaseController"]
@@ -222,7 +221,7 @@ def _constant_runs(inputs: NDArray[np.float64]) -> list[tuple[int, int]]:
     """``[start, stop)`` column ranges over which every row of ``inputs (M, n)`` is constant.
 
     A zero-order-hold input constant over r periods is one period of length r dt for the
-    model (:func:`dynamics.step` picks its substeps from the length), so the planners
+    model (:func:`integrator.step` picks its substeps from the length), so the planners
     simulate a cycle segment by segment rather than period by period.
     """
     n = inputs.shape[1]
@@ -261,8 +260,6 @@ class _CycleCost(NamedTuple):
     distance left to the goal, the cost is ``max(p', ratio |dq2'|)`` plus a penalty for leaving
     the target line ``p = ratio |dq2|`` on either side, more on the fast side (too fast for the
     distance left means overshoot); inf where q2 overshot, dq2 reversed or |dq2| grew.
-
-    The compiled search (``_kernels.cycle_search``) evaluates the same expressions in the same order.
     """
 
     kind: int
@@ -374,7 +371,6 @@ class ThreePhaseController:
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._profile_cache: dict[int, tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
         self._candidate_cache: dict[bool, tuple[NDArray[np.float64], NDArray[np.float64], list[tuple[int, int]]]] = {}
-        self._search_cache: dict[tuple[int, bool], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
 
     @classmethod
     def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
@@ -902,7 +898,7 @@ class ThreePhaseController:
         s = np.zeros((run_values.shape[0], 4))
         s[:, 1] = q2
         s[:, 3] = v
-        return dynamics.step_runs(s, run_values, durations, self.K, PLAN_PHASE_STEP)
+        return integrator.step_runs(s, run_values, durations, self.K, PLAN_PHASE_STEP)
 
     def _simulate_batch(self, q2s: NDArray[np.float64], v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(S, M, 4)`` of input sequences ``(S, n)`` from each ``(0, q2s[i], 0, v)``, true model."""
@@ -913,7 +909,7 @@ class ThreePhaseController:
         runs = _constant_runs(inputs)
         values = np.repeat(inputs[:, [start for start, _ in runs]], m, axis=0)
         durations = [(stop - start) * self.dt for start, stop in runs]
-        return dynamics.step_runs(s, values, durations, self.K, PLAN_PHASE_STEP).reshape(rows, m, 4)
+        return integrator.step_runs(s, values, durations, self.K, PLAN_PHASE_STEP).reshape(rows, m, 4)
 
     def _simulate(self, q2: float, v: float, inputs: NDArray[np.float64]) -> NDArray[np.float64]:
         """End states ``(M, 4)`` of candidate input sequences ``(M, n)`` from ``(0, q2, 0, v)`` on the true model."""
@@ -976,44 +972,22 @@ class ThreePhaseController:
             cached = self._candidate_cache[four_segment] = (amps, np.ascontiguousarray(run_values), runs)
         return cached
 
-    def _search_tables(self, T2: float, four_segment: bool) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Run durations ``(R,)`` [s] of the candidate cycles of duration T2, and the refining grids'
-        table ``(3, R8)``: per run of an eight-segment cycle, its sign, 0 x the four-segment sign
-        (the a4 = 0 term of :func:`_segment_runs`) and its duration [s] (cached)."""
-        key = (round(T2 / (8 * self.dt)), four_segment)
-        cached = self._search_cache.get(key)
-        if cached is None:
-            durations = np.array(self._run_durations(T2, self._candidates(four_segment)[2]))
-            eight_runs = _segment_runs(1.0)[1]
-            starts = [start for start, _ in eight_runs]
-            refine = np.array([_EIGHT[starts], 0.0 * _FOUR_BY_SEGMENT[starts], self._run_durations(T2, eight_runs)])
-            cached = self._search_cache[key] = (durations, refine)
-        return cached
-
     def _best_cycle(self, q2: float, v: float, T2: float, cost: _CycleCost) -> tuple[NDArray[np.float64], str, float]:
         """Model planner: the candidate cycle of duration T2 whose simulated end state costs least.
 
         Candidates: the eight-segment profile at 49 log-spaced amplitudes of each sign and, when
         ``use_four_segment`` and |dq2| > 0.05 rad/s, mixtures with the four-segment profile
         (``int z3 != 0``, the dq2^2 term of eq. 8). A chosen eight-segment amplitude is refined
-        on two zooming grids. With the compiled kernels the whole search is one call
-        (``_kernels.cycle_search``); without them numpy does the same operations.
+        on two zooming grids.
         """
         four_segment = self.config.use_four_segment and abs(v) > FOUR_SEGMENT_MIN_SPEED
         amps, run_values, runs = self._candidates(four_segment)
-        kernels = dynamics._kernels  # the project's compiled kernels, None when turned off
-        if kernels is not None:
-            durations, refine = self._search_tables(T2, four_segment)
-            a, b, value, refined = kernels.cycle_search(
-                q2, v, self.K, PLAN_PHASE_STEP, self.a_max, run_values, durations, amps, refine, cost.kind, *cost.params
-            )
-        else:
-            a, b, value, refined = self._search_numpy(q2, v, T2, cost, amps, run_values, runs)
+        a, b, value, refined = self._search(q2, v, T2, cost, amps, run_values, runs)
         if refined:
             return self._cycle_inputs(T2, a), f"A={a:.4g} (model)", value
         return self._cycle_inputs(T2, a, b), f"A8={a:.3f} A4={b:.3f} (model)", value
 
-    def _search_numpy(
+    def _search(
         self,
         q2: float,
         v: float,
@@ -1023,7 +997,7 @@ class ThreePhaseController:
         run_values: NDArray[np.float64],
         runs: list[tuple[int, int]],
     ) -> tuple[float, float, float, bool]:
-        """:meth:`_best_cycle`'s search without the kernels: ``(a8, a4, cost, refined)``."""
+        """:meth:`_best_cycle`'s search: ``(a8, a4, cost, refined)``."""
         values = cost.values(self._simulate_runs(q2, v, T2, run_values, runs))
         best = int(np.argmin(values))
         a, b = amps[best].tolist()

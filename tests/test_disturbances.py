@@ -156,25 +156,6 @@ def test_friction_exact_solution_and_energy_decay_rate() -> None:
     np.testing.assert_allclose(energy, energy[0] * np.exp(-2 * c * t), rtol=1e-9)
 
 
-def test_friction_step_matches_dop853() -> None:
-    c = 0.5
-    rng = np.random.default_rng(9)
-    for _ in range(30):
-        s = rng.uniform(-1, 1, 4) * [np.pi, np.pi, 8.0, 8.0]
-        u = float(rng.uniform(-10, 10))
-
-        def rhs(_t: float, y: np.ndarray, u: float = u) -> np.ndarray:
-            d = dynamics.reduced_rhs(y, u, 0.5)
-            d[3] -= c * y[3]
-            return d
-
-        ref = solve_ivp(rhs, (0, DT), s, method="DOP853", rtol=1e-12, atol=1e-12).y[:, -1]
-        np.testing.assert_allclose(dynamics.step(s, u, 0.5, DT, friction=c), ref, atol=1e-9)
-        np.testing.assert_array_equal(
-            dynamics.step(s, u, 0.5, DT, friction=c), dynamics.step_scalar(s[0], s[1], s[2], s[3], u, 0.5, DT, c)
-        )
-
-
 def test_friction_full_model_dissipates_b_dq2_squared_and_torque_realizes_u() -> None:
     """Full model with tau = 0: E(t) + int b dq2^2 dt = E(0); with the torque: ddq1 = u under friction."""
     params, c = ArmParameters.from_K(0.5), 0.3

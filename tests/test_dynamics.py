@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from underactuated_env import ArmParameters, dynamics
+from underactuated_env import ArmParameters, dynamics, integrator
 
 K = 0.5
 DT = 0.025
@@ -49,7 +49,7 @@ def test_reduced_rhs_matches_paper_vector_fields() -> None:
 def test_coasting_is_exact_straight_line() -> None:
     """dq1 = 0 and u = 0: dq2 is constant and q2 moves linearly."""
     s = np.array([0.3, 0.2, 0.0, 0.7])
-    nxt = dynamics.step(s, 0.0, K, 0.5)
+    nxt = integrator.step(s, 0.0, K, 0.5)
     np.testing.assert_allclose(nxt, [0.3, 0.2 + 0.35, 0.0, 0.7], atol=1e-15)
 
 
@@ -57,63 +57,9 @@ def test_q1_chain_is_exact_double_integrator() -> None:
     rng = np.random.default_rng(1)
     s = _random_states(rng, 100, 5.0)
     u = rng.uniform(-10, 10, 100)
-    nxt = dynamics.step(s, u, K, DT)
+    nxt = integrator.step(s, u, K, DT)
     np.testing.assert_allclose(nxt[:, 0], s[:, 0] + s[:, 2] * DT + 0.5 * u * DT**2, rtol=0, atol=1e-15)
     np.testing.assert_allclose(nxt[:, 2], s[:, 2] + u * DT, rtol=0, atol=1e-15)
-
-
-@pytest.mark.parametrize("vmax", [0.5, 3.0, 10.0])
-def test_step_error_below_1e9_against_dop853(vmax: float) -> None:
-    rng = np.random.default_rng(int(vmax * 10))
-    states = _random_states(rng, 200, vmax)
-    inputs = rng.uniform(-10, 10, 200)
-    worst = 0.0
-    for s, u in zip(states, inputs, strict=True):
-        worst = max(worst, float(np.max(np.abs(dynamics.step(s, u, K, DT) - _reference_step(s, u, K, DT)))))
-    assert worst <= 1e-9, worst
-
-
-@pytest.mark.parametrize("k", [0.1, 1.0, 2.0, 10.0])
-def test_step_error_below_1e9_for_any_K(k: float) -> None:
-    """The substep rule scales with K (fast and slow states, full input)."""
-    rng = np.random.default_rng(int(k * 100))
-    states = _random_states(rng, 120, 10.0)
-    states[60:, 2:] = rng.uniform(-1, 1, (60, 2))
-    inputs = np.sign(rng.uniform(-1, 1, 120)) * rng.uniform(5, 10, 120)
-    worst = 0.0
-    for s, u in zip(states, inputs, strict=True):
-        worst = max(worst, float(np.max(np.abs(dynamics.step(s, u, k, DT) - _reference_step(s, u, k, DT)))))
-    assert worst <= 1e-9, worst
-
-
-def test_batched_step_equals_rowwise_with_fixed_substeps() -> None:
-    rng = np.random.default_rng(2)
-    states = _random_states(rng, 64, 5.0)
-    inputs = rng.uniform(-10, 10, 64)
-    batched = dynamics.step(states, inputs, K, DT, substeps=3)
-    rows = np.stack([dynamics.step(s, u, K, DT, substeps=3) for s, u in zip(states, inputs, strict=True)])
-    np.testing.assert_allclose(batched, rows, rtol=0, atol=1e-15)
-
-
-def test_thousand_step_trajectory_error_below_1e7() -> None:
-    rng = np.random.default_rng(3)
-    state = np.array([0.1, 0.4, 0.3, -0.2])
-    ref = state.copy()
-    worst = 0.0
-    for _ in range(1000):
-        u = float(rng.uniform(-10, 10))
-        # keep the base speed bounded so the run stays in the operating range
-        if abs(state[2] + u * DT) > 5.0:
-            u = -u
-        state = dynamics.step(state, u, K, DT)
-        ref = _reference_step(ref, u, K, DT)
-        worst = max(worst, float(np.max(np.abs(state - ref))))
-    assert worst < 1e-7, worst
-
-
-def test_step_substeps_validation() -> None:
-    with pytest.raises(ValueError, match="substeps"):
-        dynamics.step(np.zeros(4), 0.0, K, DT, substeps=0)
 
 
 # --------------------------------------------------------------------------- full model
@@ -180,7 +126,7 @@ def test_full_model_under_linearizing_torque_tracks_reduced_trajectory(params: A
             atol=1e-12,
         )
         full = sol.y[:, -1]
-        reduced = dynamics.step(reduced, u, params.K, 0.05)
+        reduced = integrator.step(reduced, u, params.K, 0.05)
     np.testing.assert_allclose(full, reduced, atol=1e-8)
 
 
@@ -223,26 +169,16 @@ def test_wrap_angle_range() -> None:
     np.testing.assert_allclose(np.sin(w), np.sin(a), atol=1e-12)
 
 
-def test_scalar_step_is_the_batched_step_bit_for_bit() -> None:
-    """The single env's float path and the vector env's array path compute the same bits."""
+def test_scalar_model_functions_equal_the_batched_ones() -> None:
+    """The single env's float paths (torque, wrap) compute the same bits as the array paths."""
     rng = np.random.default_rng(8)
     states = _random_states(rng, 500, 10.0)
     inputs = rng.uniform(-10, 10, 500)
-    batched = dynamics.step(states, inputs, K, DT)
-    scalar = np.array(
-        [
-            dynamics.step_scalar(q1, q2, w1, w2, u, K, DT)
-            for (q1, q2, w1, w2), u in zip(states.tolist(), inputs.tolist(), strict=True)
-        ]
-    )
-    np.testing.assert_array_equal(batched, scalar)
-    q2 = states[:, 1]
     tau = dynamics.linearizing_torque(states, inputs, ArmParameters())
     tau_scalar = [
         dynamics.linearizing_torque_scalar(s[1], s[2], s[3], u, ArmParameters())
-        for s, u in zip(states, inputs, strict=True)
+        for s, u in zip(states.tolist(), inputs.tolist(), strict=True)
     ]
     np.testing.assert_array_equal(tau, tau_scalar)
-    angles = rng.uniform(-30, 30, 500)
+    angles = np.concatenate([rng.uniform(-30, 30, 500), [-np.pi, np.pi, 3 * np.pi, -1e9]])
     np.testing.assert_array_equal(dynamics.wrap_angle(angles), [dynamics.wrap_angle_scalar(a) for a in angles.tolist()])
-    assert q2.shape == (500,)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import underactuated_env
-from underactuated_env import Underactuated2REnv, dynamics, obs_to_state, state_to_obs
+from underactuated_env import Underactuated2REnv, integrator, obs_to_state, state_to_obs
 
 
 def make(**kwargs: Any) -> Any:
@@ -97,7 +97,7 @@ def test_step_follows_dynamics_and_scales_action() -> None:
     env.reset(seed=0, options={"state": [0.2, 0.3, 0.1, -0.1], "goal": [0.0, 0.0]})
     start = env.unwrapped.state.copy()
     _, _, _, _, info = env.step(np.array([0.5], dtype=np.float32))
-    expected = dynamics.step(start, 2.0, 0.7, env.unwrapped.dt)
+    expected = integrator.step(start, 2.0, 0.7, env.unwrapped.dt)
     np.testing.assert_allclose(env.unwrapped.state, expected, atol=1e-12)
     assert info["u"] == pytest.approx(2.0)
 

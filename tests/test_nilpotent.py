@@ -18,7 +18,7 @@ from controllers.nilpotent import (
     linearization,
     vector_fields,
 )
-from underactuated_env import dynamics
+from underactuated_env import dynamics, integrator
 
 K = 0.5
 
@@ -27,7 +27,7 @@ def _true_cycle(q2I: float, dq2I: float, profile: CycleProfile, substeps: int = 
     dt = profile.duration / len(profile.signs) / substeps
     s = np.array([0.0, q2I, 0.0, dq2I])
     for u in profile.inputs(dt):
-        s = dynamics.step(s, u, K, dt)
+        s = integrator.step(s, u, K, dt)
     return s
 
 

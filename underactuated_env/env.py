@@ -12,10 +12,11 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import ArrayLike, NDArray
 
-from underactuated_env import dynamics
-from underactuated_env.observation import OBS_DIM, state_to_obs
+from underactuated_env import dynamics, integrator
+from underactuated_env.observation import OBS_DIM, encode_one, state_to_obs
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
+from underactuated_env.task import Task, clip_action
 
 __all__ = ["DEFAULT_DT", "DEFAULT_MAX_VELOCITY", "DEFAULT_U_MAX", "Underactuated2REnv", "action_to_u"]
 
@@ -33,7 +34,7 @@ def action_to_u(action: ArrayLike, u_max: float) -> NDArray[np.float64]:
     The one place the action scaling lives: the env, the vector env and every controller use it.
     """
     a = np.asarray(action, dtype=np.float64)
-    return np.clip(a[..., 0], -1.0, 1.0) * u_max
+    return np.asarray(clip_action(a[..., 0]) * u_max)
 
 
 def _positive_finite(name: str, value: Any) -> float:
@@ -272,6 +273,18 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.goal_range: float | None = None
         self.set_goal_range(goal_range)
         self.success_bonus = _nonnegative_finite("success_bonus", success_bonus)
+        self.task = Task(
+            max_velocity=self.max_velocity,
+            angle_tolerance=self.angle_tolerance,
+            velocity_tolerance=self.velocity_tolerance,
+            terminate_on_success=self.terminate_on_success,
+            angle_weight=self.angle_weight,
+            velocity_weight=self.velocity_weight,
+            action_weight=self.action_weight,
+            velocity_limit_penalty=self.velocity_limit_penalty,
+            success_bonus=self.success_bonus,
+        )
+        """The reward and termination rules (:class:`underactuated_env.task.Task`), shared with the vector env."""
         # disturbances (all off by default; see the class docstring)
         self.plant_K_range = None if plant_K_range is None else tuple(_vector("plant_K_range", plant_K_range, 2))
         if self.plant_K_range is not None and not 0 < self.plant_K_range[0] <= self.plant_K_range[1]:
@@ -328,31 +341,13 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     def _encode(self, q1: float, q2: float, dq1: float, dq2: float) -> NDArray[np.float32]:
         """The observation ``(10,)`` of a state given as floats (velocities clipped to the bound)."""
-        v = self.max_velocity
-        cg1, sg1, cg2, sg2 = self._goal_trig
-        s1, c1 = dynamics.sincos_scalar(q1)
-        s2, c2 = dynamics.sincos_scalar(q2)
-        return np.array(
-            [
-                c1,
-                s1,
-                c2,
-                s2,
-                dq1 if -v <= dq1 <= v else math.copysign(v, dq1),
-                dq2 if -v <= dq2 <= v else math.copysign(v, dq2),
-                cg1,
-                sg1,
-                cg2,
-                sg2,
-            ],
-            dtype=np.float32,
-        )
+        return encode_one(q1, q2, dq1, dq2, self._goal_trig, self.max_velocity)
 
     def errors(self) -> NDArray[np.float64]:
         """``(4,)``: wrapped angle errors e1, e2 [rad] and velocities dq1, dq2 [rad/s]."""
         q1, q2, dq1, dq2 = self.state.tolist()
         g1, g2 = self.goal.tolist()
-        return np.array([dynamics.wrap_angle_scalar(q1 - g1), dynamics.wrap_angle_scalar(q2 - g2), dq1, dq2])
+        return np.array([*self.task.angle_errors(q1, q2, g1, g2), dq1, dq2])
 
     def _info(self, errors: NDArray[np.float64], u: float, tau: float, limit: bool) -> dict[str, Any]:
         return {
@@ -370,8 +365,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     def _inside(self, e1: float, e2: float, w1: float, w2: float) -> bool:
         """All four errors inside the success tolerances."""
-        at, vt = self.angle_tolerance, self.velocity_tolerance
-        return abs(e1) < at and abs(e2) < at and abs(w1) < vt and abs(w2) < vt
+        return bool(self.task.success(e1, e2, w1, w2))
 
     def set_goal_range(self, goal_range: float | None) -> None:
         """Draw later goals within ``goal_range`` [rad] of the start angles (None: anywhere).
@@ -455,8 +449,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.goal = dynamics.wrap_angle(goal)
         g1, g2 = self.goal.tolist()
         self._goal_floats = (g1, g2)
-        (sg1, cg1), (sg2, cg2) = dynamics.sincos_scalar(g1), dynamics.sincos_scalar(g2)
-        self._goal_trig = (cg1, sg1, cg2, sg2)
+        self._goal_trig = (math.cos(g1), math.sin(g1), math.cos(g2), math.sin(g2))
         self._t = 0
         obs = self._obs()
         if self.disturbed:
@@ -488,8 +481,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if not self.observation_noise:
             return obs
         noisy = self.state + self.np_random.normal(0.0, self.observation_noise, size=4)
-        obs = state_to_obs(noisy, self.goal)
-        return np.clip(obs, self._obs_low, self._obs_high)
+        return state_to_obs(noisy, self.goal, self.max_velocity)
 
     def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
         if type(action) is np.ndarray and action.shape == (1,):  # the common case, without a conversion
@@ -501,7 +493,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             a0 = float(a[0])
         if not math.isfinite(a0):
             raise ValueError(f"action contains NaN or inf: {action!r}")
-        a_clipped = -1.0 if a0 < -1.0 else (1.0 if a0 > 1.0 else a0)  # as action_to_u does
+        a_clipped = clip_action(a0)
         u = a_clipped * self.u_max
 
         q1, q2, dq1, dq2 = self.state.tolist()
@@ -509,10 +501,10 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             u, tau, (nq1, nq2, ndq1, ndq2) = self._disturbed_dynamics(u, q1, q2, dq1, dq2)
         else:
             tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self.params)
-            nq1, nq2, ndq1, ndq2 = dynamics.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
-        vmax = self.max_velocity
+            nq1, nq2, ndq1, ndq2 = integrator.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
+        task = self.task
         finite = math.isfinite(nq1) and math.isfinite(nq2) and math.isfinite(ndq1) and math.isfinite(ndq2)
-        limit = not finite or abs(ndq1) > vmax or abs(ndq2) > vmax
+        limit = task.velocity_limit(finite, ndq1, ndq2)
         if finite:
             q1, q2, dq1, dq2 = dynamics.wrap_angle_scalar(nq1), dynamics.wrap_angle_scalar(nq2), ndq1, ndq2
         # else: keep the last finite state; the episode ends on the limit flag below.
@@ -521,18 +513,9 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._t += 1
 
         g1, g2 = self._goal_floats
-        e1 = dynamics.wrap_angle_scalar(q1 - g1)
-        e2 = dynamics.wrap_angle_scalar(q2 - g2)
-        reward = -(
-            self.angle_weight * (e1 * e1 + e2 * e2)
-            + self.velocity_weight * (dq1 * dq1 + dq2 * dq2)
-            + self.action_weight * (a_clipped * a_clipped)
-        )
-        if limit:  # without it, ending the episode early would pay under a negative reward
-            reward -= self.velocity_limit_penalty
-        success = self._inside(e1, e2, dq1, dq2)
-        if success and self.success_bonus:
-            reward += self.success_bonus
+        e1, e2 = task.angle_errors(q1, q2, g1, g2)
+        success = task.success(e1, e2, dq1, dq2)
+        reward = task.reward(e1, e2, dq1, dq2, a_clipped, limit, success)
         info = {
             "is_success": success,
             "state": state.copy(),
@@ -548,7 +531,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             obs = self._obs_queue[0].copy()  # the measurement from observation_delay steps ago
         if self.render_mode == "human":
             self.render()
-        return obs, reward, limit or (success and self.terminate_on_success), False, info
+        return obs, reward, task.terminated(limit, success), False, info
 
     def _disturbed_dynamics(
         self, u: float, q1: float, q2: float, dq1: float, dq2: float
@@ -563,7 +546,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             u += float(self.np_random.normal(0.0, self.actuator_noise))
         c = self.elbow_friction
         tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self._plant_params, c)
-        nq1, nq2, ndq1, ndq2 = dynamics.step_scalar(q1, q2, dq1, dq2, u, self.plant_K, self.dt, c)
+        nq1, nq2, ndq1, ndq2 = integrator.step_scalar(q1, q2, dq1, dq2, u, self.plant_K, self.dt, c)
         ndq2 += self.impulse_schedule.get(self._t + 1, 0.0)
         return u, tau, (nq1, nq2, ndq1, ndq2)
 

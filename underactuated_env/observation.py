@@ -7,33 +7,36 @@
 
 Angles enter as (cos, sin) so the observation is continuous on the torus; the goal is a
 rest configuration (zero goal velocities). :func:`obs_to_state` inverts the encoding, so
-a policy that sees only observations has the full state and goal. Sines and cosines come
-from :func:`underactuated_env.dynamics.sincos` (within 2 ulp of libm, the same bits in every
-implementation).
+a policy that sees only observations has the full state and goal. The envs clip the two
+velocities to the observation space's bound (``max_velocity``); :func:`state_to_obs` does when
+given it, and :func:`encode_one` is the same encoding on Python floats (the single env's fast path).
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from underactuated_env.dynamics import sincos
-
-__all__ = ["OBS_DIM", "obs_to_state", "state_to_obs"]
+__all__ = ["OBS_DIM", "encode_one", "obs_to_state", "state_to_obs"]
 
 OBS_DIM = 10
 
 
-def state_to_obs(state: ArrayLike, goal: ArrayLike) -> NDArray[np.float32]:
-    """Encode ``state (..., 4)`` (q1, q2, dq1, dq2) and ``goal (..., 2)`` (q1, q2) as ``(..., 10)`` float32."""
+def state_to_obs(state: ArrayLike, goal: ArrayLike, max_velocity: float | None = None) -> NDArray[np.float32]:
+    """Encode ``state (..., 4)`` (q1, q2, dq1, dq2) and ``goal (..., 2)`` (q1, q2) as ``(..., 10)`` float32.
+
+    With ``max_velocity`` [rad/s] the velocities are clipped to ``[-max_velocity, max_velocity]``.
+    """
     s = np.asarray(state, dtype=np.float64)
     g = np.asarray(goal, dtype=np.float64)
     shape = np.broadcast_shapes(s.shape[:-1], g.shape[:-1])
     obs = np.empty((*shape, OBS_DIM), dtype=np.float32)
-    s1, c1 = sincos(s[..., 0])
-    s2, c2 = sincos(s[..., 1])
-    g1s, g1c = sincos(g[..., 0])
-    g2s, g2c = sincos(g[..., 1])
+    s1, c1 = np.sin(s[..., 0]), np.cos(s[..., 0])
+    s2, c2 = np.sin(s[..., 1]), np.cos(s[..., 1])
+    g1s, g1c = np.sin(g[..., 0]), np.cos(g[..., 0])
+    g2s, g2c = np.sin(g[..., 1]), np.cos(g[..., 1])
     obs[..., 0] = c1
     obs[..., 1] = s1
     obs[..., 2] = c2
@@ -44,7 +47,29 @@ def state_to_obs(state: ArrayLike, goal: ArrayLike) -> NDArray[np.float32]:
     obs[..., 7] = g1s
     obs[..., 8] = g2c
     obs[..., 9] = g2s
+    if max_velocity is not None:
+        np.clip(obs[..., 4:6], -np.float32(max_velocity), np.float32(max_velocity), out=obs[..., 4:6])
     return obs
+
+
+def encode_one(
+    q1: float, q2: float, dq1: float, dq2: float, goal_trig: tuple[float, float, float, float], max_velocity: float
+) -> NDArray[np.float32]:
+    """:func:`state_to_obs` of one state on Python floats, velocities clipped; ``goal_trig`` is
+    ``(cos g1, sin g1, cos g2, sin g2)`` (constant over an episode, so computed once)."""
+    v = max_velocity
+    return np.array(
+        [
+            math.cos(q1),
+            math.sin(q1),
+            math.cos(q2),
+            math.sin(q2),
+            dq1 if -v <= dq1 <= v else math.copysign(v, dq1),
+            dq2 if -v <= dq2 <= v else math.copysign(v, dq2),
+            *goal_trig,
+        ],
+        dtype=np.float32,
+    )
 
 
 def obs_to_state(obs: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -1,10 +1,11 @@
-"""A native numpy-batched vector env: N arms stepped by one call of :func:`dynamics.step`.
+"""A native numpy-batched vector env: N arms stepped by one call of :func:`integrator.step`.
 
     envs = gym.make_vec("Underactuated2R-v0", num_envs=1024, vectorization_mode="vector_entry_point")
 
-Same dynamics, observations, rewards and termination as :class:`Underactuated2REnv`, bit for
-bit: sub-env ``i`` reset with ``seed + i`` follows exactly the trajectory of a single env
-reset with that seed and fed the same actions (tested).
+Same dynamics (:mod:`.integrator`), observations and task rules (:mod:`.task`) as
+:class:`Underactuated2REnv`: sub-env ``i`` reset with ``seed + i`` follows the trajectory of a
+single env reset with that seed and fed the same actions (bit for bit with the compiled
+integrator, to rounding with the numpy one; tested).
 
 Autoreset mode: ``AutoresetMode.NEXT_STEP`` (Gymnasium 1.x's default): after a sub-env
 terminates or truncates, the next ``step`` resets it, ignores its action and returns its
@@ -22,9 +23,10 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from numpy.typing import ArrayLike, NDArray
 
-from underactuated_env import dynamics
+from underactuated_env import dynamics, integrator
 from underactuated_env.env import Underactuated2REnv
 from underactuated_env.observation import state_to_obs
+from underactuated_env.task import clip_action
 
 __all__ = ["Underactuated2RVectorEnv"]
 
@@ -67,17 +69,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
         self._obs_low, self._obs_high = t._obs_low, t._obs_high
         self._goal_obs = np.zeros((num_envs, 4), dtype=np.float32)
-        self._params = (
-            float(t.K), float(t.dt), float(t.u_max), float(t.max_velocity), float(t.angle_tolerance),
-            float(t.velocity_tolerance), float(t.angle_weight), float(t.velocity_weight), float(t.action_weight),
-            float(t.velocity_limit_penalty), float(t.success_bonus),
-        )  # fmt: skip
-        self._obs_bounds = (
-            float(self._obs_low[4]),
-            float(self._obs_high[4]),
-            float(self._obs_low[5]),
-            float(self._obs_high[5]),
-        )
+        self.task = t.task
 
     # ------------------------------------------------------------------ helpers
     def _draw(self, indices: NDArray[np.intp]) -> None:
@@ -98,8 +90,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
 
     def _obs_rows(self, rows: NDArray[np.intp]) -> NDArray[np.float32]:
         """Full observations ``(len(rows), 10)`` of the sub-envs ``rows``; refreshes their cached goal half."""
-        obs = state_to_obs(self.state[rows], self.goal[rows])
-        np.clip(obs, self._obs_low, self._obs_high, out=obs)
+        obs = state_to_obs(self.state[rows], self.goal[rows], self.max_velocity)
         self._goal_obs[rows] = obs[:, 6:]
         return obs
 
@@ -109,27 +100,19 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self._obs_rows(np.arange(self.num_envs) if goals_changed is None else goals_changed)
         s = self.state
         obs = np.empty((self.num_envs, 10), dtype=np.float32)
-        s1, c1 = dynamics.sincos(s[:, 0])
-        s2, c2 = dynamics.sincos(s[:, 1])
-        obs[:, 0] = c1
-        obs[:, 1] = s1
-        obs[:, 2] = c2
-        obs[:, 3] = s2
-        obs[:, 4:6] = s[:, 2:4]
+        obs[:, 0] = np.cos(s[:, 0])
+        obs[:, 1] = np.sin(s[:, 0])
+        obs[:, 2] = np.cos(s[:, 1])
+        obs[:, 3] = np.sin(s[:, 1])
+        np.clip(s[:, 2:4], -self.max_velocity, self.max_velocity, out=obs[:, 4:6], casting="same_kind")
         obs[:, 6:] = self._goal_obs
-        np.clip(obs[:, 4:6], self._obs_low[4:6], self._obs_high[4:6], out=obs[:, 4:6])
         return obs
 
     def _errors(self, rows: NDArray[np.intp] | slice = slice(None)) -> NDArray[np.float64]:
         """Errors ``(len(rows), 4)``: wrapped angle errors and velocities of the sub-envs ``rows``."""
         e = self.state[rows].copy()
-        e[:, :2] = dynamics.wrap_angle(self.state[rows, :2] - self.goal[rows])
+        e[:, 0], e[:, 1] = self.task.angle_errors(e[:, 0], e[:, 1], self.goal[rows, 0], self.goal[rows, 1])
         return e
-
-    def _success(self, e: NDArray[np.float64]) -> NDArray[np.bool_]:
-        t = self._template
-        ang = (np.abs(e[:, 0]) < t.angle_tolerance) & (np.abs(e[:, 1]) < t.angle_tolerance)
-        return ang & (np.abs(e[:, 2]) < t.velocity_tolerance) & (np.abs(e[:, 3]) < t.velocity_tolerance)
 
     def set_goal_range(self, goal_range: float | None) -> None:
         """As :meth:`Underactuated2REnv.set_goal_range`, for every sub-env's later resets."""
@@ -178,28 +161,18 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             raise ValueError(f"actions must have shape ({self.num_envs}, 1), got {a.shape}")
         if not np.all(np.isfinite(a)):
             raise ValueError(f"actions contain NaN or inf at envs {np.flatnonzero(~np.isfinite(a[:, 0])).tolist()}")
-        if dynamics._kernels is not None:
-            return self._step_compiled(np.ascontiguousarray(a[:, 0]))
-        t = self._template
-        a_clipped = np.clip(a[:, 0], -1.0, 1.0)
-        u = a_clipped * self.u_max
-        nxt = dynamics.step(self.state, u, self.K, self.dt)
-        finite = np.all(np.isfinite(nxt), axis=1)
-        limit = ~finite | np.any(np.abs(nxt[:, 2:]) > self.max_velocity, axis=1)
-        nxt[:, :2] = dynamics.wrap_angle(nxt[:, :2])
+        task = self.task
+        a_clipped = clip_action(a[:, 0])
+        nxt = integrator.step(self.state, a_clipped * self.u_max, self.K, self.dt)
+        finite = np.isfinite(nxt).all(axis=1)
+        limit = task.velocity_limit(finite, nxt[:, 2], nxt[:, 3])
         moving = finite & ~self._needs_reset
+        nxt[:, :2] = dynamics.wrap_angle(nxt[:, :2])
         self.state[moving] = nxt[moving]
         e = self._errors()
-        reward = -(
-            t.angle_weight * (e[:, 0] * e[:, 0] + e[:, 1] * e[:, 1])
-            + t.velocity_weight * (e[:, 2] * e[:, 2] + e[:, 3] * e[:, 3])
-            + t.action_weight * (a_clipped * a_clipped)
-        )
-        reward = reward - np.where(limit, t.velocity_limit_penalty, 0.0)
-        success = self._success(e)
-        if t.success_bonus:
-            reward = reward + np.where(success, t.success_bonus, 0.0)
-        terminated = limit | (success if t.terminate_on_success else False)
+        success = task.success(e[:, 0], e[:, 1], e[:, 2], e[:, 3])
+        reward = task.reward(e[:, 0], e[:, 1], e[:, 2], e[:, 3], a_clipped, limit, success)
+        terminated = task.terminated(limit, success)
         truncated = self._truncated()
         resetting = self._autoreset(e, reward, terminated, truncated, success, limit)
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
@@ -235,34 +208,3 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             limit[resetting] = False
         self._needs_reset = terminated | truncated
         return resetting
-
-    def _step_compiled(
-        self, a: NDArray[np.float64]
-    ) -> tuple[NDArray[np.float32], NDArray[Any], NDArray[Any], NDArray[Any], dict[str, Any]]:
-        """:meth:`step` in one pass of the compiled kernel (the same operations as the numpy code above)."""
-        t, n = self._template, self.num_envs
-        obs = np.empty((n, 10), dtype=np.float32)
-        obs[:, 6:] = self._goal_obs
-        reward, e = np.empty(n), np.empty((n, 4))
-        terminated, success, limit = np.empty(n, dtype=bool), np.empty(n, dtype=bool), np.empty(n, dtype=bool)
-        dynamics._kernels.vector_step(
-            self.state,
-            self.goal,
-            a,
-            self._needs_reset,
-            obs,
-            reward,
-            terminated,
-            success,
-            limit,
-            e,
-            self._params,
-            self._obs_bounds,
-            t.terminate_on_success,
-        )
-        truncated = self._truncated()
-        resetting = self._autoreset(e, reward, terminated, truncated, success, limit)
-        if len(resetting):
-            obs[resetting] = self._obs_rows(resetting)
-        info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
-        return obs, reward, terminated, truncated, info
