@@ -319,6 +319,45 @@ static PyObject *py_step_one(PyObject *self, PyObject *const *args, Py_ssize_t n
     return Py_BuildValue("(dddd)", out[0], out[1], out[2], out[3]);
 }
 
+/* sincos(x (n,), sin_out (n,), cos_out (n,)): the integrator's own sin and cos, elementwise (the vector env's
+ * observation encoding; numpy's scalar loops are several times slower here). */
+static PyObject *py_sincos(PyObject *self, PyObject *args)
+{
+    (void)self;
+    PyObject *o[3];
+    if (!PyArg_ParseTuple(args, "OOO", &o[0], &o[1], &o[2]))
+        return NULL;
+    const Py_ssize_t n = PyObject_Length(o[0]);
+    if (n < 0)
+        return NULL;
+    Py_buffer b[3];
+    const char *names[3] = {"x", "sin_out", "cos_out"};
+    int got = 0;
+    for (; got < 3; got++)
+        if (get_buffer(o[got], &b[got], names[got], 'd', n, got > 0) < 0)
+            break;
+    if (got == 3) {
+        const double *x = b[0].buf;
+        double *sn = b[1].buf, *cs = b[2].buf;
+        Py_BEGIN_ALLOW_THREADS for (Py_ssize_t i = 0; i < n; i += LANES)
+        {
+            double xb[LANES], sb[LANES], cb[LANES];
+            const Py_ssize_t m = n - i < LANES ? n - i : LANES;
+            for (int k = 0; k < LANES; k++)
+                xb[k] = x[i + (k < m ? k : 0)];
+            trig(xb, sb, cb);
+            memcpy(sn + i, sb, sizeof(double) * (size_t)m);
+            memcpy(cs + i, cb, sizeof(double) * (size_t)m);
+        }
+        Py_END_ALLOW_THREADS
+    }
+    for (int k = 0; k < got; k++)
+        PyBuffer_Release(&b[k]);
+    if (got < 3)
+        return NULL;
+    Py_RETURN_NONE;
+}
+
 static PyObject *py_set_num_threads(PyObject *self, PyObject *arg)
 {
     (void)self;
@@ -348,6 +387,7 @@ static PyObject *py_trig_backend(PyObject *self, PyObject *unused)
 static PyMethodDef methods[] = {
     {"step_runs", py_step_runs, METH_VARARGS, "States through constant-input runs (see integrator.step_runs)."},
     {"step_one", (PyCFunction)(void (*)(void))py_step_one, METH_FASTCALL, "One state through one period."},
+    {"sincos", py_sincos, METH_VARARGS, "sin and cos of float64 values into two output arrays."},
     {"set_num_threads", py_set_num_threads, METH_O, "Threads for batches of at least 8192 states."},
     {"get_num_threads", py_get_num_threads, METH_NOARGS, "Threads for large batches."},
     {"trig_backend", py_trig_backend, METH_NOARGS, "Which sin/cos the integrator calls: 'libmvec-avx2' or 'libm'."},

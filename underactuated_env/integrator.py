@@ -34,6 +34,7 @@ __all__ = [
     "get_num_threads",
     "kernels_available",
     "set_num_threads",
+    "sincos",
     "step",
     "step_runs",
     "step_scalar",
@@ -91,6 +92,20 @@ def _default_threads() -> int:
             raise ValueError(f"UNDERACTUATED_ENV_THREADS must be an int between 1 and 64, got {env!r}") from None
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
     return max(1, min(64, cpus))
+
+
+def sincos(x: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """``sin x, cos x`` of angles [rad] (any shape) by the backend's libm: what the integrator calls.
+
+    The vector env encodes its observations with it (glibc's vector math is several times faster
+    than numpy's loops here); without the compiled integrator it is ``np.sin, np.cos``.
+    """
+    a = np.ascontiguousarray(x, dtype=np.float64)
+    if _compiled is None:
+        return np.sin(a), np.cos(a)
+    sn, cs = np.empty(a.shape), np.empty(a.shape)
+    _compiled.sincos(a.reshape(-1), sn.reshape(-1), cs.reshape(-1))
+    return sn, cs
 
 
 def substeps_for(

@@ -100,10 +100,11 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self._obs_rows(np.arange(self.num_envs) if goals_changed is None else goals_changed)
         s = self.state
         obs = np.empty((self.num_envs, 10), dtype=np.float32)
-        obs[:, 0] = np.cos(s[:, 0])
-        obs[:, 1] = np.sin(s[:, 0])
-        obs[:, 2] = np.cos(s[:, 1])
-        obs[:, 3] = np.sin(s[:, 1])
+        sn, cs = integrator.sincos(s[:, :2])
+        obs[:, 0] = cs[:, 0]
+        obs[:, 1] = sn[:, 0]
+        obs[:, 2] = cs[:, 1]
+        obs[:, 3] = sn[:, 1]
         np.clip(s[:, 2:4], -self.max_velocity, self.max_velocity, out=obs[:, 4:6], casting="same_kind")
         obs[:, 6:] = self._goal_obs
         return obs
@@ -164,11 +165,12 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         task = self.task
         a_clipped = clip_action(a[:, 0])
         nxt = integrator.step(self.state, a_clipped * self.u_max, self.K, self.dt)
-        finite = np.isfinite(nxt).all(axis=1)
+        each = np.isfinite(nxt)
+        finite = each[:, 0] & each[:, 1] & each[:, 2] & each[:, 3]
         limit = task.velocity_limit(finite, nxt[:, 2], nxt[:, 3])
         moving = finite & ~self._needs_reset
         nxt[:, :2] = dynamics.wrap_angle(nxt[:, :2])
-        self.state[moving] = nxt[moving]
+        np.copyto(self.state, nxt, where=moving[:, None])
         e = self._errors()
         success = task.success(e[:, 0], e[:, 1], e[:, 2], e[:, 3])
         reward = task.reward(e[:, 0], e[:, 1], e[:, 2], e[:, 3], a_clipped, limit, success)
