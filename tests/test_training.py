@@ -10,6 +10,9 @@ import numpy as np
 import pytest
 import yaml
 
+from stable_baselines3 import PPO, SAC, TD3
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
 import underactuated_env
 from training.evaluate import EvalConfig, evaluate
 from training.policies import load_policy
@@ -45,12 +48,18 @@ def test_tiny_training_run_writes_everything_and_reloads(algo: str, tmp_path: Pa
     config = yaml.safe_load((out / "config.yaml").read_text())
     assert config["algo"] == algo and config["seed"] == 3 and config["total_timesteps"] == 256
     assert (out / "vecnormalize.pkl").is_file() == bool(config["normalize"])
-    # round trip: the loaded policy gives the saved model's actions
+    # round trip: the harness's loader gives what SB3's own load (and the saved normalization) gives
     env = gym.make("Underactuated2R-v0")
-    first = load_policy(f"{algo}:{out / 'model.zip'}", env)
-    second = load_policy(f"{algo}:{out / 'model.zip'}", env)
+    policy = load_policy(f"{algo}:{out / 'model.zip'}", env)
     obs = np.stack([env.reset(seed=s)[0] for s in range(5)])
-    np.testing.assert_array_equal(first.predict(obs, deterministic=True)[0], second.predict(obs, deterministic=True)[0])
+    model = {"ppo": PPO, "sac": SAC, "td3": TD3}[algo].load(out / "model.zip", device="cpu")
+    x = obs
+    if config["normalize"]:
+        x = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: env])).normalize_obs(obs)
+    expected, _ = model.predict(x, deterministic=True)
+    actions, _ = policy.predict(obs, deterministic=True)
+    np.testing.assert_allclose(actions, expected, rtol=0, atol=1e-6)
+    assert np.all(np.abs(actions) <= 1.0)
     # and the harness evaluates it, deterministically
     cfg = EvalConfig(policy=f"{algo}:{out / 'model.zip'}", episodes=2, seed=0, horizon=5.0, hold=1.0)
     assert evaluate(cfg) == evaluate(cfg)
@@ -81,7 +90,7 @@ def test_her_on_the_goal_variant(tmp_path: Path) -> None:
     env = gym.make("Underactuated2RGoal-v0")
     config = yaml.safe_load((out / "config.yaml").read_text())
     assert config["hyperparams"]["replay_buffer_class"] == "HerReplayBuffer"
-    assert HerReplayBuffer.__name__ == config["hyperparams"]["replay_buffer_class"]
+    assert SAC.load(out / "model.zip", device="cpu").replay_buffer_class is HerReplayBuffer  # what was trained
     policy = load_policy(f"sac:{out / 'model.zip'}", env)
     obs, _ = env.reset(seed=0)
     action, _ = policy.predict(obs, deterministic=True)

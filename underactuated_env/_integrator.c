@@ -24,6 +24,12 @@
 #define USE_LIBMVEC 1
 #include <immintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+/* the lanes' arithmetic in AVX2 where the CPU has it (the same operations, chosen at load time) */
+#define CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define CLONES
+#endif
 #ifndef _WIN32
 #include <pthread.h>
 #define USE_THREADS 1
@@ -84,7 +90,7 @@ static const char *trig_name = "libm";
 
 /* One substep of h[b] in every lane from (Q, V) with base velocity w at its start: a classical RKN4 step of
  * h against two of h / 2 (the first evaluation shared), extrapolated. integrator._substep is the same. */
-static void substep(double *Q, double *V, const double *w, const double *u, const double *K, const double *h)
+static inline void substep(double *Q, double *V, const double *w, const double *u, const double *K, const double *h)
 {
     double k1[LANES], k2[LANES], k3[LANES], cq[LANES], cv[LANES], da[LANES], av[LANES], g[LANES];
     for (int b = 0; b < LANES; b++)
@@ -133,7 +139,7 @@ typedef struct {
 } job_t;
 
 /* States lo..hi-1 of the job through all its runs. */
-static void run_range(const job_t *j, Py_ssize_t lo, Py_ssize_t hi)
+CLONES static void run_range(const job_t *j, Py_ssize_t lo, Py_ssize_t hi)
 {
     double cur[4 * CHUNK];
     int64_t n_c[CHUNK];
