@@ -30,8 +30,8 @@ def _numba_kernels() -> tuple[Callable[..., Any], Callable[..., Any]] | None:
     except ImportError:
         return None
     # the package's own substep, compiled: its one global (the elbow equation) is swapped for a compiled copy
-    original = integrator.passive_acceleration_with  # type: ignore[attr-defined]
-    integrator.passive_acceleration_with = numba.njit(original)  # type: ignore[attr-defined]
+    original = integrator.passive_acceleration_with
+    integrator.passive_acceleration_with = numba.njit(original)
     substep = numba.njit(integrator._substep)
     sin, cos = numba.njit(lambda x: math.sin(x)), numba.njit(lambda x: math.cos(x))
 
@@ -55,7 +55,7 @@ def _numba_kernels() -> tuple[Callable[..., Any], Callable[..., Any]] | None:
     try:  # compile now, then give the module its function back
         batch(np.zeros((1, 4)), np.zeros(1), K, DT, np.empty((1, 4)))
     finally:
-        integrator.passive_acceleration_with = original  # type: ignore[attr-defined]
+        integrator.passive_acceleration_with = original
     return one, batch
 
 

@@ -9,7 +9,6 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import yaml
-
 from stable_baselines3 import PPO, SAC, TD3
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
@@ -52,8 +51,9 @@ def test_tiny_training_run_writes_everything_and_reloads(algo: str, tmp_path: Pa
     env = gym.make("Underactuated2R-v0")
     policy = load_policy(f"{algo}:{out / 'model.zip'}", env)
     obs = np.stack([env.reset(seed=s)[0] for s in range(5)])
-    model = {"ppo": PPO, "sac": SAC, "td3": TD3}[algo].load(out / "model.zip", device="cpu")
-    x = obs
+    algorithm: Any = {"ppo": PPO, "sac": SAC, "td3": TD3}[algo]
+    model = algorithm.load(out / "model.zip", device="cpu")
+    x: Any = obs
     if config["normalize"]:
         x = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: env])).normalize_obs(obs)
     expected, _ = model.predict(x, deterministic=True)
