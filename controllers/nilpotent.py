@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -155,6 +156,22 @@ class CycleProfile:
 def delta_dq2_eq9(K: float, q2I: float, amplitude: float, duration: float) -> float:
     """Eq. (9): ``dq2^H - dq2^I = T2^3 K^2 sin(q2^I) cos(q2^I) A^2 / 192`` for the eight-segment cycle."""
     return duration**3 * K**2 * math.sin(q2I) * math.cos(q2I) * amplitude**2 / 192.0
+
+
+def amplitude_eq9(K: float, q2I: float, delta: float, duration: float) -> float | None:
+    """Eq. (9) solved for ``A`` [rad/s^2]: the amplitude that changes dq2 by ``delta`` [rad/s] in one cycle.
+
+    None where eq. (9) has the other sign (``sin 2 q2^I delta <= 0``) or vanishes (a singular line).
+    """
+    s2c2 = math.sin(q2I) * math.cos(q2I)
+    if s2c2 * delta <= 0 or abs(s2c2) < 1e-12:
+        return None
+    return math.sqrt(192.0 * delta / (duration**3 * K**2 * s2c2))
+
+
+def braking_eq9(K: float, sin_2q2: Any, amplitude: float, duration: float) -> Any:
+    """``|dq2^H - dq2^I|`` of eq. (9) [rad/s], ``T2^3 K^2 |sin 2 q2^I| A^2 / 384``; ``sin_2q2`` float or array."""
+    return abs(sin_2q2) * K**2 * duration**3 * amplitude**2 / 384.0
 
 
 # --------------------------------------------------------------------------- approximation

@@ -353,13 +353,13 @@ def test_ultimately_bounded_under_persistent_noise() -> None:
 
 def test_cycle_simulation_segment_by_segment_equals_the_step_by_step_inputs() -> None:
     """The planner simulates cycles from their eight segment values; same end states as from full input rows."""
-    from controllers.three_phase import ThreePhaseController
+    from controllers.three_phase.cycles import CycleModel
 
-    ctrl = ThreePhaseController(K=1.0, dt=0.025, u_max=10.0)
+    model = CycleModel(K=1.0, dt=0.025)
     rng = np.random.default_rng(0)
     a8, a4 = rng.uniform(-8, 8, 40), np.concatenate([np.zeros(20), rng.uniform(-2, 2, 20)])
     for T2 in (0.2, 0.6, 1.0):
-        direct = ctrl._simulate_cycles(0.7, -0.3, T2, a8, a4)
-        rows = np.stack([ctrl._cycle_inputs(T2, a, b) for a, b in zip(a8.tolist(), a4.tolist(), strict=True)])
+        direct = model.simulate_cycles(0.7, -0.3, T2, a8, a4)
+        rows = np.stack([model.inputs(T2, a, b) for a, b in zip(a8.tolist(), a4.tolist(), strict=True)])
         assert rows.shape == (40, round(T2 / 0.025))
-        assert np.array_equal(direct, ctrl._simulate(0.7, -0.3, rows))
+        assert np.array_equal(direct, model.simulate(0.7, -0.3, rows))

@@ -90,7 +90,8 @@ def test_her_on_the_goal_variant(tmp_path: Path) -> None:
     env = gym.make("Underactuated2RGoal-v0")
     config = yaml.safe_load((out / "config.yaml").read_text())
     assert config["hyperparams"]["replay_buffer_class"] == "HerReplayBuffer"
-    assert SAC.load(out / "model.zip", device="cpu").replay_buffer_class is HerReplayBuffer  # what was trained
+    trained = SAC.load(out / "model.zip", env=env, device="cpu")  # HER needs the env to load
+    assert trained.replay_buffer_class is HerReplayBuffer  # what was trained, not only what was written
     policy = load_policy(f"sac:{out / 'model.zip'}", env)
     obs, _ = env.reset(seed=0)
     action, _ = policy.predict(obs, deterministic=True)

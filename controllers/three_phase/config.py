@@ -1,0 +1,104 @@
+"""Tuning of the three-phase controller: one frozen dataclass, every field with its unit and default."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+__all__ = ["ControllerConfig"]
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Tuning of :class:`ThreePhaseController`; every field has a unit and a default."""
+
+    T2_min: float = 0.4
+    """Shortest contraction cycle [s] chosen from eq. (7) (shorter only to avoid overshoot)."""
+    T2_max: float = 2.0
+    """Longest contraction cycle [s]. T2_min = T2_max = 1 is the paper's constant T2 = 1 s."""
+    eta: float = 0.5
+    """Target contraction rate per cycle for both |e2| and |dq2| (eta1 = eta2 < 1)."""
+    eta1_min: float = 0.25
+    """The drift of one cycle may remove at most (1 - eta1_min) of the q2 error (no overshoot)."""
+    eta2_min: float = 0.3
+    """A cycle may remove at most (1 - eta2_min) of |dq2| (no velocity reversal)."""
+    eta2_max: float = 0.9
+    """A contraction cycle removes at least (1 - eta2_max) of |dq2| (when the input bound allows)."""
+    amplitude_fraction: float = 0.95
+    """Cycle amplitudes stay below this fraction of u_max [-]."""
+    planner: Literal["nilpotent", "model"] = "model"
+    """How A and T2 are chosen: eqs. (7), (9) in closed form, or on the true reduced model."""
+    use_four_segment: bool = True
+    """Model planner: also try cycles with int z3 != 0 (the dq2^2 term of eq. 8)."""
+    alignment: Literal["bang_bang", "paper"] = "bang_bang"
+    """Alignment law: exact discrete time-optimal, or the paper's terminal law then exact finish."""
+    gamma: float = 0.5
+    """Gain of the paper's terminal law [rad/s^2] (clipped to u_max)."""
+    shape_speed: bool = True
+    """Transition also speeds the arm up toward the cruise speed and slows it down before the
+    last quadrants; False coasts between reversals, as the paper describes."""
+    transit_T2: float = 1.5
+    """Duration of velocity-shaping cycles in the transition [s]."""
+    cruise_speed: float = 0.5
+    """Largest |dq2| [rad/s] the transition aims for while travelling to the contraction region."""
+    min_speed: float = 0.05
+    """Below this |dq2| [rad/s] coasting is too slow: the transition pushes instead."""
+    braking_T2: float = 1.0
+    """Cycle duration [s] assumed when estimating how much the arm can be braked (eq. 9 is
+    trusted only for moderate cycles)."""
+    entry_safety: float = 0.8
+    """Fraction of the estimated braking capacity of the contraction region used to set the
+    speed at which the arm enters it [-]."""
+    entry_backoff: float = 0.6
+    """After an approach that overshoots, the entry speed of later approaches is scaled by this [-]."""
+    max_coast: float = 4.0
+    """Longest coasting segment before re-planning [s]."""
+    max_slow_coast: float = 25.0
+    """Inside the region, a coast longer than this [s] is replaced by a nudge (or going out and
+    back in); outside it, by speeding up."""
+    qa_brake_zone: float = 0.5
+    """Crossing Qa too slowly, the arm speeds up until this close [rad] to the region, then brakes ..."""
+    qa_approach_time: float = 5.0
+    """... in stages, each aiming at reaching the region in this time [s] (not below the entry speed)."""
+    nudge_distance: float = 0.05
+    """Stopped short of the goal by less than this [rad], try one cycle toward it first."""
+    creep_time: float = 10.0
+    """A nudge aims at covering the distance left in this time [s]."""
+    align_tolerance: float = 1e-6
+    """q1 counts as aligned when |e1| [rad] and |dq1| [rad/s] are below this."""
+    hold_angle: float = 3e-4
+    """End game: once |e2| [rad] is below this, cycles only brake dq2 (by settle_eta per cycle) ..."""
+    settle_eta: float = 0.3
+    """... keeping this fraction of |dq2| per cycle [-] (0.3 leaves room for a 20% model error) ..."""
+    hold_velocity: float = 1e-7
+    """... until |dq2| [rad/s] is below this; then the arm holds still (u = 0): the drift left
+    moves q2 by 1e-5 rad in 100 s."""
+
+    def __post_init__(self) -> None:
+        if self.T2_min > self.T2_max:
+            raise ValueError(f"ControllerConfig.T2_min ({self.T2_min}) must not exceed T2_max ({self.T2_max})")
+        for name in (
+            "T2_min",
+            "T2_max",
+            "braking_T2",
+            "transit_T2",
+            "max_slow_coast",
+            "cruise_speed",
+            "min_speed",
+            "max_coast",
+            "gamma",
+        ):
+            value = getattr(self, name)
+            if not math.isfinite(value) or value <= 0:
+                raise ValueError(f"ControllerConfig.{name} must be finite and > 0, got {value!r}")
+        if not math.isfinite(self.entry_safety) or self.entry_safety <= 0:
+            raise ValueError(f"ControllerConfig.entry_safety must be finite and > 0, got {self.entry_safety!r}")
+        for name in ("eta", "eta1_min", "eta2_min", "eta2_max", "amplitude_fraction", "entry_backoff"):
+            value = getattr(self, name)
+            if not 0 < value < 1 and not (name == "amplitude_fraction" and value == 1):
+                raise ValueError(f"ControllerConfig.{name} must lie in (0, 1), got {value!r}")
+        if self.planner not in ("nilpotent", "model"):
+            raise ValueError(f"ControllerConfig.planner must be 'nilpotent' or 'model', got {self.planner!r}")
+        if self.alignment not in ("bang_bang", "paper"):
+            raise ValueError(f"ControllerConfig.alignment must be 'bang_bang' or 'paper', got {self.alignment!r}")

@@ -1,0 +1,131 @@
+"""The model planner's search: candidate cycles simulated on the true model, scored by a typed cost.
+
+Candidates: the eight-segment profile at 49 log-spaced amplitudes of each sign (and zero) and, when
+asked for, mixtures with the four-segment profile (``int z3 != 0``, the dq2^2 term of eq. 8). A chosen
+eight-segment amplitude is refined on two zooming grids of 17 amplitudes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from controllers.three_phase.cycles import CycleModel, Runs, segment_runs
+from underactuated_env import dynamics
+
+__all__ = ["ContractionCost", "CycleCost", "CycleSearch", "VelocityCost"]
+
+FloatArray = NDArray[np.float64]
+
+
+class CycleCost(Protocol):
+    """What the end states ``(M, 4)`` of candidate cycles cost ``(M,)``; inf: inadmissible."""
+
+    def values(self, end: FloatArray) -> FloatArray: ...
+
+
+@dataclass(frozen=True)
+class VelocityCost:
+    """Reach a velocity: the cost is ``|dq2' - v_target|`` [rad/s].
+
+    Inadmissible: dq2 reversed from ``v`` (unless ``allow_reversal``), or q2 carried past
+    ``q2_goal`` [rad] along ``d`` (when a goal is given).
+    """
+
+    v: float
+    v_target: float
+    allow_reversal: bool
+    q2_goal: float | None = None
+    d: int = 0
+
+    def values(self, end: FloatArray) -> FloatArray:
+        c = np.abs(end[:, 3] - self.v_target)
+        if not self.allow_reversal:
+            c = np.where(end[:, 3] * self.v > 0, c, np.inf)
+        if self.q2_goal is not None:
+            c = np.where(-self.d * dynamics.wrap_angle(end[:, 1] - self.q2_goal) > 0, c, np.inf)
+        return c
+
+
+@dataclass(frozen=True)
+class ContractionCost:
+    """A contraction cycle: with ``p'`` the distance left to ``q2_goal`` along ``d``, the cost is
+    ``max(p', ratio |dq2'|)`` plus a penalty for leaving the target line ``p = ratio |dq2|`` on either
+    side, more on the fast side (too fast for the distance left means overshoot).
+
+    Inadmissible: q2 overshot, dq2 reversed from ``v``, or ``|dq2|`` grew beyond ``speed`` [rad/s].
+    """
+
+    v: float
+    q2_goal: float
+    d: int
+    speed: float
+    ratio: float
+    """[s]: the target line's ``p / |dq2|``."""
+
+    def values(self, end: FloatArray) -> FloatArray:
+        p_end = -self.d * dynamics.wrap_angle(end[:, 1] - self.q2_goal)
+        ok = (p_end > 0) & (end[:, 3] * self.v > 0) & (np.abs(end[:, 3]) <= self.speed)
+        along = self.ratio * np.abs(end[:, 3])
+        value = np.maximum(p_end, along) + 0.5 * np.abs(p_end - along) + 1.5 * np.maximum(along - p_end, 0.0)
+        return np.where(ok, value, np.inf)
+
+
+@dataclass(frozen=True)
+class Choice:
+    """The search's answer: amplitudes [rad/s^2], the cost, and whether ``a8`` came from the refining grids."""
+
+    a8: float
+    a4: float
+    value: float
+    refined: bool
+
+
+class CycleSearch:
+    """Candidate cycles with amplitudes up to ``a_max`` [rad/s^2], searched on a :class:`CycleModel`."""
+
+    def __init__(self, model: CycleModel, a_max: float) -> None:
+        self.model = model
+        self.a_max = a_max
+        self._candidate_cache: dict[bool, tuple[FloatArray, FloatArray, Runs]] = {}
+
+    def candidates(self, four_segment: bool) -> tuple[FloatArray, FloatArray, Runs]:
+        """Amplitudes ``(M, 2)`` (eight-segment, four-segment) and their constant runs (cached)."""
+        cached = self._candidate_cache.get(four_segment)
+        if cached is None:
+            a_max = self.a_max
+            magnitudes = np.concatenate([[0.0], a_max * np.logspace(-4.0, 0.0, 49)])
+            cands = [(a, 0.0) for a in magnitudes] + [(-a, 0.0) for a in magnitudes[1:]]
+            if four_segment:
+                for frac in (0.25, 0.5, 0.75, 1.0):
+                    for sign in (1.0, -1.0):
+                        a4 = sign * frac * a_max
+                        cands.extend((a, a4) for a in np.linspace(-(a_max - abs(a4)), a_max - abs(a4), 7))
+            amps = np.array(cands)
+            run_values, runs = segment_runs(amps[:, 0], amps[:, 1])
+            cached = self._candidate_cache[four_segment] = (amps, np.ascontiguousarray(run_values), runs)
+        return cached
+
+    def best(self, q2: float, v: float, T2: float, cost: CycleCost, four_segment: bool) -> Choice:
+        """The candidate cycle of duration T2 [s] from ``(0, q2, 0, v)`` whose end state costs least."""
+        amps, run_values, runs = self.candidates(four_segment)
+        values = cost.values(self.model.simulate_runs(q2, v, T2, run_values, runs))
+        best = int(np.argmin(values))
+        a, b = amps[best].tolist()
+        value = float(values[best])
+        if not (b == 0.0 and a != 0.0 and math.isfinite(value)):
+            return Choice(a, b, value, False)
+        sign, lo, hi = math.copysign(1.0, a), abs(a) / 1.21, min(abs(a) * 1.21, self.a_max)
+        for _ in range(2):
+            grid = np.linspace(lo, hi, 17)
+            refined = cost.values(self.model.simulate_cycles(q2, v, T2, sign * grid))
+            k = int(np.argmin(refined))
+            if refined[k] <= value:
+                a, value = sign * float(grid[k]), float(refined[k])
+            step = grid[1] - grid[0]
+            lo, hi = max(0.0, float(grid[k]) - step), min(self.a_max, float(grid[k]) + step)
+        return Choice(a, b, value, True)

@@ -1,0 +1,69 @@
+"""Phase selection: alignment first, then the transition or the contraction, or the end game.
+
+The alignment (Sect. 2.3, phase 1) brings q1 to its goal at rest (:mod:`controllers.alignment`); then
+the elbow is steered: :meth:`Steering._phase_two` decides between transition and contraction from
+where q2 is relative to the goal's contraction region (:func:`.geometry.region_depth`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from controllers.alignment import bang_bang_alignment, paper_terminal_law
+from controllers.three_phase.contraction import Contraction
+from controllers.three_phase.geometry import approach_side, region_depth
+from controllers.three_phase.transition import EpisodeMemory, Plan
+from underactuated_env import dynamics
+
+__all__ = ["Steering"]
+
+
+class Steering(Contraction):
+    """Plans one open-loop segment from a state and a goal: the three phases together."""
+
+    def plan(self, state: NDArray[np.float64], goal: NDArray[np.float64], episode: EpisodeMemory) -> Plan:
+        """The next segment from ``state (4,)`` toward ``goal (2,)``, for the episode ``episode``."""
+        self._episode = episode
+        return self._plan(state, goal)
+
+    def _plan(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> Plan:
+        cfg = self.config
+        e1 = dynamics.wrap_angle_scalar(float(state[0] - goal[0]))
+        w = float(state[2])
+        if abs(e1) > cfg.align_tolerance or abs(w) > cfg.align_tolerance:
+            return "alignment", cfg.alignment, self._alignment(e1, w, float(state[1]), float(state[3]))
+        q2, v = float(state[1]), float(state[3])
+        e2 = dynamics.wrap_angle_scalar(float(q2 - goal[1]))
+        if abs(e2) < cfg.hold_angle:
+            return self._end_game(q2, v, e2)
+        return self._phase_two(q2, v, float(goal[1]))
+
+    def _alignment(self, e1: float, w: float, q2: float, v: float) -> NDArray[np.float64]:
+        if self.config.alignment == "bang_bang":
+            return self.planner.alignment(e1, w, q2, v)
+        gamma = min(self.config.gamma, self.a_max)
+        # The paper's law, sampled, until it chatters in a band about the goal; then an exact finish.
+        if abs(e1) > 2.0 * gamma * self.dt**2 or abs(w) > 2.0 * gamma * self.dt:
+            return np.array([paper_terminal_law(e1, w, gamma)])
+        return bang_bang_alignment(e1, w, self.a_max, self.dt)
+
+    def _phase_two(self, q2: float, v: float, q2_goal: float) -> Plan:
+        d = approach_side(q2_goal, v)
+        gap = region_depth(q2_goal, d)
+        # p: distance still to travel towards the goal along d (> 0: goal ahead) [rad]
+        p = -d * dynamics.wrap_angle_scalar(q2 - q2_goal)
+        if 0.0 < p < gap and d * v > 0.0:
+            depth = self._entry_depth(q2_goal, d, gap, abs(v))
+            if p / abs(v) > self.config.max_slow_coast and p > 3.0 * self.config.hold_angle:
+                nudge = self._nudge(q2, v, p, d, q2_goal)
+                if nudge is not None:
+                    return nudge
+                # far too slow, and nothing speeds this motion up here: go out to Qa and back
+                v_back = self._back_speed(self._entry_speed(q2_goal, d, gap))
+                return self._shaping_cycle(q2, v, -d * v_back, "reverse (too slow to coast in)")
+            if p > depth + 0.01 * gap:
+                # slower than the contraction's target line: coasting gets there sooner
+                return self._coast((p - depth) / abs(v), "into the contraction region")
+            return self._contraction(q2, v, p, d)
+        return self._transition(q2, v, p, d, gap, q2_goal)
