@@ -115,7 +115,7 @@ def test_goal_variant_reward_and_episodes() -> None:
 
 
 def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
-    from training.benchmark import SUITES, suite_policies
+    from training.leaderboard import SUITES, suite_policies
 
     for algo, env_id in (
         ("ppo", "Underactuated2R-v0"),
@@ -135,3 +135,25 @@ def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
     assert random_goals[f"sac:{tmp_path}/sac/Underactuated2RGoal-v0/model.zip"] == "Underactuated2RGoal-v0"
     assert f"td3:{tmp_path}/td3/Underactuated2RPaper-v0/model.zip" in dict(by_suite["paper goal"])
     assert len(by_suite["near goals"]) == len(by_suite["random goals"])
+
+
+def test_leaderboard_writes_one_json_per_suite_and_policy_and_one_tidy_csv(tmp_path: Path) -> None:
+    import csv
+
+    from training.leaderboard import COLUMNS, SUITES
+    from training.leaderboard import main as leaderboard
+
+    out = tmp_path / "board"
+    argv = ["--episodes", "1", "--horizon", "12", "--agents", str(tmp_path / "none"), "--out", str(out)]
+    assert leaderboard([*argv, "--workers", "1"]) == 0
+    rows = list(csv.DictReader((out / "leaderboard.csv").open()))
+    assert len(rows) == len(SUITES) * 4 and list(rows[0]) == list(COLUMNS)
+    for row in rows:
+        suite = next(s for s in SUITES if s.name == row["suite"])
+        record = yaml.safe_load((out / suite.slug / f"{row['policy']}.json").read_text())  # JSON is YAML
+        assert record["config"]["policy"] == row["spec"] and record["config"]["env_kwargs"] == suite.env_kwargs
+        assert float(row["success_rate"]) == record["summary"]["success_rate"]
+    assert "| random goals | `reference` |" in (out / "leaderboard.md").read_text()
+    with pytest.raises(SystemExit):  # argparse's usage error, nothing written
+        leaderboard(["--episodes", "0", "--out", str(tmp_path / "other")])
+    assert not (tmp_path / "other").exists()

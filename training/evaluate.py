@@ -179,10 +179,15 @@ def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[Ep
     return summarize(records), records
 
 
-def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records: Sequence[EpisodeRecord]) -> None:
-    """``path`` (.json) and the same name with .csv, each written atomically."""
+def write_json(path: Path, cfg: EvalConfig, summary: dict[str, Any], records: Sequence[EpisodeRecord]) -> None:
+    """``path`` (.json): the config, the summary and one record per episode, written atomically."""
     payload = {"config": asdict(cfg), "summary": summary, "episodes": [asdict(r) for r in records]}
     atomic_write_text(path, json.dumps(payload, indent=1) + "\n")
+
+
+def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records: Sequence[EpisodeRecord]) -> None:
+    """``path`` (.json, :func:`write_json`) and the same name with .csv (a row per episode), each atomically."""
+    write_json(path, cfg, summary, records)
     buf = io.StringIO()
     writer = csv.writer(buf)
     writer.writerow(

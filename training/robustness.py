@@ -34,8 +34,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from training.benchmark import committed_agents
 from training.evaluate import EvalConfig, _run_episodes, summarize
+from training.leaderboard import committed_agents, policy_name
 from underactuated_env import DEFAULT_K
 from underactuated_env.io import atomic_path, atomic_write_text
 
@@ -154,13 +154,9 @@ def run(
 
 
 def _rank(name: str) -> int:
-    """Table order: the baselines as in training.benchmark, then the agents."""
+    """Table order: the baselines as in training.leaderboard, then the agents."""
     order = ("reference", "paper", "zero", "random")
     return order.index(name) if name in order else len(order)
-
-
-def _file_name(spec: str) -> str:
-    return "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in spec)
 
 
 def collect(out: Path, meta: dict[str, Any], categories: Sequence[Category]) -> tuple[dict[str, Any], list[str]]:
@@ -230,12 +226,6 @@ def table(
     return "\n".join([*lines, ""])
 
 
-def _label(spec: str) -> str:
-    """``ppo:agents/ppo/Underactuated2R-v0/model.zip`` -> ``ppo (Underactuated2R-v0)``."""
-    algo, sep, path = spec.partition(":")
-    return f"{algo} ({Path(path).parent.name})" if sep else spec
-
-
 def plot(results: dict[str, Any], category: Category, path: Path) -> None:
     """Success rates (1e-3 and 0.05) against strength, one line per policy."""
     import matplotlib
@@ -248,7 +238,7 @@ def plot(results: dict[str, Any], category: Category, path: Path) -> None:
     for spec in results["nominal"]:
         cells = [results["nominal"][spec], *results["categories"][category.name][spec]]
         for ax, key in zip(axes, ("success_rate", "success_rate_coarse"), strict=True):
-            ax.plot(range(len(levels)), [s[key] for s in cells], marker="o", label=_label(spec))
+            ax.plot(range(len(levels)), [s[key] for s in cells], marker="o", label=policy_name(spec))
     for ax, title in zip(axes, ("success, tolerance 1e-3", "success, tolerance 0.05"), strict=True):
         ax.set_xticks(range(len(levels)), [f"{v:g}" for v in levels])
         ax.set_xlabel(f"{category.name} [{category.unit}]")
@@ -320,7 +310,7 @@ def main(argv: list[str] | None = None) -> int:
             "nominal": results["nominal"][spec],
             "categories": {c.name: results["categories"][c.name][spec] for c in categories},
         }
-        atomic_write_text(args.out / "policies" / f"{_file_name(spec)}.json", json.dumps(record, indent=1) + "\n")
+        atomic_write_text(args.out / "policies" / f"{policy_name(spec)}.json", json.dumps(record, indent=1) + "\n")
     combined, commands = collect(args.out, meta, categories)
     payload = {
         **meta,

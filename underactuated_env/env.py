@@ -213,7 +213,11 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     ## Version History
 
-    * v0: initial release.
+    * v0: initial release. The integrator's scheme is unchanged since; its sines and cosines have
+      come from libm (first release), the project's own polynomials (later) and libm again, now
+      glibc's vector math where available (`underactuated_env.integrator`). Trajectories differ
+      between these by rounding only (the 1e-9 per-step accuracy against DOP853 is tested on every
+      backend), so the id keeps its version.
     """
 
     metadata: dict[str, Any] = {"render_modes": ["human", "rgb_array"], "render_fps": 40}  # noqa: RUF012 (Gymnasium API)

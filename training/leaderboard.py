@@ -1,0 +1,182 @@
+"""The leaderboard: every policy on the same seeded episodes of every suite.
+
+    python -m training.leaderboard [--episodes 50] [--seed 1000] [--out results/leaderboard]
+
+Runs the reference controller (improved and paper designs), the trivial baselines and
+every committed agent (``agents/<algo>/<run>/model.zip``) through ``training.evaluate`` on the
+suites of :data:`SUITES` (random goals, the paper's goal, near goals) and writes into ``--out``:
+``<suite>/<policy>.json`` (the evaluation: config, summary, one record per episode), one tidy
+``leaderboard.csv`` (a row per suite and policy) and ``leaderboard.md`` (the same table). A policy
+is named by its baseline name or ``<algo>-<run>``; an agent is evaluated on the env it was trained on.
+Success = all four errors below 1e-3 (rad, rad/s) from the settling
+time to the end of a 200 s episode, settled at least 10 s before the end; the "coarse"
+column applies the same test at 0.05 (from the same rollouts).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import shlex
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from training.evaluate import EvalConfig, evaluate, write_json
+from underactuated_env.io import atomic_write_text
+
+__all__ = ["SUITES", "Suite", "committed_agents", "main", "policy_name", "suite_policies"]
+
+BASELINES = ("reference", "paper", "zero", "random")
+GOAL_ENV_ID = "Underactuated2RGoal-v0"
+
+
+@dataclass(frozen=True)
+class Suite:
+    """A set of seeded episodes: an env id and the kwargs that shape its starts and goals."""
+
+    name: str
+    env_id: str
+    env_kwargs: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def slug(self) -> str:
+        """The suite's folder name: ``random-goals``, ``paper-goal``, ``near-goals``."""
+        return self.name.replace(" ", "-")
+
+
+SUITES = (
+    Suite("random goals", "Underactuated2R-v0"),
+    Suite("paper goal", "Underactuated2RPaper-v0"),
+    Suite("near goals", "Underactuated2R-v0", {"goal_range": 0.3, "init_velocity_range": 0.0}),
+)
+"""The benchmark: random goals is the task; the paper's fixed goal; and near goals (each within 0.3 rad
+of a start at rest), the easy end of the curriculum, where learned agents can show what they learned."""
+
+
+def committed_agents(root: Path) -> list[tuple[str, str, Path]]:
+    """``(algo, env_id, model path)`` of every ``agents/<algo>/<run>/model.zip``.
+
+    The algorithm is the top folder's name; the env id comes from the run's ``config.yaml``
+    (``training.train`` writes it), else from the run folder's name.
+    """
+    import yaml
+
+    found = []
+    for path in root.glob("*/*/model.zip"):
+        config = path.with_name("config.yaml")
+        env_id = path.parent.name
+        if config.is_file():
+            env_id = str((yaml.safe_load(config.read_text()) or {}).get("env_id", env_id))
+        found.append((path.parent.parent.name, env_id, path))
+    return sorted(found)
+
+
+def suite_policies(suite: Suite, agents: Path) -> list[tuple[str, str]]:
+    """``(spec, env_id)`` to run on a suite: the baselines, and every agent trained on its env id.
+
+    Agents trained on the goal variant run on it with the suite's kwargs (same episodes as
+    ``Underactuated2R-v0``), so they join the suites of that env id.
+    """
+    out = [(spec, suite.env_id) for spec in BASELINES]
+    for algo, env_id, path in committed_agents(agents):
+        if env_id == suite.env_id:
+            out.append((f"{algo}:{path}", env_id))
+        elif env_id == GOAL_ENV_ID and suite.env_id == "Underactuated2R-v0":
+            out.append((f"{algo}:{path}", GOAL_ENV_ID))
+    return out
+
+
+def policy_name(spec: str) -> str:
+    """``reference`` -> ``reference``; ``ppo:agents/ppo/curriculum/model.zip`` -> ``ppo-curriculum``."""
+    algo, sep, path = spec.partition(":")
+    return f"{algo}-{Path(path).parent.name}" if sep else spec
+
+
+COLUMNS = (
+    "suite",
+    "policy",
+    "spec",
+    "env_id",
+    "episodes",
+    "seed",
+    "success_rate",
+    "settling_time_median",
+    "settling_time_p90",
+    "success_rate_coarse",
+    "control_effort_median",
+    "return_mean",
+)
+"""The tidy CSV's columns: one row per suite and policy; times [s], success rates in [0, 1]."""
+
+
+def _fmt(value: Any, unit: str = "") -> str:
+    return "-" if value is None else f"{value:.1f}{unit}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--episodes", type=int, default=50, help="episodes per suite (seeds seed .. seed + N - 1)")
+    parser.add_argument("--seed", type=int, default=1000, help="seed of the first episode")
+    parser.add_argument("--horizon", type=float, default=200.0, help="episode length [s]")
+    parser.add_argument("--agents", type=Path, default=Path("agents"), help="folder of agents/<algo>/<run>/model.zip")
+    parser.add_argument("--out", type=Path, default=Path("results/leaderboard"), help="output folder")
+    parser.add_argument("--workers", type=int, default=2, help="processes per evaluation")
+    args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error(f"--episodes must be >= 1, got {args.episodes}")
+    rows: list[str] = []
+    tidy = io.StringIO()
+    writer = csv.writer(tidy)
+    writer.writerow(COLUMNS)
+    for suite in SUITES:
+        for spec, env_id in suite_policies(suite, args.agents):
+            cfg = EvalConfig(
+                policy=spec,
+                env_id=env_id,
+                episodes=args.episodes,
+                seed=args.seed,
+                horizon=args.horizon,
+                env_kwargs=dict(suite.env_kwargs),
+            )
+            summary, records = evaluate(cfg, workers=args.workers)
+            name = policy_name(spec)
+            write_json(args.out / suite.slug / f"{name}.json", cfg, summary, records)
+            writer.writerow(
+                [suite.name, name, spec, env_id, args.episodes, args.seed, *(summary[k] for k in COLUMNS[6:])]
+            )
+            rows.append(
+                f"| {suite.name} | `{name}` | {summary['success_rate']:.0%} "
+                f"| {_fmt(summary['settling_time_median'], ' s')} "
+                f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
+                f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
+            )
+            print(rows[-1], flush=True)
+    command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.leaderboard", *(argv or sys.argv[1:])])
+    table = "\n".join(
+        [
+            "# Leaderboard",
+            "",
+            f"Made by `{command}`: {args.episodes} episodes per suite from seed {args.seed}, "
+            f"{args.horizon:.0f} s each, the same episodes for every policy. Suites: "
+            + "; ".join(f"{s.name} = `{s.env_id}` {s.env_kwargs or ''}".rstrip() for s in SUITES)
+            + ". Agents trained on the goal variant run on it with the same episodes. Per-policy evaluations: "
+            "`<suite>/<policy>.json`; the whole table: `leaderboard.csv`.",
+            "",
+            "| suite | policy | success (1e-3) | settling median | p90 | success (0.05) | median int u^2 dt "
+            "| mean return |",
+            "|-----|--------|---:|---:|---:|---:|---:|---:|",
+            *rows,
+            "",
+        ]
+    )
+    atomic_write_text(args.out / "leaderboard.csv", tidy.getvalue())
+    atomic_write_text(args.out / "leaderboard.md", table)
+    print(f"wrote {args.out / 'leaderboard.md'} and {args.out / 'leaderboard.csv'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
