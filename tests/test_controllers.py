@@ -259,20 +259,25 @@ def test_improved_controller_settles_faster_on_the_paper_case(paper_runs: dict[s
 # --------------------------------------------------------------------------- global use
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [0, 1, 2, 3, 4, 5])
 def test_random_start_and_goal_settles(seed: int) -> None:
+    """Settled within 80 s (these six take 23-54 s; p90 over the 1200 documented episodes is 58 s)."""
     states, goal, _ = run_episode(seed, 150.0, env_kwargs={"init_velocity_range": 0.5})
     t = settle(states, goal)
-    assert t is not None and t < 140.0
+    assert t is not None and t < 80.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("q2_goal", [0.02, -0.02, math.pi - 0.02, math.pi / 2 - 0.1, -math.pi / 2 + 0.1])
 def test_goals_near_singular_lines_settle(q2_goal: float) -> None:
+    """Settled within 100 s (these take 25-76 s)."""
     states, goal, _ = run_episode(11, 150.0, options={"goal": [0.5, q2_goal], "state": [0.0, -2.0, 0.0, 0.1]})
     t = settle(states, goal)
-    assert t is not None and t < 140.0
+    assert t is not None and t < 100.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [75, 112, 122, 183, 100239, 100534])
 def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> None:
     """Episodes of the 200- and 1000-episode evaluations whose goals lie within 0.035 rad of a
@@ -282,9 +287,10 @@ def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> 
     states, goal, _ = run_episode(seed, 200.0)
     assert min(abs(goal[1] - k * math.pi / 2) for k in range(-2, 3)) < 0.035
     t = settle(states, goal)
-    assert t is not None and t <= 190.0
+    assert t is not None and t <= 180.0  # the slowest, 100534, settles at 169.5 s
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("q2_goal", [0.0, math.pi / 2])
 def test_goal_exactly_on_singular_line_stays_bounded(q2_goal: float) -> None:
     """Exactly on q2 = k pi/2 eq. (9)'s braking vanishes at the goal (on +-pi/2 no contraction
@@ -292,7 +298,7 @@ def test_goal_exactly_on_singular_line_stays_bounded(q2_goal: float) -> None:
     bounded and never run into the velocity limit (documented in the README)."""
     states, _, _ = run_episode(11, 100.0, options={"goal": [0.5, q2_goal], "state": [0.0, -2.0, 0.0, 0.1]})
     assert len(states) == round(100.0 / DT) + 1  # no early termination
-    assert np.max(np.abs(states[:, 2:])) < 5.0
+    assert np.max(np.abs(states[:, 2:])) < 4.0  # 2.5-3.1 rad/s here, against the limit of 10
 
 
 # --------------------------------------------------------------------------- robustness (Sect. 2.3)
@@ -312,6 +318,7 @@ def test_recovers_from_an_impulse_on_dq2() -> None:
     assert t is not None and t > 20.0
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("plant_K", [0.45, 0.55])
 def test_converges_under_10_percent_model_mismatch(plant_K: float) -> None:
     states, goal, _ = run_episode(
@@ -322,9 +329,10 @@ def test_converges_under_10_percent_model_mismatch(plant_K: float) -> None:
         controller_K=0.5,
     )
     t = settle(states, goal)
-    assert t is not None and t < 140.0
+    assert t is not None and t < 45.0  # 27-31 s, against 29.25 s on the nominal plant
 
 
+@pytest.mark.slow
 def test_ultimately_bounded_under_persistent_noise() -> None:
     """Persistent kicks on dq2: the state stays bounded and keeps coming back to the goal.
 
@@ -343,7 +351,7 @@ def test_ultimately_bounded_under_persistent_noise() -> None:
     assert len(states) == round(160.0 / DT) + 1  # never hit the velocity limit
     e = np.abs(goal_errors(states, goal))
     t = DT * np.arange(len(e))
-    assert np.max(e[:, 2:]) < 5.0
+    assert np.max(e[:, 2:]) < 4.5  # the recovery manoeuvres peak at 3.9 rad/s
     first, second = e[(t >= 40) & (t < 100)], e[t >= 100]
     assert np.max(second[:, 1]) <= 1.5 * np.max(first[:, 1]) + 1e-3  # the bound does not grow
     for start in range(40, 160, 40):
