@@ -62,15 +62,24 @@ KLike = float | NDArray[np.float64]
 Trig = Callable[[Any], Any]
 
 
+TWO_PI = 2.0 * math.pi
+
+
 def wrap_angle(angle: ArrayLike) -> FloatArray:
-    """Wrap angles [rad] to ``[-pi, pi)``; any shape. Angles already in range are returned unchanged."""
+    """Wrap angles [rad] to ``[-pi, pi)``; any shape. Angles already in range are returned unchanged.
+
+    One rule, also on floats (:func:`wrap_angle_scalar`): an angle within one turn of the range moves by
+    exactly one turn (``a -+ 2 pi`` is exact there, Sterbenz), any other by the floor remainder of
+    ``a + pi`` by ``2 pi``. Without ``np.where`` (slow): the one-turn move is ``- 2 pi (a >= pi) + 2 pi (a < -pi)``.
+    """
     a = np.asarray(angle, dtype=np.float64)
-    outside = ~((a >= -np.pi) & (a < np.pi))  # (NaN too)
-    if a.ndim == 0 or not outside.any():
-        return np.where(outside, np.mod(a + np.pi, 2.0 * np.pi) - np.pi, a)
-    out = a.copy()
-    out[outside] = np.mod(a[outside] + np.pi, 2.0 * np.pi) - np.pi  # the slow mod only where it is needed
-    return out
+    r = (a - TWO_PI * (a >= math.pi)) + TWO_PI * (a < -math.pi)
+    far = ~((r >= -math.pi) & (r < math.pi))  # more than a turn out (or NaN)
+    if far.any():
+        r = np.array(r, copy=True)
+        with np.errstate(invalid="ignore"):  # inf wraps to NaN
+            r[far] = np.mod(a[far] + math.pi, TWO_PI) - math.pi
+    return np.asarray(r)
 
 
 def state_to_paper(state: ArrayLike) -> FloatArray:
@@ -207,10 +216,13 @@ def linearizing_torque_scalar(
 
 
 def wrap_angle_scalar(angle: float) -> float:
-    """:func:`wrap_angle` for one float, bit for bit."""
+    """:func:`wrap_angle` for one float, bit for bit (up to the sign of a zero)."""
     if -math.pi <= angle < math.pi:
         return angle
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+    r = angle - TWO_PI if angle >= math.pi else angle + TWO_PI
+    if -math.pi <= r < math.pi:
+        return r
+    return (angle + math.pi) % TWO_PI - math.pi
 
 
 def kinetic_energy(state: ArrayLike, params: ArmParameters) -> FloatArray:

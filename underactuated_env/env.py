@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from collections import deque
 from collections.abc import Sequence
 from typing import Any, SupportsFloat
 
@@ -13,10 +12,12 @@ from gymnasium import spaces
 from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env import dynamics, integrator
+from underactuated_env.disturbances import Disturbances, DisturbedPlant
 from underactuated_env.observation import OBS_DIM, encode_one, state_to_obs
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
 from underactuated_env.task import Task, clip_action
+from underactuated_env.validation import finite_vector, nonnegative_finite, positive_finite
 
 __all__ = ["DEFAULT_DT", "DEFAULT_MAX_VELOCITY", "DEFAULT_U_MAX", "Underactuated2REnv", "action_to_u"]
 
@@ -35,44 +36,6 @@ def action_to_u(action: ArrayLike, u_max: float) -> NDArray[np.float64]:
     """
     a = np.asarray(action, dtype=np.float64)
     return np.asarray(clip_action(a[..., 0]) * u_max)
-
-
-def _positive_finite(name: str, value: Any) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite number > 0, got {value!r}") from None
-    if not math.isfinite(v) or v <= 0:
-        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
-    return v
-
-
-def _nonnegative_finite(name: str, value: Any) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}") from None
-    if not math.isfinite(v) or v < 0:
-        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-    return v
-
-
-def _nonnegative_int(name: str, value: Any) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 0:
-        raise ValueError(f"{name} must be an int >= 0, got {value!r}")
-    return int(value)
-
-
-def _vector(name: str, value: Any, length: int) -> NDArray[np.float64]:
-    try:
-        arr = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be {length} finite numbers, got {value!r}") from None
-    if arr.shape != (length,):
-        raise ValueError(f"{name} must have shape ({length},), got shape {arr.shape}: {value!r}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {arr}")
-    return arr.copy()
 
 
 class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
@@ -256,27 +219,27 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                 raise ValueError(f"params must be an ArmParameters, got {type(params).__name__}")
             self.params = params
         else:
-            self.params = ArmParameters.from_K(DEFAULT_K if K is None else _positive_finite("K", K))
+            self.params = ArmParameters.from_K(DEFAULT_K if K is None else positive_finite("K", K))
         self.K = self.params.K
-        self.dt = _positive_finite("dt", dt)
-        self.u_max = _positive_finite("u_max", u_max)
-        self.max_velocity = _positive_finite("max_velocity", max_velocity)
-        self.init_velocity_range = _nonnegative_finite("init_velocity_range", init_velocity_range)
+        self.dt = positive_finite("dt", dt)
+        self.u_max = positive_finite("u_max", u_max)
+        self.max_velocity = positive_finite("max_velocity", max_velocity)
+        self.init_velocity_range = nonnegative_finite("init_velocity_range", init_velocity_range)
         if self.init_velocity_range > self.max_velocity:
             raise ValueError(
                 f"init_velocity_range ({init_velocity_range}) must not exceed max_velocity ({max_velocity})"
             )
-        self._fixed_goal = None if goal is None else _vector("goal", goal, 2)
-        self.angle_tolerance = _positive_finite("angle_tolerance", angle_tolerance)
-        self.velocity_tolerance = _positive_finite("velocity_tolerance", velocity_tolerance)
+        self._fixed_goal = None if goal is None else finite_vector("goal", goal, 2)
+        self.angle_tolerance = positive_finite("angle_tolerance", angle_tolerance)
+        self.velocity_tolerance = positive_finite("velocity_tolerance", velocity_tolerance)
         self.terminate_on_success = bool(terminate_on_success)
-        self.angle_weight = _nonnegative_finite("angle_weight", angle_weight)
-        self.velocity_weight = _nonnegative_finite("velocity_weight", velocity_weight)
-        self.action_weight = _nonnegative_finite("action_weight", action_weight)
-        self.velocity_limit_penalty = _nonnegative_finite("velocity_limit_penalty", velocity_limit_penalty)
+        self.angle_weight = nonnegative_finite("angle_weight", angle_weight)
+        self.velocity_weight = nonnegative_finite("velocity_weight", velocity_weight)
+        self.action_weight = nonnegative_finite("action_weight", action_weight)
+        self.velocity_limit_penalty = nonnegative_finite("velocity_limit_penalty", velocity_limit_penalty)
         self.goal_range: float | None = None
         self.set_goal_range(goal_range)
-        self.success_bonus = _nonnegative_finite("success_bonus", success_bonus)
+        self.success_bonus = nonnegative_finite("success_bonus", success_bonus)
         self.task = Task(
             max_velocity=self.max_velocity,
             angle_tolerance=self.angle_tolerance,
@@ -289,38 +252,21 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             success_bonus=self.success_bonus,
         )
         """The reward and termination rules (:class:`underactuated_env.task.Task`), shared with the vector env."""
-        # disturbances (all off by default; see the class docstring)
-        self.plant_K_range = None if plant_K_range is None else tuple(_vector("plant_K_range", plant_K_range, 2))
-        if self.plant_K_range is not None and not 0 < self.plant_K_range[0] <= self.plant_K_range[1]:
-            raise ValueError(f"plant_K_range must be (low, high) with 0 < low <= high, got {plant_K_range!r}")
-        self.actuator_noise = _nonnegative_finite("actuator_noise", actuator_noise)
-        self.observation_noise = _nonnegative_finite("observation_noise", observation_noise)
-        self.observation_delay = _nonnegative_int("observation_delay", observation_delay)
-        self.action_delay = _nonnegative_int("action_delay", action_delay)
-        self.impulse_count = _nonnegative_int("impulse_count", impulse_count)
-        self.impulse_magnitude = _nonnegative_finite("impulse_magnitude", impulse_magnitude)
-        window = _vector("impulse_window", impulse_window, 2)
-        if not 0 <= window[0] <= window[1]:
-            raise ValueError(f"impulse_window must be (start, end) [s] with 0 <= start <= end, got {impulse_window!r}")
-        self.impulse_window = (float(window[0]), float(window[1]))
-        self.elbow_friction = _nonnegative_finite("elbow_friction", elbow_friction)
-        self.disturbed = bool(
-            self.plant_K_range is not None
-            or self.actuator_noise
-            or self.observation_noise
-            or self.observation_delay
-            or self.action_delay
-            or (self.impulse_count and self.impulse_magnitude)
-            or self.elbow_friction
+        self.disturbances = Disturbances.validated(
+            plant_K_range=plant_K_range,
+            actuator_noise=actuator_noise,
+            observation_noise=observation_noise,
+            observation_delay=observation_delay,
+            action_delay=action_delay,
+            impulse_count=impulse_count,
+            impulse_magnitude=impulse_magnitude,
+            impulse_window=impulse_window,
+            elbow_friction=elbow_friction,
         )
+        """The disturbances (all off by default; see the class docstring)."""
+        self.disturbed = self.disturbances.active
         """True when any disturbance is on (the env then takes its general, slower step)."""
-        self.plant_K = self.K
-        """The plant's K this episode (differs from the nominal ``K`` under ``plant_K_range``)."""
-        self._plant_params = self.params
-        self.impulse_schedule: dict[int, float] = {}
-        """This episode's impulses: step number -> dq2 kick [rad/s], applied at the end of that step."""
-        self._obs_queue: deque[NDArray[np.float32]] = deque()
-        self._action_queue: deque[float] = deque()
+        self._plant = DisturbedPlant(self.disturbances, self.params, self.dt)
         self._t = 0
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
@@ -378,12 +324,12 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         Ignored when the goal is fixed (``goal`` kwarg or ``options["goal"]``).
         """
         if goal_range is not None:
-            goal_range = _positive_finite("goal_range", goal_range)
+            goal_range = positive_finite("goal_range", goal_range)
         self.goal_range = goal_range
 
     def set_init_velocity_range(self, init_velocity_range: float) -> None:
         """Draw later initial velocities from ``U[-v, v]`` [rad/s] (the curriculum's other knob)."""
-        v = _nonnegative_finite("init_velocity_range", init_velocity_range)
+        v = nonnegative_finite("init_velocity_range", init_velocity_range)
         if v > self.max_velocity:
             raise ValueError(f"init_velocity_range ({v}) must not exceed max_velocity ({self.max_velocity})")
         self.init_velocity_range = v
@@ -436,8 +382,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         unknown = set(options) - {"state", "goal"}
         if unknown:
             raise ValueError(f"unknown reset options {sorted(unknown)}; expected 'state' and/or 'goal'")
-        state = _vector("options['state']", options["state"], 4) if "state" in options else None
-        goal = _vector("options['goal']", options["goal"], 2) if "goal" in options else None
+        state = finite_vector("options['state']", options["state"], 4) if "state" in options else None
+        goal = finite_vector("options['goal']", options["goal"], 2) if "goal" in options else None
         if state is not None and np.any(np.abs(state[2:]) > self.max_velocity):
             raise ValueError(f"options['state'] velocities {state[2:]} exceed max_velocity={self.max_velocity}")
 
@@ -462,29 +408,26 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self.render()
         return obs, self._info(self.errors(), 0.0, 0.0, False)
 
+    @property
+    def plant_K(self) -> float:
+        """The plant's K this episode (differs from the nominal ``K`` under ``plant_K_range``)."""
+        return self._plant.K
+
+    @property
+    def impulse_schedule(self) -> dict[int, float]:
+        """This episode's impulses: step number -> dq2 kick [rad/s], applied at the end of that step."""
+        return self._plant.impulse_schedule
+
     def _reset_disturbances(self, obs: NDArray[np.float32]) -> NDArray[np.float32]:
         """Draw this episode's disturbances from ``np_random`` (after the start and goal, in a fixed order)."""
-        rng = self.np_random
-        if self.plant_K_range is not None:
-            self._plant_params = ArmParameters.from_K(float(rng.uniform(*self.plant_K_range)))
-            self.plant_K = self._plant_params.K
-        self.impulse_schedule = {}
-        if self.impulse_count and self.impulse_magnitude:
-            times = rng.uniform(*self.impulse_window, size=self.impulse_count)
-            signs = rng.choice((-1.0, 1.0), size=self.impulse_count)
-            for t, sign in zip(times.tolist(), signs.tolist(), strict=True):
-                k = max(1, round(t / self.dt))  # applied at the end of step k
-                self.impulse_schedule[k] = self.impulse_schedule.get(k, 0.0) + sign * self.impulse_magnitude
-        obs = self._measure(obs)
-        self._obs_queue = deque([obs] * (self.observation_delay + 1), maxlen=self.observation_delay + 1)
-        self._action_queue = deque([0.0] * self.action_delay, maxlen=self.action_delay + 1)
-        return obs.copy()
+        return self._plant.reset(self.np_random, obs, self._measure)
 
     def _measure(self, obs: NDArray[np.float32]) -> NDArray[np.float32]:
         """The sensor: the observation of the true state plus ``observation_noise`` on q1, q2, dq1, dq2."""
-        if not self.observation_noise:
+        noise = self.disturbances.observation_noise
+        if not noise:
             return obs
-        noisy = self.state + self.np_random.normal(0.0, self.observation_noise, size=4)
+        noisy = self.state + self.np_random.normal(0.0, noise, size=4)
         return state_to_obs(noisy, self.goal, self.max_velocity)
 
     def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
@@ -502,7 +445,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
         q1, q2, dq1, dq2 = self.state.tolist()
         if self.disturbed:
-            u, tau, (nq1, nq2, ndq1, ndq2) = self._disturbed_dynamics(u, q1, q2, dq1, dq2)
+            u, tau, (nq1, nq2, ndq1, ndq2) = self._plant.step(self.np_random, self._t, u, q1, q2, dq1, dq2)
         else:
             tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self.params)
             nq1, nq2, ndq1, ndq2 = integrator.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
@@ -531,28 +474,10 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         }
         obs = self._encode(q1, q2, dq1, dq2)
         if self.disturbed:
-            self._obs_queue.append(self._measure(obs))
-            obs = self._obs_queue[0].copy()  # the measurement from observation_delay steps ago
+            obs = self._plant.observe(self._measure(obs))  # the measurement from observation_delay steps ago
         if self.render_mode == "human":
             self.render()
         return obs, reward, task.terminated(limit, success), False, info
-
-    def _disturbed_dynamics(
-        self, u: float, q1: float, q2: float, dq1: float, dq2: float
-    ) -> tuple[float, float, tuple[float, float, float, float]]:
-        """One period of the disturbed plant: delayed, noisy ``u``; plant K; friction; impulse.
-
-        Returns the applied ``u`` [rad/s^2], the torque realizing it [N m] and the next state.
-        """
-        self._action_queue.append(u)
-        u = self._action_queue.popleft()  # the command from action_delay steps ago (0 before)
-        if self.actuator_noise:
-            u += float(self.np_random.normal(0.0, self.actuator_noise))
-        c = self.elbow_friction
-        tau = dynamics.linearizing_torque_scalar(q2, dq1, dq2, u, self._plant_params, c)
-        nq1, nq2, ndq1, ndq2 = integrator.step_scalar(q1, q2, dq1, dq2, u, self.plant_K, self.dt, c)
-        ndq2 += self.impulse_schedule.get(self._t + 1, 0.0)
-        return u, tau, (nq1, nq2, ndq1, ndq2)
 
     def render(self) -> NDArray[np.uint8] | None:
         if self.render_mode is None:
