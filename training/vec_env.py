@@ -58,7 +58,7 @@ class NativeVecEnv(VecEnv):
         if len(ended):
             self.venv._draw(ended)  # reset now (SB3 semantics), not on the next step
             self.venv._needs_reset[dones] = False
-            obs = self.venv._obs(goals_changed=ended)
+            obs = self.venv._obs()
         return obs, rewards.astype(np.float32), dones, infos
 
     def close(self) -> None:

@@ -21,9 +21,9 @@ from underactuated_env.env import (
     Underactuated2REnv,
     action_to_u,
 )
-from underactuated_env.observation import OBS_DIM, obs_to_state, state_to_obs
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer, save_gif
+from underactuated_env.task import OBS_DIM, obs_to_state, state_to_obs
 
 __all__ = [
     "DEFAULT_DT",

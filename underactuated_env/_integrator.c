@@ -364,6 +364,20 @@ static PyObject *py_sincos(PyObject *self, PyObject *args)
     Py_RETURN_NONE;
 }
 
+/* sincos_one(x) -> (sin x, cos x): the same values as sincos gives for x inside any array. */
+static PyObject *py_sincos_one(PyObject *self, PyObject *arg)
+{
+    (void)self;
+    const double x = PyFloat_AsDouble(arg);
+    if (x == -1.0 && PyErr_Occurred())
+        return NULL;
+    double xb[LANES], sb[LANES], cb[LANES];
+    for (int k = 0; k < LANES; k++)
+        xb[k] = x;
+    trig(xb, sb, cb);
+    return Py_BuildValue("(dd)", sb[0], cb[0]);
+}
+
 static PyObject *py_set_num_threads(PyObject *self, PyObject *arg)
 {
     (void)self;
@@ -394,6 +408,7 @@ static PyMethodDef methods[] = {
     {"step_runs", py_step_runs, METH_VARARGS, "States through constant-input runs (see integrator.step_runs)."},
     {"step_one", (PyCFunction)(void (*)(void))py_step_one, METH_FASTCALL, "One state through one period."},
     {"sincos", py_sincos, METH_VARARGS, "sin and cos of float64 values into two output arrays."},
+    {"sincos_one", py_sincos_one, METH_O, "sin and cos of one float, as sincos computes them."},
     {"set_num_threads", py_set_num_threads, METH_O, "Threads for batches of at least 8192 states."},
     {"get_num_threads", py_get_num_threads, METH_NOARGS, "Threads for large batches."},
     {"trig_backend", py_trig_backend, METH_NOARGS, "Which sin/cos the integrator calls: 'libmvec-avx2' or 'libm'."},

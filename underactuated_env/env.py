@@ -13,10 +13,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env import dynamics, integrator
 from underactuated_env.disturbances import Disturbances, DisturbedPlant
-from underactuated_env.observation import OBS_DIM, encode_one, state_to_obs
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
-from underactuated_env.task import Task, clip_action
+from underactuated_env.task import OBS_DIM, Task, clip_action, encode_one, state_to_obs
 from underactuated_env.validation import finite_vector, nonnegative_finite, positive_finite
 
 __all__ = ["DEFAULT_DT", "DEFAULT_MAX_VELOCITY", "DEFAULT_U_MAX", "Underactuated2REnv", "action_to_u"]
@@ -399,7 +398,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.goal = dynamics.wrap_angle(goal)
         g1, g2 = self.goal.tolist()
         self._goal_floats = (g1, g2)
-        self._goal_trig = (math.cos(g1), math.sin(g1), math.cos(g2), math.sin(g2))
+        (sg1, cg1), (sg2, cg2) = integrator.sincos_scalar(g1), integrator.sincos_scalar(g2)
+        self._goal_trig = (cg1, sg1, cg2, sg2)
         self._t = 0
         obs = self._obs()
         if self.disturbed:

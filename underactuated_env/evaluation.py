@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from underactuated_env.dynamics import wrap_angle
-from underactuated_env.observation import state_to_obs
+from underactuated_env.task import state_to_obs
 
 __all__ = ["Policy", "Trajectory", "goal_errors", "rollout", "rollout_batch", "settling_time"]
 

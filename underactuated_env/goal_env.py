@@ -58,14 +58,12 @@ class Underactuated2RGoalEnv(Underactuated2REnv):
         d = np.asarray(desired_goal, dtype=np.float64)
         e1 = np.arctan2(a[..., 1] * d[..., 0] - a[..., 0] * d[..., 1], a[..., 0] * d[..., 0] + a[..., 1] * d[..., 1])
         e2 = np.arctan2(a[..., 3] * d[..., 2] - a[..., 2] * d[..., 3], a[..., 2] * d[..., 2] + a[..., 3] * d[..., 3])
-        v = np.abs(a[..., 4:6] - d[..., 4:6])
-        reached = (np.abs(e1) < self.angle_tolerance) & (np.abs(e2) < self.angle_tolerance)
-        reached &= np.all(v < self.velocity_tolerance, axis=-1)
-        reward = np.where(reached, 0.0, -1.0)
+        reached = self.task.success(e1, e2, a[..., 4] - d[..., 4], a[..., 5] - d[..., 5])
+        limit = np.zeros(reached.shape, dtype=bool)
         if info is not None:
             infos = [info] if isinstance(info, dict) else list(np.asarray(info, dtype=object).reshape(-1))
-            limit = np.array([bool(i.get("velocity_limit_exceeded", False)) for i in infos])
-            reward = reward - self.velocity_limit_penalty * limit.reshape(reward.shape)
+            limit = np.array([bool(i.get("velocity_limit_exceeded", False)) for i in infos]).reshape(reached.shape)
+        reward = self.task.sparse_reward(reached, limit)
         return reward.astype(np.float32)
 
     def reset(self, **kwargs: Any) -> tuple[dict[str, NDArray[np.float32]], dict[str, Any]]:  # type: ignore[override]

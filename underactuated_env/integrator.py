@@ -35,6 +35,7 @@ __all__ = [
     "kernels_available",
     "set_num_threads",
     "sincos",
+    "sincos_scalar",
     "step",
     "step_runs",
     "step_scalar",
@@ -106,6 +107,14 @@ def sincos(x: ArrayLike) -> tuple[FloatArray, FloatArray]:
     sn, cs = np.empty(a.shape), np.empty(a.shape)
     _compiled.sincos(a.reshape(-1), sn.reshape(-1), cs.reshape(-1))
     return sn, cs
+
+
+def sincos_scalar(x: float) -> tuple[float, float]:
+    """:func:`sincos` of one float (the same values as inside any array); ``math.sin, math.cos`` in numpy mode."""
+    if _compiled is None:
+        return (math.sin(x), math.cos(x)) if math.isfinite(x) else (math.nan, math.nan)
+    result: tuple[float, float] = _compiled.sincos_one(x)
+    return result
 
 
 def substeps_for(

@@ -1,4 +1,4 @@
-"""The task: action clipping, errors, velocity limit, success, reward and termination, stated once.
+"""The task: observation encoding, action clipping, errors, velocity limit, success, reward and termination.
 
 The single env (on Python floats), the native vector env (on arrays ``(N,)``) and the goal env all
 call these functions, so the three cannot drift apart. Every rule is plain arithmetic and
@@ -8,18 +8,112 @@ the vector env gets the same reward bit for bit as a single env in the same stat
 Errors are ``(e1, e2, w1, w2)``: wrapped angle errors ``q - q_goal`` [rad] and the joint velocities
 [rad/s] (the goal is at rest). A value ``x`` below may be a float or an array; ``&`` and ``|``
 combine bools or boolean arrays alike.
+
+Observation: ``obs (..., 10)`` float32, in this order::
+
+    0 cos q1     1 sin q1     2 cos q2     3 sin q2     4 dq1 [rad/s]   5 dq2 [rad/s]
+    6 cos q1_goal  7 sin q1_goal  8 cos q2_goal  9 sin q2_goal
+
+Angles enter as (cos, sin) so the observation is continuous on the torus; the goal is a
+rest configuration (zero goal velocities). :func:`obs_to_state` inverts the encoding, so
+a policy that sees only observations has the full state and goal. The envs clip the two
+velocities to the observation space's bound (``max_velocity``); :func:`state_to_obs` does when
+given it, and :func:`encode_one` is the same encoding on Python floats (the single env's fast path).
+Sines and cosines come from :func:`underactuated_env.integrator.sincos` (the integrator's libm), on
+floats and arrays alike.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env.dynamics import wrap_angle, wrap_angle_scalar
+from underactuated_env.integrator import sincos, sincos_scalar
 
-__all__ = ["Task", "clip_action"]
+__all__ = ["OBS_DIM", "Task", "clip_action", "encode_one", "obs_to_state", "state_to_obs"]
+
+
+OBS_DIM = 10
+
+
+def state_to_obs(state: ArrayLike, goal: ArrayLike, max_velocity: float | None = None) -> NDArray[np.float32]:
+    """Encode ``state (..., 4)`` (q1, q2, dq1, dq2) and ``goal (..., 2)`` (q1, q2) as ``(..., 10)`` float32.
+
+    With ``max_velocity`` [rad/s] the velocities are clipped to ``[-max_velocity, max_velocity]``.
+    """
+    s = np.asarray(state, dtype=np.float64)
+    g = np.asarray(goal, dtype=np.float64)
+    shape = np.broadcast_shapes(s.shape[:-1], g.shape[:-1])
+    obs = np.empty((*shape, OBS_DIM), dtype=np.float32)
+    s1, c1 = sincos(s[..., 0])
+    s2, c2 = sincos(s[..., 1])
+    g1s, g1c = sincos(g[..., 0])
+    g2s, g2c = sincos(g[..., 1])
+    obs[..., 0] = c1
+    obs[..., 1] = s1
+    obs[..., 2] = c2
+    obs[..., 3] = s2
+    obs[..., 4] = s[..., 2]
+    obs[..., 5] = s[..., 3]
+    obs[..., 6] = g1c
+    obs[..., 7] = g1s
+    obs[..., 8] = g2c
+    obs[..., 9] = g2s
+    if max_velocity is not None:
+        np.clip(obs[..., 4:6], -np.float32(max_velocity), np.float32(max_velocity), out=obs[..., 4:6])
+    return obs
+
+
+def encode_one(
+    q1: float, q2: float, dq1: float, dq2: float, goal_trig: tuple[float, float, float, float], max_velocity: float
+) -> NDArray[np.float32]:
+    """:func:`state_to_obs` of one state on Python floats, velocities clipped; ``goal_trig`` is
+    ``(cos g1, sin g1, cos g2, sin g2)`` (constant over an episode, so computed once)."""
+    v = max_velocity
+    s1, c1 = sincos_scalar(q1)
+    s2, c2 = sincos_scalar(q2)
+    return np.array(
+        [
+            c1,
+            s1,
+            c2,
+            s2,
+            dq1 if -v <= dq1 <= v else math.copysign(v, dq1),
+            dq2 if -v <= dq2 <= v else math.copysign(v, dq2),
+            *goal_trig,
+        ],
+        dtype=np.float32,
+    )
+
+
+def obs_to_state(obs: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Decode observations into ``(state (..., 4), goal (..., 2))``, float64.
+
+    Angles come back in ``[-pi, pi]``. Works on a single observation ``(10,)`` or any
+    batch ``(..., 10)``.
+
+    Raises:
+        ValueError: if the last axis is not of length 10.
+    """
+    o = np.asarray(obs, dtype=np.float64)
+    if o.ndim == 0 or o.shape[-1] != OBS_DIM:
+        raise ValueError(f"observation must have shape (..., {OBS_DIM}), got {o.shape}")
+    state = np.stack(
+        [
+            np.arctan2(o[..., 1], o[..., 0]),
+            np.arctan2(o[..., 3], o[..., 2]),
+            o[..., 4],
+            o[..., 5],
+        ],
+        axis=-1,
+    )
+    goal = np.stack([np.arctan2(o[..., 7], o[..., 6]), np.arctan2(o[..., 9], o[..., 8])], axis=-1)
+    return state, goal
 
 
 def clip_action(a: Any) -> Any:
@@ -85,3 +179,7 @@ class Task:
     def terminated(self, limit: Any, success: Any) -> Any:
         """Termination: the velocity limit, or success when ``terminate_on_success``."""
         return limit | (success & self.terminate_on_success)
+
+    def sparse_reward(self, reached: Any, limit: Any) -> Any:
+        """The goal variant's reward: 0 where the goal is reached, -1 elsewhere, minus the limit penalty."""
+        return (np.asarray(reached, dtype=np.float64) - 1.0) - self.velocity_limit_penalty * np.asarray(limit)

@@ -25,8 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env import dynamics, integrator
 from underactuated_env.env import Underactuated2REnv
-from underactuated_env.observation import state_to_obs
-from underactuated_env.task import clip_action
+from underactuated_env.task import clip_action, state_to_obs
 
 __all__ = ["Underactuated2RVectorEnv"]
 
@@ -68,7 +67,6 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self._needs_reset = np.zeros(num_envs, dtype=bool)
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
         self._obs_low, self._obs_high = t._obs_low, t._obs_high
-        self._goal_obs = np.zeros((num_envs, 4), dtype=np.float32)
         self.task = t.task
 
     # ------------------------------------------------------------------ helpers
@@ -88,26 +86,9 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.goal[indices, 1] = dynamics.wrap_angle(g2)
         self.steps[indices] = 0
 
-    def _obs_rows(self, rows: NDArray[np.intp]) -> NDArray[np.float32]:
-        """Full observations ``(len(rows), 10)`` of the sub-envs ``rows``; refreshes their cached goal half."""
-        obs = state_to_obs(self.state[rows], self.goal[rows], self.max_velocity)
-        self._goal_obs[rows] = obs[:, 6:]
-        return obs
-
-    def _obs(self, goals_changed: NDArray[np.intp] | None = None) -> NDArray[np.float32]:
-        """Observations ``(N, 10)``; ``goals_changed`` lists the sub-envs whose goal changed (None: all)."""
-        # the goal half of the observation only changes on resets
-        self._obs_rows(np.arange(self.num_envs) if goals_changed is None else goals_changed)
-        s = self.state
-        obs = np.empty((self.num_envs, 10), dtype=np.float32)
-        sn, cs = integrator.sincos(s[:, :2])
-        obs[:, 0] = cs[:, 0]
-        obs[:, 1] = sn[:, 0]
-        obs[:, 2] = cs[:, 1]
-        obs[:, 3] = sn[:, 1]
-        np.clip(s[:, 2:4], -self.max_velocity, self.max_velocity, out=obs[:, 4:6], casting="same_kind")
-        obs[:, 6:] = self._goal_obs
-        return obs
+    def _obs(self) -> NDArray[np.float32]:
+        """Observations ``(N, 10)`` of every sub-env (:func:`underactuated_env.task.state_to_obs`)."""
+        return state_to_obs(self.state, self.goal, self.max_velocity)
 
     def _errors(self, rows: NDArray[np.intp] | slice = slice(None)) -> NDArray[np.float64]:
         """Errors ``(len(rows), 4)``: wrapped angle errors and velocities of the sub-envs ``rows``."""
@@ -176,9 +157,9 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         reward = task.reward(e[:, 0], e[:, 1], e[:, 2], e[:, 3], a_clipped, limit, success)
         terminated = task.terminated(limit, success)
         truncated = self._truncated()
-        resetting = self._autoreset(e, reward, terminated, truncated, success, limit)
+        self._autoreset(e, reward, terminated, truncated, success, limit)
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
-        return self._obs(goals_changed=resetting), reward, terminated, truncated, info
+        return self._obs(), reward, terminated, truncated, info
 
     def _truncated(self) -> NDArray[np.bool_]:
         self.steps += 1
@@ -194,10 +175,10 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         truncated: NDArray[np.bool_],
         success: NDArray[np.bool_],
         limit: NDArray[np.bool_],
-    ) -> NDArray[np.intp]:
+    ) -> None:
         """NEXT_STEP autoreset: the envs that ended last step restart now, with nothing else happening.
 
-        Redraws them, overwrites their rows of this step's outputs and returns their indices.
+        Redraws them and overwrites their rows of this step's outputs.
         """
         resetting = np.flatnonzero(self._needs_reset)
         self._draw(resetting)
@@ -209,4 +190,3 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             success[resetting] = False
             limit[resetting] = False
         self._needs_reset = terminated | truncated
-        return resetting

@@ -17,7 +17,7 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import ArrayLike, NDArray
 
-from underactuated_env.observation import obs_to_state
+from underactuated_env.task import obs_to_state
 
 __all__ = ["RELATIVE_OBS_DIM", "GoalRelativeObservation", "goal_relative", "load_wrapper"]
 

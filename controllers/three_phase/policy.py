@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from controllers.three_phase.config import ControllerConfig
 from controllers.three_phase.steering import Steering
 from controllers.three_phase.transition import EpisodeMemory
-from underactuated_env.observation import OBS_DIM
+from underactuated_env.task import OBS_DIM
 
 __all__ = ["PhaseRecord", "ThreePhaseController"]
 
