@@ -206,12 +206,19 @@ def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records:
 
 
 def parse_key_values(items: Sequence[str]) -> dict[str, Any]:
-    """``["K=0.5", "goal=[0,1]"]`` -> ``{"K": 0.5, "goal": [0, 1]}`` (values parsed as JSON when possible)."""
+    """``["K=0.5", "goal=[0,1]", "flag=False"]`` -> ``{"K": 0.5, "goal": [0, 1], "flag": False}``.
+
+    Values are parsed as JSON when possible; ``true``/``false`` in any case are booleans (so
+    ``terminate_on_success=False`` is ``False``, not the string); anything else stays a string.
+    """
     out: dict[str, Any] = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise ValueError(f"expected key=value, got {item!r}")
+        if value.strip().lower() in ("true", "false"):
+            out[key] = value.strip().lower() == "true"
+            continue
         try:
             out[key] = json.loads(value)
         except json.JSONDecodeError:

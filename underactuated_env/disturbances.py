@@ -24,6 +24,11 @@ __all__ = ["Disturbances", "DisturbedPlant"]
 
 Obs = NDArray[np.float32]
 
+MAX_DELAY = 10_000
+"""Longest observation or action delay [steps] (250 s at the default period)."""
+MAX_IMPULSES = 10_000
+"""Most impulses per episode."""
+
 
 @dataclass(frozen=True)
 class Disturbances:
@@ -66,9 +71,9 @@ class Disturbances:
             plant_K_range=k_range,
             actuator_noise=nonnegative_finite("actuator_noise", actuator_noise),
             observation_noise=nonnegative_finite("observation_noise", observation_noise),
-            observation_delay=nonnegative_int("observation_delay", observation_delay),
-            action_delay=nonnegative_int("action_delay", action_delay),
-            impulse_count=nonnegative_int("impulse_count", impulse_count),
+            observation_delay=nonnegative_int("observation_delay", observation_delay, MAX_DELAY),
+            action_delay=nonnegative_int("action_delay", action_delay, MAX_DELAY),
+            impulse_count=nonnegative_int("impulse_count", impulse_count, MAX_IMPULSES),
             impulse_magnitude=nonnegative_finite("impulse_magnitude", impulse_magnitude),
             impulse_window=(start, end),
             elbow_friction=nonnegative_finite("elbow_friction", elbow_friction),

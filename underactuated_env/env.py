@@ -16,7 +16,13 @@ from underactuated_env.disturbances import Disturbances, DisturbedPlant
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
 from underactuated_env.task import OBS_DIM, Task, clip_action, encode_one, state_to_obs
-from underactuated_env.validation import finite_vector, nonnegative_finite, positive_finite
+from underactuated_env.validation import (
+    boolean,
+    check_step_bounds,
+    finite_vector,
+    nonnegative_finite,
+    positive_finite,
+)
 
 __all__ = ["DEFAULT_DT", "DEFAULT_MAX_VELOCITY", "DEFAULT_U_MAX", "Underactuated2REnv", "action_to_u"]
 
@@ -231,7 +237,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._fixed_goal = None if goal is None else finite_vector("goal", goal, 2)
         self.angle_tolerance = positive_finite("angle_tolerance", angle_tolerance)
         self.velocity_tolerance = positive_finite("velocity_tolerance", velocity_tolerance)
-        self.terminate_on_success = bool(terminate_on_success)
+        self.terminate_on_success = boolean("terminate_on_success", terminate_on_success)
         self.angle_weight = nonnegative_finite("angle_weight", angle_weight)
         self.velocity_weight = nonnegative_finite("velocity_weight", velocity_weight)
         self.action_weight = nonnegative_finite("action_weight", action_weight)
@@ -266,6 +272,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.disturbed = self.disturbances.active
         """True when any disturbance is on (the env then takes its general, slower step)."""
         self._plant = DisturbedPlant(self.disturbances, self.params, self.dt)
+        check_step_bounds(self.K, self.dt, self.u_max, self.max_velocity, self.disturbances, self.task)
         self._t = 0
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
@@ -374,8 +381,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[NDArray[np.float32], dict[str, Any]]:
-        super().reset(seed=seed)
-        options = {} if options is None else options
+        options = {} if options is None else options  # every check before the generator is touched
         if not isinstance(options, dict):
             raise ValueError(f"options must be a dict, got {type(options).__name__}")
         unknown = set(options) - {"state", "goal"}
@@ -385,6 +391,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         goal = finite_vector("options['goal']", options["goal"], 2) if "goal" in options else None
         if state is not None and np.any(np.abs(state[2:]) > self.max_velocity):
             raise ValueError(f"options['state'] velocities {state[2:]} exceed max_velocity={self.max_velocity}")
+        super().reset(seed=seed)
 
         drawn_state, drawn_goal = self.sample_start_and_goal(self.np_random)
         if state is None:

@@ -19,6 +19,10 @@ DEFAULT_K = 0.5
 """The paper's value of K (Sect. 4.3)."""
 
 
+MAX_K = 1e6
+"""Largest coupling constant :meth:`ArmParameters.from_K` realizes (link 2's centre of mass moves to l1 / 2K)."""
+
+
 @dataclass(frozen=True)
 class ArmParameters:
     """Link masses [kg], lengths [m], centre-of-mass distances [m] and inertias [kg m^2].
@@ -61,8 +65,12 @@ class ArmParameters:
         would need a negative inertia) the centre of mass of link 2 is moved inward to
         ``d2 = l1 / (2K)`` instead.
         """
-        if not isinstance(K, int | float) or not math.isfinite(K) or K <= 0:
+        if isinstance(K, bool) or not isinstance(K, int | float) or not math.isfinite(K) or K <= 0:
             raise ValueError(f"K must be a finite number > 0, got {K!r}")
+        if not K <= MAX_K:
+            raise ValueError(
+                f"K must be at most {MAX_K:g} (an arm with a larger K is not realizable in floats), got {K!r}"
+            )
         base = cls()
         d2 = base.d2 if K < base.l1 / base.d2 else base.l1 / (2.0 * K)
         I2 = base.m2 * d2 * (base.l1 / K - d2)

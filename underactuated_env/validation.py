@@ -3,47 +3,107 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["finite_vector", "nonnegative_finite", "nonnegative_int", "positive_finite"]
+from underactuated_env import integrator
+
+if TYPE_CHECKING:
+    from underactuated_env.disturbances import Disturbances
+    from underactuated_env.task import Task
+
+MAX_SUBSTEPS = 10_000
+"""Most integrator substeps one step may need (the env's constructor refuses settings that need more)."""
+
+__all__ = [
+    "MAX_SUBSTEPS",
+    "boolean",
+    "check_step_bounds",
+    "finite_vector",
+    "nonnegative_finite",
+    "nonnegative_int",
+    "positive_finite",
+    "real_number",
+]
+
+
+def real_number(name: str, value: Any, allowed: str) -> float:
+    """``value`` as a float if it is a real number (int, float or a numpy one; not a bool, str or complex)."""
+    if isinstance(value, bool | np.bool_) or not isinstance(value, int | float | np.integer | np.floating):
+        raise ValueError(f"{name} must be {allowed}, got {value!r} of type {type(value).__name__}")
+    return float(value)
 
 
 def positive_finite(name: str, value: Any) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite number > 0, got {value!r}") from None
+    allowed = "a finite number > 0"
+    v = real_number(name, value, allowed)
     if not math.isfinite(v) or v <= 0:
-        raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+        raise ValueError(f"{name} must be {allowed}, got {value!r}")
     return v
 
 
 def nonnegative_finite(name: str, value: Any) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}") from None
+    allowed = "a finite number >= 0"
+    v = real_number(name, value, allowed)
     if not math.isfinite(v) or v < 0:
-        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
+        raise ValueError(f"{name} must be {allowed}, got {value!r}")
     return v
 
 
-def nonnegative_int(name: str, value: Any) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 0:
-        raise ValueError(f"{name} must be an int >= 0, got {value!r}")
+def boolean(name: str, value: Any) -> bool:
+    """``value`` if it is a real boolean (``True``/``False`` or a numpy bool); strings and numbers are refused."""
+    if not isinstance(value, bool | np.bool_):
+        raise ValueError(f"{name} must be True or False, got {value!r} of type {type(value).__name__}")
+    return bool(value)
+
+
+def nonnegative_int(name: str, value: Any, maximum: int | None = None) -> int:
+    """``value`` as an int if it is an integer (a Python or numpy one, not a bool) in ``[0, maximum]``."""
+    allowed = "an int >= 0" if maximum is None else f"an int between 0 and {maximum}"
+    if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer):
+        raise ValueError(f"{name} must be {allowed}, got {value!r} of type {type(value).__name__}")
+    if value < 0 or (maximum is not None and value > maximum):
+        raise ValueError(f"{name} must be {allowed}, got {value!r}")
     return int(value)
 
 
 def finite_vector(name: str, value: Any, length: int) -> NDArray[np.float64]:
-    try:
-        arr = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be {length} finite numbers, got {value!r}") from None
+    raw = np.asarray(value) if not isinstance(value, str | bytes) else np.asarray(None)
+    if raw.dtype.kind not in "iuf":  # bools, strings, complex and objects are not coordinates
+        raise ValueError(f"{name} must be {length} finite numbers, got {value!r}")
+    arr = raw.astype(np.float64)
     if arr.shape != (length,):
         raise ValueError(f"{name} must have shape ({length},), got shape {arr.shape}: {value!r}")
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {arr}")
     return arr.copy()
+
+
+def check_step_bounds(K: float, dt: float, u_max: float, max_velocity: float, d: Disturbances, task: Task) -> None:
+    """Refuse settings whose step could not be computed promptly or whose reward could overflow.
+
+    The fastest state a step starts from is at the velocity bound; from there one period needs
+    :func:`integrator.substeps_for` substeps (more with friction), at most :data:`MAX_SUBSTEPS`.
+    """
+    speed = max_velocity + u_max * dt
+    u_abs = u_max + 10.0 * d.actuator_noise  # the noise's far tail
+    K_max = max(K, d.plant_K_range[1] if d.plant_K_range else K)
+    omega = max(1.0, K_max) * speed + 2.0 * math.sqrt(K_max * u_abs)  # integrator.substeps_for's rate
+    n = max(dt * omega / integrator.PHASE_STEP, d.elbow_friction * dt / 0.125)
+    if not n <= MAX_SUBSTEPS:
+        raise ValueError(
+            f"K={K}, dt={dt}, u_max={u_max}, max_velocity={max_velocity} (and the disturbances) would need "
+            f"{math.ceil(n):g} integrator substeps per step, more than {MAX_SUBSTEPS}: choose a smaller dt, u_max, "
+            "max_velocity or K"
+        )
+    worst = (
+        task.angle_weight * 2.0 * math.pi**2
+        + task.velocity_weight * 2.0 * speed**2
+        + task.action_weight
+        + task.velocity_limit_penalty
+        + task.success_bonus
+    )
+    if not worst < 1e300:
+        raise ValueError(f"the reward weights make a step's reward overflow (|reward| up to {worst:g})")

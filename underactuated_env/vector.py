@@ -26,6 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from underactuated_env import dynamics, integrator
 from underactuated_env.env import Underactuated2REnv
 from underactuated_env.task import clip_action, state_to_obs
+from underactuated_env.validation import nonnegative_int
 
 __all__ = ["Underactuated2RVectorEnv"]
 
@@ -40,10 +41,13 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
     metadata: dict[str, Any] = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}  # noqa: RUF012
 
     def __init__(self, num_envs: int = 1, max_episode_steps: int | None = None, **env_kwargs: Any) -> None:
-        if not isinstance(num_envs, int) or num_envs < 1:
+        num_envs = nonnegative_int("num_envs", num_envs)
+        if num_envs < 1:
             raise ValueError(f"num_envs must be an int >= 1, got {num_envs!r}")
-        if max_episode_steps is not None and (not isinstance(max_episode_steps, int) or max_episode_steps < 1):
-            raise ValueError(f"max_episode_steps must be an int >= 1 or None, got {max_episode_steps!r}")
+        if max_episode_steps is not None:
+            max_episode_steps = nonnegative_int("max_episode_steps", max_episode_steps)
+            if max_episode_steps < 1:
+                raise ValueError(f"max_episode_steps must be an int >= 1 or None, got {max_episode_steps!r}")
         if env_kwargs.get("render_mode") is not None:
             raise ValueError("the vector env does not render; use the single env for frames")
         self._template = Underactuated2REnv(**env_kwargs)  # validates the arguments
@@ -112,28 +116,48 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
 
         ``options`` may hold ``"state"`` ``(N, 4)`` or ``(4,)`` and ``"goal"`` ``(N, 2)`` or ``(2,)``.
         """
+        values = self._reset_options(options)  # every check before anything changes
         if seed is not None:
             seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed)
             if len(seeds) != self.num_envs:
                 raise ValueError(f"need {self.num_envs} seeds, got {len(seeds)}")
             self._rngs = [seeding.np_random(s)[0] for s in seeds]
-        options = {} if options is None else options
-        unknown = set(options) - {"state", "goal"}
-        if unknown:
-            raise ValueError(f"unknown reset options {sorted(unknown)}; expected 'state' and/or 'goal'")
         self._draw(np.arange(self.num_envs))
-        for key, width, target in (("state", 4, self.state), ("goal", 2, self.goal)):
-            if key in options:
-                value = np.broadcast_to(np.asarray(options[key], dtype=np.float64), (self.num_envs, width))
-                if not np.all(np.isfinite(value)):
-                    raise ValueError(f"options[{key!r}] must be finite")
-                target[:] = value
-        if "state" in options and np.any(np.abs(self.state[:, 2:]) > self.max_velocity):
-            raise ValueError(f"options['state'] velocities exceed max_velocity={self.max_velocity}")
+        if "state" in values:
+            self.state[:] = values["state"]
+        if "goal" in values:
+            self.goal[:] = values["goal"]
         self.state[:, :2] = dynamics.wrap_angle(self.state[:, :2])
         self.goal = dynamics.wrap_angle(self.goal)
         self._needs_reset[:] = False
         return self._obs(), {}
+
+    def _reset_options(self, options: dict[str, Any] | None) -> dict[str, NDArray[np.float64]]:
+        """``options["state"]`` as ``(N, 4)`` and ``options["goal"]`` as ``(N, 2)``, checked, without side effects."""
+        if options is None:
+            return {}
+        if not isinstance(options, dict):
+            raise ValueError(f"options must be a dict or None, got {options!r}")
+        unknown = set(options) - {"state", "goal"}
+        if unknown:
+            raise ValueError(f"unknown reset options {sorted(unknown)}; expected 'state' and/or 'goal'")
+        out = {}
+        for key, width in (("state", 4), ("goal", 2)):
+            if key not in options:
+                continue
+            raw = np.asarray(options[key])
+            if raw.dtype.kind not in "iuf" or raw.shape not in ((width,), (self.num_envs, width)):
+                raise ValueError(
+                    f"options[{key!r}] must be {width} numbers or ({self.num_envs}, {width}) of them, "
+                    f"got {options[key]!r}"
+                )
+            value = np.broadcast_to(raw.astype(np.float64), (self.num_envs, width))
+            if not np.all(np.isfinite(value)):
+                raise ValueError(f"options[{key!r}] must be finite")
+            out[key] = value
+        if "state" in out and np.any(np.abs(out["state"][:, 2:]) > self.max_velocity):
+            raise ValueError(f"options['state'] velocities exceed max_velocity={self.max_velocity}")
+        return out
 
     def step(
         self, actions: ArrayLike

@@ -1,0 +1,132 @@
+"""Bad arguments are refused at once, by name, and a refused call changes nothing."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+from training.evaluate import parse_key_values
+from underactuated_env import Underactuated2REnv
+from underactuated_env.vector import Underactuated2RVectorEnv
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"terminate_on_success": "False"}, "terminate_on_success"),
+        ({"terminate_on_success": 0}, "terminate_on_success"),
+        ({"K": "0.5"}, "K"),
+        ({"K": True}, "K"),
+        ({"dt": True}, "dt"),
+        ({"u_max": 1 + 2j}, "u_max"),
+        ({"goal": [True, False]}, "goal"),
+        ({"goal": ["0.1", "0.2"]}, "goal"),
+        ({"observation_delay": 10**12}, "observation_delay"),
+        ({"action_delay": 2.0}, "action_delay"),
+    ],
+)
+def test_constructor_refuses_coercible_values_by_name(kwargs: dict[str, object], name: str) -> None:
+    with pytest.raises(ValueError, match=name):
+        Underactuated2REnv(**kwargs)  # type: ignore[arg-type]
+
+
+def test_numpy_scalars_are_accepted() -> None:
+    numpy_kwargs: dict[str, Any] = {
+        "K": np.float64(0.7),
+        "observation_delay": np.int64(1),
+        "terminate_on_success": np.bool_(False),
+    }
+    env = Underactuated2REnv(**numpy_kwargs)
+    assert env.K == pytest.approx(0.7) and env.disturbances.observation_delay == 1 and not env.terminate_on_success
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"K": 1e12}, "K must be at most"),
+        ({"dt": 1e5}, "substeps"),
+        ({"u_max": 1e12}, "substeps"),
+        ({"max_velocity": 1e39}, "substeps"),
+        ({"elbow_friction": 1e9}, "substeps"),
+        ({"K": 1e5}, "substeps"),
+        ({"actuator_noise": 1e12}, "substeps"),
+    ],
+)
+def test_settings_whose_step_would_hang_are_refused_promptly(kwargs: dict[str, Any], match: str) -> None:
+    start = time.perf_counter()
+    with pytest.raises(ValueError, match=match):
+        Underactuated2REnv(**kwargs)
+    assert time.perf_counter() - start < 1.0
+
+
+def test_reward_weights_that_overflow_are_refused() -> None:
+    with pytest.raises(ValueError, match="overflow"):
+        Underactuated2REnv(angle_weight=1e308)
+    with pytest.raises(ValueError, match="overflow"):
+        Underactuated2REnv(velocity_limit_penalty=1e308, success_bonus=1e308)
+
+
+def test_documented_extreme_arms_are_accepted() -> None:
+    for kwargs in ({"K": 10.0, "u_max": 30.0}, {"dt": 0.1}, {"K": 0.1, "u_max": 2.0}, {"elbow_friction": 0.1}):
+        Underactuated2REnv(**kwargs)  # type: ignore[arg-type]
+
+
+def test_a_refused_single_env_reset_leaves_the_generator_alone() -> None:
+    env = Underactuated2REnv()
+    env.reset(seed=3)
+    state = env.state.copy()
+    with pytest.raises(ValueError, match="options"):
+        env.reset(seed=99, options={"state": [0.0, 0.0, 50.0, 0.0]})
+    np.testing.assert_array_equal(env.state, state)
+    reference = Underactuated2REnv()
+    reference.reset(seed=3)
+    assert env.np_random.random() == reference.np_random.random()  # same stream: the seed 99 was not applied
+
+
+@pytest.mark.parametrize(
+    "options",
+    [
+        {"state": [[0.0, 0.1, 0.0, 50.0]] * 3},  # a velocity beyond the bound
+        {"state": [0.7]},  # wrong length
+        {"goal": [0.0]},
+        {"goal": [[0.0, 0.1]] * 2},  # wrong number of rows
+        {"state": [0.0, 0.1, 0.0, 0.0], "goal": ["a", "b"]},
+        {"nope": 1},
+        [],
+    ],
+)
+def test_a_refused_vector_reset_changes_nothing(options: object) -> None:
+    envs = gym.make_vec("Underactuated2R-v0", num_envs=3, vectorization_mode="vector_entry_point")
+    envs.reset(seed=5)
+    base = envs.unwrapped
+    state, goal = base.state.copy(), base.goal.copy()  # type: ignore[attr-defined]
+    draws = [rng.bit_generator.state for rng in base._rngs]  # type: ignore[attr-defined]
+    with pytest.raises(ValueError, match="options"):
+        envs.reset(seed=7, options=options)  # type: ignore[arg-type]
+    np.testing.assert_array_equal(base.state, state)  # type: ignore[attr-defined]
+    np.testing.assert_array_equal(base.goal, goal)  # type: ignore[attr-defined]
+    assert [rng.bit_generator.state for rng in base._rngs] == draws  # type: ignore[attr-defined]
+
+
+def test_vector_env_counts() -> None:
+    envs = Underactuated2RVectorEnv(num_envs=np.int64(2))  # type: ignore[arg-type]
+    assert envs.num_envs == 2
+    for bad in (True, 0, 2.0, "2"):
+        with pytest.raises(ValueError, match="num_envs"):
+            Underactuated2RVectorEnv(num_envs=bad)  # type: ignore[arg-type]
+
+
+def test_cli_key_values_parse_booleans_explicitly() -> None:
+    parsed = parse_key_values(["terminate_on_success=False", "a=true", "K=0.5", "goal=[0, 1]", "name=abc"])
+    assert parsed == {"terminate_on_success": False, "a": True, "K": 0.5, "goal": [0, 1], "name": "abc"}
+    env = Underactuated2REnv(**{k: v for k, v in parsed.items() if k in ("terminate_on_success", "K", "goal")})
+    assert env.terminate_on_success is False
+
+
+def test_unrealizable_K_is_refused_by_name() -> None:
+    with pytest.raises(ValueError, match="K must be at most"):
+        Underactuated2REnv(K=1e300)
