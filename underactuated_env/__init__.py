@@ -45,7 +45,7 @@ __all__ = [
     "wrap_angle",
 ]
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 MAX_EPISODE_STEPS = 2400
 """Episode length of the registered ids [steps] (60 s at the default dt = 0.025 s)."""
