@@ -1,6 +1,6 @@
 """Throughput of the env and the vector env, side by side with Gymnasium's own.
 
-    python -m benchmarks.bench_env [--repeats 5] [--steps 20000] [--predict-envs 16 256 1024]
+    python -m benchmarks.bench_env [--repeats 5] [--steps 20000] [--predict-envs 16 256 1024] [--memory-envs 256]
 
 Each row runs the project's case and its peer alternately in the same process, ``repeats``
 times, and reports medians and the ratio. Single envs use ``gym.make`` with its default
@@ -26,6 +26,7 @@ import numpy as np
 
 import underactuated_env  # noqa: F401
 from controllers import ThreePhaseController
+from underactuated_env import integrator
 
 
 def machine() -> str:
@@ -155,8 +156,11 @@ def main() -> None:
     parser.add_argument(
         "--predict-envs", type=int, nargs="+", default=[16, 256, 1024], help="batch sizes for batched predict"
     )
+    parser.add_argument(
+        "--memory-envs", type=int, default=256, help="batch size of the controller-memory check (0: skip it)"
+    )
     args = parser.parse_args()
-    print(f"machine: {machine()}")
+    print(f"machine: {machine()}; integrator: {integrator.backend()}")
     print(f"medians of {args.repeats} alternating runs\n")
     print("| case | underactuated-env | peer | peer | ratio |")
     print("|------|------------------:|------|-----:|------:|")
@@ -190,8 +194,12 @@ def main() -> None:
         f"\nreference predict, single env: {t_fast * 1e6:.2f} us per call between replans, {t_replan * 1e6:.1f} us "
         f"per replanning call, one replan per {1 / replan_rate:.1f} steps"
     )
-    held = predict_memory(256, 4000)
-    print(f"reference predict, N=256: {held / 2**20:.1f} MiB held after 100 s of closed loop (plans, history, caches)")
+    if args.memory_envs:
+        held = predict_memory(args.memory_envs, 4000)
+        print(
+            f"reference predict, N={args.memory_envs}: {held / 2**20:.1f} MiB held after 100 s of closed loop "
+            "(plans, history, caches)"
+        )
     envs = gym.make_vec("Underactuated2R-v0", num_envs=16384, vectorization_mode="vector_entry_point")
     envs.reset(seed=0)
     action = envs.action_space.sample()
