@@ -130,3 +130,40 @@ def test_cli_key_values_parse_booleans_explicitly() -> None:
 def test_unrealizable_K_is_refused_by_name() -> None:
     with pytest.raises(ValueError, match="K must be at most"):
         Underactuated2REnv(K=1e300)
+
+
+def test_controller_refuses_bad_arguments_and_observations_promptly() -> None:
+    from controllers import ThreePhaseController
+
+    for kwargs in ({"K": True}, {"K": "0.5"}, {"dt": 0.0}, {"u_max": float("nan")}, {"max_velocity": -1.0}):
+        with pytest.raises(ValueError, match=next(iter(kwargs))):
+            ThreePhaseController(**{"K": 0.5, "dt": 0.025, "u_max": 10.0, **kwargs})  # type: ignore[arg-type]
+    env = Underactuated2REnv()
+    obs, _ = env.reset(seed=0)
+    ctrl = ThreePhaseController.from_env(env)
+    fast = obs.copy()
+    fast[4] = 1e6  # a velocity no env observation can hold (the env clips to max_velocity)
+    start = time.perf_counter()
+    for bad in (fast, obs.astype(np.complex128), np.where(np.arange(10) == 0, 1.5, obs)):
+        with pytest.raises(ValueError, match="observation"):
+            ctrl.predict(bad)
+        with pytest.raises(ValueError, match="observation"):
+            ctrl.predict(np.stack([obs, bad]))
+    with pytest.raises(ValueError, match="observation"):
+        ctrl.predict(obs.astype(bool))
+    assert time.perf_counter() - start < 1.0
+    action, _ = ctrl.predict(obs)  # and a good observation still works
+    assert action.shape == (1,) and np.all(np.abs(action) <= 1.0)
+
+
+@pytest.mark.parametrize("flags", [["a", "b", "c", "d"], [np.nan] * 4, np.zeros((2, 2), dtype=bool), [2, 0, 0, 0]])
+def test_controller_refuses_bad_episode_starts(flags: object) -> None:
+    from controllers import ThreePhaseController
+
+    envs = Underactuated2RVectorEnv(num_envs=4)
+    obs, _ = envs.reset(seed=0)
+    ctrl = ThreePhaseController(envs.K, envs.dt, envs.u_max)
+    with pytest.raises(ValueError, match="episode_start"):
+        ctrl.predict(obs, episode_start=flags)  # type: ignore[arg-type]
+    actions, _ = ctrl.predict(obs, episode_start=np.array([True, False, True, False]))
+    assert actions.shape == (4, 1)

@@ -19,7 +19,9 @@ from numpy.typing import NDArray
 from controllers.three_phase.config import ControllerConfig
 from controllers.three_phase.steering import Steering
 from controllers.three_phase.transition import EpisodeMemory
+from underactuated_env.env import DEFAULT_MAX_VELOCITY
 from underactuated_env.task import OBS_DIM
+from underactuated_env.validation import positive_finite
 
 __all__ = ["PhaseRecord", "ThreePhaseController"]
 
@@ -117,15 +119,24 @@ class ThreePhaseController:
         dt: control period of the env [s].
         u_max: input bound of the env [rad/s^2] (action 1.0).
         config: tuning, :class:`ControllerConfig`.
+        max_velocity: the env's velocity bound [rad/s]: observations never exceed it (the env clips
+            them), so ``predict`` refuses one that does, as outside the observation space.
     """
 
-    def __init__(self, K: float, dt: float, u_max: float, config: ControllerConfig | None = None) -> None:
-        for name, value in (("K", K), ("dt", dt), ("u_max", u_max)):
-            if not math.isfinite(value) or value <= 0:
-                raise ValueError(f"{name} must be finite and > 0, got {value!r}")
-        self.K = float(K)
-        self.dt = float(dt)
-        self.u_max = float(u_max)
+    def __init__(
+        self,
+        K: float,
+        dt: float,
+        u_max: float,
+        config: ControllerConfig | None = None,
+        max_velocity: float = DEFAULT_MAX_VELOCITY,
+    ) -> None:
+        self.K = positive_finite("K", K)
+        self.dt = positive_finite("dt", dt)
+        self.u_max = positive_finite("u_max", u_max)
+        self.max_velocity = positive_finite("max_velocity", max_velocity)
+        if config is not None and not isinstance(config, ControllerConfig):
+            raise ValueError(f"config must be a ControllerConfig or None, got {config!r}")
         self.config = config or ControllerConfig()
         self.a_max = self.config.amplitude_fraction * self.u_max
         self._episodes: list[_Episode] = []
@@ -137,15 +148,16 @@ class ThreePhaseController:
     @classmethod
     def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
         """Build from an env's ``K``, ``dt`` and ``u_max`` (read from ``env.unwrapped``)."""
-        base = env.unwrapped
+        base: Any = env.unwrapped
         for name in ("K", "dt", "u_max"):
             if not hasattr(base, name):
                 raise ValueError(f"env has no attribute {name!r}; expected an Underactuated2R env")
-        return cls(base.K, base.dt, base.u_max, ControllerConfig(**config))  # type: ignore[attr-defined]
+        vmax = getattr(base, "max_velocity", DEFAULT_MAX_VELOCITY)
+        return cls(base.K, base.dt, base.u_max, ControllerConfig(**config), max_velocity=vmax)
 
     def with_config(self, **changes: Any) -> ThreePhaseController:
         """A new controller with some config fields changed."""
-        return ThreePhaseController(self.K, self.dt, self.u_max, replace(self.config, **changes))
+        return ThreePhaseController(self.K, self.dt, self.u_max, replace(self.config, **changes), self.max_velocity)
 
     # ------------------------------------------------------------------ policy API
     def reset(self) -> None:
@@ -186,6 +198,7 @@ class ThreePhaseController:
             and len(episodes) == 1
             and type(observation) is np.ndarray
             and observation.shape == _OBS_SHAPE
+            and observation.dtype.kind == "f"
             and self._batch is None
         ):
             # one env (the common case): between replans the next planned action, the state unread;
@@ -193,25 +206,52 @@ class ThreePhaseController:
             values = observation.tolist()
             if not math.isfinite(sum(values)) and not np.isfinite(observation).all():
                 raise ValueError("observation contains NaN or inf")
+            limit = self._obs_limit
+            if not (-limit <= values[4] <= limit and -limit <= values[5] <= limit):
+                raise ValueError(f"observation velocities {values[4:6]} exceed max_velocity={self.max_velocity}")
             return self._next_action(episodes[0], values), state
-        obs = np.asarray(observation, dtype=np.float64)
-        if obs.shape != _OBS_SHAPE and (obs.ndim != 2 or obs.shape[1] != OBS_DIM):
-            raise ValueError(f"observation must have shape ({OBS_DIM},) or (n_envs, {OBS_DIM}), got {obs.shape}")
-        if not np.all(np.isfinite(obs)):
-            raise ValueError("observation contains NaN or inf")
+        obs = self._checked_observation(observation)
         n = 1 if obs.ndim == 1 else obs.shape[0]
         starts: list[int] = []
         if episode_start is not None:
-            flags = np.asarray(episode_start, dtype=bool).reshape(-1)
-            if flags.shape != (n,):
-                raise ValueError(f"episode_start must have one entry per env ({n}), got shape {flags.shape}")
-            starts = np.flatnonzero(flags).tolist()
+            starts = self._starts(episode_start, n)
         if obs.ndim == 1:
             self._unbatch()
             if len(self._episodes) != 1 or starts:
                 self._episodes = [_Episode()]
             return self._next_action(self._episodes[0], obs.tolist()), state
         return self._batched_actions(obs, starts), state
+
+    @property
+    def _obs_limit(self) -> float:
+        """The largest velocity an observation may hold [rad/s] (the bound, plus float32 rounding)."""
+        return self.max_velocity * (1.0 + 1e-6)
+
+    def _checked_observation(self, observation: Any) -> NDArray[np.float64]:
+        """``observation`` as float64 ``(10,)`` or ``(n, 10)``; ``ValueError`` unless real, finite, in the space."""
+        raw = np.asarray(observation)
+        if raw.dtype.kind not in "iuf":
+            raise ValueError(f"observation must hold real numbers, got dtype {raw.dtype}")
+        obs = raw.astype(np.float64)
+        if obs.shape != _OBS_SHAPE and (obs.ndim != 2 or obs.shape[1] != OBS_DIM):
+            raise ValueError(f"observation must have shape ({OBS_DIM},) or (n_envs, {OBS_DIM}), got {obs.shape}")
+        if not np.all(np.isfinite(obs)):
+            raise ValueError("observation contains NaN or inf")
+        if np.any(np.abs(obs[..., 4:6]) > self._obs_limit):
+            raise ValueError(f"observation velocities exceed max_velocity={self.max_velocity}")
+        if np.any(np.abs(obs[..., [0, 1, 2, 3, 6, 7, 8, 9]]) > 1.0 + 1e-6):
+            raise ValueError("observation cosines and sines must lie in [-1, 1]")
+        return obs
+
+    @staticmethod
+    def _starts(episode_start: Any, n: int) -> list[int]:
+        """The envs whose episode starts: ``episode_start`` must be ``n`` booleans (or 0/1)."""
+        flags = np.asarray(episode_start)
+        if flags.shape not in ((n,), (n, 1)) and not (n == 1 and flags.shape == ()):
+            raise ValueError(f"episode_start must have one entry per env ({n}), got shape {flags.shape}")
+        if flags.dtype.kind not in "biu" or (flags.dtype.kind != "b" and not np.isin(flags, (0, 1)).all()):
+            raise ValueError(f"episode_start must be booleans (or 0/1), got {episode_start!r}")
+        return np.flatnonzero(flags.reshape(-1)).tolist()
 
     def _next_action(self, ep: _Episode, values: list[float]) -> NDArray[np.float32]:
         """The next planned action ``(1,)`` of one env, planning anew from ``values`` (its observation) if due."""
