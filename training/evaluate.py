@@ -21,11 +21,9 @@ import csv
 import io
 import json
 import math
-import multiprocessing
 import sys
 import time
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -35,6 +33,7 @@ import numpy as np
 
 import underactuated_env
 from training.policies import load_policy
+from training.workers import worker_pool
 from underactuated_env.evaluation import Trajectory, rollout_batch, settling_time
 from underactuated_env.io import atomic_write_text
 
@@ -172,8 +171,7 @@ def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[Ep
         records = _run_episodes(cfg, indices)
     else:
         chunks = [[i for b in blocks[w::workers] for i in b] for w in range(workers)]
-        # spawn, not fork: a forked child of a process that has started torch's threads can hang
-        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        with worker_pool(workers) as pool:
             parts = list(pool.map(_run_episodes, [cfg] * workers, chunks))
         records = sorted((r for part in parts for r in part), key=lambda r: r.episode)
     return summarize(records), records
@@ -248,6 +246,17 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"--episodes and --batch-size must be >= 1, got {args.episodes}, {args.batch_size}")
         if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
             raise ValueError(f"need horizon > hold >= 0, got horizon={args.horizon}, hold={args.hold}")
+        for flag in ("angle_tolerance", "velocity_tolerance"):
+            value = getattr(args, flag)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"--{flag.replace('_', '-')} must be a finite number > 0, got {value}")
+        if args.workers < 1:
+            raise ValueError(f"--workers must be >= 1, got {args.workers}")
+        known = (*underactuated_env.ENV_IDS, underactuated_env.GOAL_ENV_ID)
+        if args.env_id not in known:
+            raise ValueError(f"--env-id must be one of {', '.join(known)}, got {args.env_id!r}")
+        if args.out.suffix != ".json":
+            raise ValueError(f"--out must name a .json file (a .csv is written beside it), got {args.out}")
         cfg = EvalConfig(
             policy=args.policy,
             env_id=args.env_id,
@@ -262,8 +271,8 @@ def main(argv: list[str] | None = None) -> int:
         )
         t0 = time.perf_counter()
         summary, records = evaluate(cfg, workers=args.workers)
-    except (ValueError, gym.error.Error) as err:
-        print(f"error: {err}", file=sys.stderr)
+    except (ValueError, TypeError, FileNotFoundError, gym.error.Error) as err:
+        print(f"error: {err}", file=sys.stderr)  # a user's mistake: one line, no traceback
         return 2
     write_results(args.out, cfg, summary, records)
     print(json.dumps(summary, indent=1))

@@ -24,18 +24,17 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
 import shlex
 import sys
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
 from training.evaluate import EvalConfig, _run_episodes, summarize
 from training.leaderboard import committed_agents, policy_name
+from training.workers import worker_pool
 from underactuated_env import DEFAULT_K
 from underactuated_env.io import atomic_path, atomic_write_text
 
@@ -140,8 +139,7 @@ def run(
     if workers <= 1:
         summaries = [_job(j[3]) for j in jobs]
     else:
-        # spawn: forked children of a process running torch threads can hang
-        with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        with worker_pool(workers) as pool:
             summaries = list(pool.map(_job, [j[3] for j in jobs]))
     out: dict[str, Any] = {"nominal": {}, "categories": {c.name: {} for c in categories}}
     for (spec, name, i, _), summary in zip(jobs, summaries, strict=True):
