@@ -68,14 +68,14 @@ def _save_ppo(path: Path, env_id: str) -> None:
     [
         (lambda p: None, "does not exist"),
         (lambda p: p.write_bytes(b"not a zip at all"), "not a stable-baselines3 zip"),
-        (lambda p: _save_ppo(p, "Underactuated2R-v0"), "as a SAC model"),
+        (lambda p: _save_ppo(p, "Underactuated2R-v0"), "is a PPO model"),
         (lambda p: _save_ppo(p, "Pendulum-v1"), "observations of shape"),
     ],
 )
 def test_bad_model_files_fail_before_any_episode(tmp_path: Path, make, match: str, capsys) -> None:  # type: ignore[no-untyped-def]
     model = tmp_path / "model.zip"
     make(model)
-    algo = "sac" if match == "as a SAC model" else "ppo"
+    algo = "sac" if match == "is a PPO model" else "ppo"
     out = tmp_path / "out.json"
     code = main(["--policy", f"{algo}:{model}", "--episodes", "1", "--out", str(out)])
     assert code == 2

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -227,3 +228,23 @@ def test_evaluate_workers_end_with_their_parent(tmp_path: Any) -> None:
     alive = [pid for pid in workers if Path(f"/proc/{pid}").exists()]
     assert not alive, f"workers {alive} outlived their parent"
     assert not out.exists()
+
+
+def test_a_model_is_refused_under_another_algorithm_and_without_its_statistics(tmp_path: Any) -> None:
+    import shutil
+
+    from training.policies import load_policy, saved_algorithm
+
+    env = gym.make("Underactuated2R-v0")
+    ppo, td3 = "agents/ppo/curriculum/model.zip", "agents/td3/curriculum/model.zip"
+    assert saved_algorithm(Path(ppo)) == "ppo" and saved_algorithm(Path(td3)) == "td3"
+    with pytest.raises(ValueError, match="is a PPO model"):
+        load_policy(f"a2c:{ppo}", env)
+    with pytest.raises(ValueError, match="is a TD3 model"):
+        load_policy(f"ddpg:{td3}", env)
+    run = tmp_path / "run"
+    shutil.copytree("agents/ppo/random-goals", run)  # a normalized run (config.yaml: normalize: true)
+    load_policy(f"ppo:{run / 'model.zip'}", env)
+    (run / "vecnormalize.pkl").unlink()
+    with pytest.raises(ValueError, match=r"vecnormalize\.pkl is missing"):
+        load_policy(f"ppo:{run / 'model.zip'}", env)

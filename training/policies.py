@@ -62,12 +62,43 @@ class RandomPolicy:
         return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32), state
 
 
+def saved_algorithm(path: Path) -> str | None:
+    """The algorithm a stable-baselines3 zip was saved by, from the hyperparameters only it keeps; None if unsure.
+
+    PPO keeps ``clip_range``; SAC ``target_entropy``; TD3 and DDPG ``policy_delay`` (DDPG is TD3 with
+    ``policy_delay=1`` and ``target_noise_clip=0``); A2C ``vf_coef`` without a replay buffer.
+    """
+    import json
+
+    try:
+        with zipfile.ZipFile(path) as archive:
+            data = json.loads(archive.read("data"))
+    except (KeyError, ValueError, OSError) as err:
+        raise ValueError(f"model file {path} has no readable stable-baselines3 data: {err}") from err
+    if not isinstance(data, dict):
+        return None
+    if "clip_range" in data:
+        return "ppo"
+    if "target_entropy" in data:
+        return "sac"
+    if "policy_delay" in data:
+        return "ddpg" if data.get("policy_delay") == 1 and data.get("target_noise_clip") == 0.0 else "td3"
+    if "vf_coef" in data and "buffer_size" not in data:
+        return "a2c"
+    return None
+
+
 def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
     """Load a stable-baselines3 model, checking file, algorithm and spaces before any rollout."""
     if not path.is_file():
         raise ValueError(f"model file {path} does not exist")
     if not zipfile.is_zipfile(path):
         raise ValueError(f"model file {path} is not a stable-baselines3 zip archive (corrupt or wrong file)")
+    saved = saved_algorithm(path)
+    if saved is not None and saved != algo:
+        raise ValueError(
+            f"model {path} is a {saved.upper()} model (its saved hyperparameters say so), not {algo.upper()}"
+        )
     import stable_baselines3 as sb3
 
     cls = getattr(sb3, algo.upper())
@@ -97,6 +128,10 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
     if model.action_space.shape != env.action_space.shape:
         raise ValueError(f"model {path} acts in {model.action_space}, the env expects {env.action_space}")
     stats = path.with_name("vecnormalize.pkl")
+    if config.get("normalize") and not stats.is_file():
+        raise ValueError(
+            f"{path.with_name('config.yaml')} says the run normalized observations, but {stats} is missing"
+        )
     if stats.is_file():
         from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
