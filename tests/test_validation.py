@@ -248,3 +248,28 @@ def test_a_model_is_refused_under_another_algorithm_and_without_its_statistics(t
     (run / "vecnormalize.pkl").unlink()
     with pytest.raises(ValueError, match=r"vecnormalize\.pkl is missing"):
         load_policy(f"ppo:{run / 'model.zip'}", env)
+
+
+def test_robustness_refuses_bad_flags_and_two_policies_sharing_an_output(
+    tmp_path: Any, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from training.robustness import main as robustness
+
+    base = [
+        "--episodes",
+        "1",
+        "--horizon",
+        "12",
+        "--hold",
+        "1",
+        "--out",
+        str(tmp_path / "rb"),
+        "--categories",
+        "impulse",
+    ]
+    assert robustness([*base, "--workers", "0", "--policies", "zero"]) == 2
+    assert robustness([*base[:3], "nan", *base[4:], "--policies", "zero"]) == 2
+    ppo = "agents/ppo/curriculum/model.zip"
+    assert robustness([*base, "--policies", f"ppo:{ppo}", f"ppo:./{ppo}"]) == 2
+    assert "share an output file" in capsys.readouterr().err
+    assert not (tmp_path / "rb").exists()

@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import math
 import shlex
 import sys
 from dataclasses import dataclass, field
@@ -127,6 +128,10 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error(f"--episodes must be >= 1, got {args.episodes}")
+    if args.workers < 1:
+        parser.error(f"--workers must be >= 1, got {args.workers}")
+    if not (math.isfinite(args.horizon) and args.horizon > 10.0):
+        parser.error(f"--horizon must be a finite number of seconds > 10 (the hold), got {args.horizon}")
     rows: list[str] = []
     tidy = io.StringIO()
     writer = csv.writer(tidy)

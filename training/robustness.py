@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import shlex
 import sys
 import time
@@ -274,13 +275,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("results/robustness_benchmark"))
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args(argv)
-    if args.episodes < 1 or not args.horizon > args.hold >= 0:
-        print("error: need --episodes >= 1 and --horizon > --hold >= 0", file=sys.stderr)
+    if args.episodes < 1 or args.workers < 1 or not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
+        print("error: need --episodes >= 1, --workers >= 1 and a finite --horizon > --hold >= 0", file=sys.stderr)
         return 2
     if args.policies is None:
         policies = default_policies(args.agents)
     else:
         policies = [(p, "Underactuated2RGoal-v0" if "Goal-v0" in p else "Underactuated2R-v0") for p in args.policies]
+    names = [policy_name(spec) for spec, _ in policies]
+    shared = sorted({n for n in names if names.count(n) > 1})
+    if shared:
+        print(f"error: policies {shared} would share an output file under {args.out / 'policies'}", file=sys.stderr)
+        return 2
     categories = [c for c in CATEGORIES if args.categories is None or c.name in args.categories]
     # fail fast on a bad spec or model file, before the long run
     from training.evaluate import _make_env

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import shlex
+import signal
 import sys
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -300,15 +301,17 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
         ]
     )
     atomic_write_text(out / "config.yaml", yaml.safe_dump(asdict(cfg), sort_keys=False))
-    model.learn(total_timesteps=cfg.total_timesteps, callback=callbacks, progress_bar=progress_bar)
-    with atomic_path(out / "model.zip", suffix=".zip") as tmp:
-        model.save(tmp)
-    if cfg.normalize:
-        assert isinstance(venv, VecNormalize)
-        with atomic_path(out / "vecnormalize.pkl", suffix=".pkl") as tmp:
-            venv.save(tmp)
-    venv.close()
-    eval_env.close()
+    try:  # the envs (subprocesses with --vec-env subproc) are closed however training ends
+        model.learn(total_timesteps=cfg.total_timesteps, callback=callbacks, progress_bar=progress_bar)
+        with atomic_path(out / "model.zip", suffix=".zip") as tmp:
+            model.save(tmp)
+        if cfg.normalize:
+            assert isinstance(venv, VecNormalize)
+            with atomic_path(out / "vecnormalize.pkl", suffix=".pkl") as tmp:
+                venv.save(tmp)
+    finally:
+        venv.close()
+        eval_env.close()
     return out / "model.zip"
 
 
@@ -354,7 +357,11 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, gym.error.Error, yaml.YAMLError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    path = train(cfg, progress_bar=not args.no_progress_bar)
+    previous = signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))  # unwinds: envs close
+    try:
+        path = train(cfg, progress_bar=not args.no_progress_bar)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     print(f"wrote {path} and {Path(cfg.out) / 'config.yaml'}")
     return 0
 
