@@ -15,7 +15,7 @@ from underactuated_env import dynamics, integrator
 from underactuated_env.disturbances import Disturbances, DisturbedPlant
 from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
-from underactuated_env.task import OBS_DIM, Task, clip_action, encode_one, state_to_obs
+from underactuated_env.task import OBS_DIM, Task, clip_action, encode_one, scale_start_and_goal, state_to_obs
 from underactuated_env.validation import (
     boolean,
     check_step_bounds,
@@ -283,7 +283,6 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         high = np.ones(OBS_DIM, dtype=np.float32)
         high[4:6] = self.max_velocity
         self.observation_space = spaces.Box(-high, high, dtype=np.float32)
-        self._obs_low, self._obs_high = -high, high
 
         self.state = np.zeros(4)
         self.goal = np.zeros(2) if self._fixed_goal is None else self._fixed_goal.copy()
@@ -307,7 +306,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     def _info(self, errors: NDArray[np.float64], u: float, tau: float, limit: bool) -> dict[str, Any]:
         return {
-            "is_success": self._success(errors),
+            "is_success": bool(self.task.success(*errors.tolist())),
             "state": self.state.copy(),
             "goal": self.goal.copy(),
             "errors": errors,
@@ -315,13 +314,6 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             "tau": tau,
             "velocity_limit_exceeded": limit,
         }
-
-    def _success(self, errors: NDArray[np.float64]) -> bool:
-        return self._inside(*errors.tolist())
-
-    def _inside(self, e1: float, e2: float, w1: float, w2: float) -> bool:
-        """All four errors inside the success tolerances."""
-        return bool(self.task.success(e1, e2, w1, w2))
 
     def set_goal_range(self, goal_range: float | None) -> None:
         """Draw later goals within ``goal_range`` [rad] of the start angles (None: anywhere).
@@ -347,35 +339,16 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     def _sample_floats(self, rng: np.random.Generator) -> tuple[float, float, float, float, float, float]:
         """:meth:`sample_start_and_goal` as floats ``(q1, q2, dq1, dq2, g1, g2)``, from one call of the generator."""
-        return self._scale_draws(*rng.random(self._draws_per_reset).tolist())
+        return self.scale_draws(*rng.random(self.draws_per_reset).tolist())
 
     @property
-    def _draws_per_reset(self) -> int:
+    def draws_per_reset(self) -> int:
+        """Uniform draws one reset takes from the generator (4 with a fixed goal, else 6)."""
         return 4 if self._fixed_goal is not None else 6
 
-    def _scale_draws(self, *r: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
-        """Start and goal ``(q1, q2, dq1, dq2, g1, g2)`` from uniform draws ``r`` in [0, 1) (floats or arrays).
-
-        ``Generator.uniform(low, high)`` is ``low + (high - low) * rng.random()``, one double each;
-        drawing the doubles at once and scaling them here gives the same numbers, bit for bit
-        (tested), at a fraction of the cost of several ``uniform`` calls. The vector env scales
-        the draws of many sub-envs at once with the same expressions.
-        """
-        pi, v = math.pi, self.init_velocity_range
-        q1 = -pi + (pi - -pi) * r[0]
-        q2 = -pi + (pi - -pi) * r[1]
-        dq1 = -v + (v - -v) * r[2]
-        dq2 = -v + (v - -v) * r[3]
-        if self._fixed_goal is not None:
-            g1, g2 = self._fixed_goal.tolist()
-        elif self.goal_range is None:
-            g1 = -pi + (pi - -pi) * r[4]
-            g2 = -pi + (pi - -pi) * r[5]
-        else:
-            gr = self.goal_range
-            g1 = q1 + (-gr + (gr - -gr) * r[4])
-            g2 = q2 + (-gr + (gr - -gr) * r[5])
-        return q1, q2, dq1, dq2, g1, g2
+    def scale_draws(self, *r: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
+        """This env's start and goal from uniform draws (:func:`underactuated_env.task.scale_start_and_goal`)."""
+        return scale_start_and_goal(r, self.init_velocity_range, self.goal_range, self._fixed_goal)
 
     # ------------------------------------------------------------------ API
     def reset(

@@ -26,6 +26,7 @@ floats and arrays alike.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -35,7 +36,15 @@ from numpy.typing import ArrayLike, NDArray
 from underactuated_env.dynamics import wrap_angle, wrap_angle_scalar
 from underactuated_env.integrator import sincos, sincos_scalar
 
-__all__ = ["OBS_DIM", "Task", "clip_action", "encode_one", "obs_to_state", "state_to_obs"]
+__all__ = [
+    "OBS_DIM",
+    "Task",
+    "clip_action",
+    "encode_one",
+    "obs_to_state",
+    "scale_start_and_goal",
+    "state_to_obs",
+]
 
 
 OBS_DIM = 10
@@ -114,6 +123,33 @@ def obs_to_state(obs: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float6
     )
     goal = np.stack([np.arctan2(o[..., 7], o[..., 6]), np.arctan2(o[..., 9], o[..., 8])], axis=-1)
     return state, goal
+
+
+def scale_start_and_goal(
+    r: Sequence[Any], init_velocity_range: float, goal_range: float | None, fixed_goal: NDArray[np.float64] | None
+) -> tuple[Any, Any, Any, Any, Any, Any]:
+    """Start and goal ``(q1, q2, dq1, dq2, g1, g2)`` from uniform draws ``r`` in [0, 1) (floats or arrays).
+
+    Angles uniform on [-pi, pi), velocities on [-v, v] with ``v = init_velocity_range`` [rad/s]; the goal
+    uniform too, or within ``goal_range`` [rad] of the start angles, or ``fixed_goal``. ``r`` holds 4
+    draws with a fixed goal, else 6. ``Generator.uniform(low, high)`` is ``low + (high - low) * random()``,
+    one double each: drawing the doubles at once and scaling them here gives the same numbers, bit for
+    bit (tested), at a fraction of the cost, and the vector env scales many sub-envs' draws at once.
+    """
+    pi, v = math.pi, init_velocity_range
+    q1 = -pi + (pi - -pi) * r[0]
+    q2 = -pi + (pi - -pi) * r[1]
+    dq1 = -v + (v - -v) * r[2]
+    dq2 = -v + (v - -v) * r[3]
+    if fixed_goal is not None:
+        g1, g2 = fixed_goal.tolist()
+    elif goal_range is None:
+        g1 = -pi + (pi - -pi) * r[4]
+        g2 = -pi + (pi - -pi) * r[5]
+    else:
+        g1 = q1 + (-goal_range + (goal_range - -goal_range) * r[4])
+        g2 = q2 + (-goal_range + (goal_range - -goal_range) * r[5])
+    return q1, q2, dq1, dq2, g1, g2
 
 
 def clip_action(a: Any) -> Any:

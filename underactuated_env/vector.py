@@ -70,7 +70,6 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.steps = np.zeros(num_envs, dtype=np.int64)
         self._needs_reset = np.zeros(num_envs, dtype=bool)
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
-        self._obs_low, self._obs_high = t._obs_low, t._obs_high
         self.task = t.task
 
     # ------------------------------------------------------------------ helpers
@@ -79,9 +78,9 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         if len(indices) == 0:
             return
         t = self._template
-        k = t._draws_per_reset
+        k = t.draws_per_reset
         r = np.array([self._rngs[i].random(k) for i in indices]).reshape(len(indices), k)
-        q1, q2, dq1, dq2, g1, g2 = t._scale_draws(*r.T)  # the single env's arithmetic, on columns
+        q1, q2, dq1, dq2, g1, g2 = t.scale_draws(*r.T)  # the single env's arithmetic, on columns
         self.state[indices, 0] = dynamics.wrap_angle(q1)
         self.state[indices, 1] = dynamics.wrap_angle(q2)
         self.state[indices, 2] = dq1
