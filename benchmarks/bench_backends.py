@@ -5,7 +5,7 @@
 Each backend integrates the same random states (speeds up to 2 rad/s, |u| <= 10 rad/s^2) for one
 control period of 0.025 s on one thread, and the single-state call (the single env's path) is timed
 too. The numba variant (run only if numba is installed: ``pip install numba``) is the same
-Richardson-extrapolated RKN substep as ``integrator._substep``, compiled with ``@njit`` on libm's
+Richardson-extrapolated RKN substep as ``integrator.elbow_substep``, compiled with ``@njit`` on libm's
 ``sin``/``cos``; it exists here only to compare, the package does not use it.
 """
 
@@ -32,7 +32,7 @@ def _numba_kernels() -> tuple[Callable[..., Any], Callable[..., Any]] | None:
     # the package's own substep, compiled: its one global (the elbow equation) is swapped for a compiled copy
     original = integrator.passive_acceleration_with
     integrator.passive_acceleration_with = numba.njit(original)
-    substep = numba.njit(integrator._substep)
+    substep = numba.njit(integrator.elbow_substep)
     sin, cos = numba.njit(lambda x: math.sin(x)), numba.njit(lambda x: math.cos(x))
 
     @numba.njit

@@ -89,7 +89,7 @@ static const char *trig_name = "libm";
     } while (0)
 
 /* One substep of h[b] in every lane from (Q, V) with base velocity w at its start: a classical RKN4 step of
- * h against two of h / 2 (the first evaluation shared), extrapolated. integrator._substep is the same. */
+ * h against two of h / 2 (the first evaluation shared), extrapolated. integrator.elbow_substep is the same. */
 static inline void substep(double *Q, double *V, const double *w, const double *u, const double *K, const double *h)
 {
     double k1[LANES], k2[LANES], k3[LANES], cq[LANES], cv[LANES], da[LANES], av[LANES], g[LANES];

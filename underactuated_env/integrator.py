@@ -31,6 +31,7 @@ from underactuated_env.dynamics import KLike, passive_acceleration_with
 __all__ = [
     "PHASE_STEP",
     "backend",
+    "elbow_substep",
     "get_num_threads",
     "kernels_available",
     "set_num_threads",
@@ -140,8 +141,12 @@ def substeps_for(
     return int(n) if n.ndim == 0 else n
 
 
-def _substep(Q: Any, V: Any, w: Any, u: Any, K: Any, h: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
-    """One substep of ``h`` of the elbow from ``(Q, V)``, base velocity ``w`` at its start; floats or arrays.
+def elbow_substep(Q: Any, V: Any, w: Any, u: Any, K: Any, h: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
+    """One substep of ``h`` [s] of the elbow from ``(Q, V)`` = (q2, dq2), base velocity ``w`` at its start.
+
+    Generic in its number type: floats, numpy arrays or symbolic expressions (the optimal-control
+    transcription in :mod:`controllers.optimal` builds its model from this function with CasADi's
+    ``sin``/``cos``), so every user of the scheme integrates the same equations the same way.
 
     A classical 4th-order Runge-Kutta-Nystrom step of ``h`` against two of ``h / 2`` (RKN applies as
     ``ddq2`` does not depend on dq2), the first evaluation shared, Richardson-extrapolated: eight
@@ -266,7 +271,7 @@ def _step_numpy(
         hi = h[idx]
         w = dq1[idx] + (i * hi) * u_arr[idx]
         if c == 0:
-            q2[idx], dq2[idx] = _substep(q2[idx], dq2[idx], w, u_arr[idx], K_arr[idx], hi, np.sin, np.cos)
+            q2[idx], dq2[idx] = elbow_substep(q2[idx], dq2[idx], w, u_arr[idx], K_arr[idx], hi, np.sin, np.cos)
         else:
             q2[idx], dq2[idx] = _substep_damped(q2[idx], dq2[idx], w, u_arr[idx], K_arr[idx], c, hi, np.sin, np.cos)
     out = np.empty((len(u_arr), 4))
@@ -332,7 +337,7 @@ def step_scalar(
         for i in range(n):
             w = dq1 + (i * h) * u
             if c == 0:
-                q2, dq2 = _substep(q2, dq2, w, u, K, h, math.sin, math.cos)
+                q2, dq2 = elbow_substep(q2, dq2, w, u, K, h, math.sin, math.cos)
             else:
                 q2, dq2 = _substep_damped(q2, dq2, w, u, K, c, h, math.sin, math.cos)
     except ValueError:  # math.sin of inf: a non-finite state, which numpy carries on as NaN

@@ -16,6 +16,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
+from controllers.observations import checked_observation, episode_starts, observation_limit
 from controllers.three_phase.config import ControllerConfig
 from controllers.three_phase.steering import Steering
 from controllers.three_phase.transition import EpisodeMemory
@@ -210,11 +211,11 @@ class ThreePhaseController:
             if not (-limit <= values[4] <= limit and -limit <= values[5] <= limit):
                 raise ValueError(f"observation velocities {values[4:6]} exceed max_velocity={self.max_velocity}")
             return self._next_action(episodes[0], values), state
-        obs = self._checked_observation(observation)
+        obs = checked_observation(observation, self.max_velocity)
         n = 1 if obs.ndim == 1 else obs.shape[0]
         starts: list[int] = []
         if episode_start is not None:
-            starts = self._starts(episode_start, n)
+            starts = episode_starts(episode_start, n)
         if obs.ndim == 1:
             self._unbatch()
             if len(self._episodes) != 1 or starts:
@@ -224,34 +225,7 @@ class ThreePhaseController:
 
     @property
     def _obs_limit(self) -> float:
-        """The largest velocity an observation may hold [rad/s] (the bound, plus float32 rounding)."""
-        return self.max_velocity * (1.0 + 1e-6)
-
-    def _checked_observation(self, observation: Any) -> NDArray[np.float64]:
-        """``observation`` as float64 ``(10,)`` or ``(n, 10)``; ``ValueError`` unless real, finite, in the space."""
-        raw = np.asarray(observation)
-        if raw.dtype.kind not in "iuf":
-            raise ValueError(f"observation must hold real numbers, got dtype {raw.dtype}")
-        obs = raw.astype(np.float64)
-        if obs.shape != _OBS_SHAPE and (obs.ndim != 2 or obs.shape[1] != OBS_DIM):
-            raise ValueError(f"observation must have shape ({OBS_DIM},) or (n_envs, {OBS_DIM}), got {obs.shape}")
-        if not np.all(np.isfinite(obs)):
-            raise ValueError("observation contains NaN or inf")
-        if np.any(np.abs(obs[..., 4:6]) > self._obs_limit):
-            raise ValueError(f"observation velocities exceed max_velocity={self.max_velocity}")
-        if np.any(np.abs(obs[..., [0, 1, 2, 3, 6, 7, 8, 9]]) > 1.0 + 1e-6):
-            raise ValueError("observation cosines and sines must lie in [-1, 1]")
-        return obs
-
-    @staticmethod
-    def _starts(episode_start: Any, n: int) -> list[int]:
-        """The envs whose episode starts: ``episode_start`` must be ``n`` booleans (or 0/1)."""
-        flags = np.asarray(episode_start)
-        if flags.shape not in ((n,), (n, 1)) and not (n == 1 and flags.shape == ()):
-            raise ValueError(f"episode_start must have one entry per env ({n}), got shape {flags.shape}")
-        if flags.dtype.kind not in "biu" or (flags.dtype.kind != "b" and not np.isin(flags, (0, 1)).all()):
-            raise ValueError(f"episode_start must be booleans (or 0/1), got {episode_start!r}")
-        return np.flatnonzero(flags.reshape(-1)).tolist()
+        return observation_limit(self.max_velocity)
 
     def _next_action(self, ep: _Episode, values: list[float]) -> NDArray[np.float32]:
         """The next planned action ``(1,)`` of one env, planning anew from ``values`` (its observation) if due."""

@@ -1,0 +1,52 @@
+"""Checks every controller's ``predict`` applies to its inputs (one rule for all of them).
+
+Observations are ``(10,)`` or ``(n_envs, 10)`` in the layout of :mod:`underactuated_env.task`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from underactuated_env.task import OBS_DIM
+
+__all__ = ["checked_observation", "episode_starts", "observation_limit"]
+
+
+def observation_limit(max_velocity: float) -> float:
+    """The largest velocity an observation may hold [rad/s]: the bound, plus float32 rounding."""
+    return max_velocity * (1.0 + 1e-6)
+
+
+def checked_observation(observation: Any, max_velocity: float) -> NDArray[np.float64]:
+    """``observation`` as float64 ``(10,)`` or ``(n, 10)``.
+
+    Raises:
+        ValueError: unless it holds real, finite numbers of that shape inside the observation space
+            (velocities within ``max_velocity`` [rad/s], cosines and sines within [-1, 1]).
+    """
+    raw = np.asarray(observation)
+    if raw.dtype.kind not in "iuf":
+        raise ValueError(f"observation must hold real numbers, got dtype {raw.dtype}")
+    obs = raw.astype(np.float64)
+    if obs.shape != (OBS_DIM,) and (obs.ndim != 2 or obs.shape[1] != OBS_DIM):
+        raise ValueError(f"observation must have shape ({OBS_DIM},) or (n_envs, {OBS_DIM}), got {obs.shape}")
+    if not np.all(np.isfinite(obs)):
+        raise ValueError("observation contains NaN or inf")
+    if np.any(np.abs(obs[..., 4:6]) > observation_limit(max_velocity)):
+        raise ValueError(f"observation velocities exceed max_velocity={max_velocity}")
+    if np.any(np.abs(obs[..., [0, 1, 2, 3, 6, 7, 8, 9]]) > 1.0 + 1e-6):
+        raise ValueError("observation cosines and sines must lie in [-1, 1]")
+    return obs
+
+
+def episode_starts(episode_start: Any, n: int) -> list[int]:
+    """The envs whose episode starts: ``episode_start`` must be ``n`` booleans (or 0/1)."""
+    flags = np.asarray(episode_start)
+    if flags.shape not in ((n,), (n, 1)) and not (n == 1 and flags.shape == ()):
+        raise ValueError(f"episode_start must have one entry per env ({n}), got shape {flags.shape}")
+    if flags.dtype.kind not in "biu" or (flags.dtype.kind != "b" and not np.isin(flags, (0, 1)).all()):
+        raise ValueError(f"episode_start must be booleans (or 0/1), got {episode_start!r}")
+    return np.flatnonzero(flags.reshape(-1)).tolist()

@@ -1,0 +1,197 @@
+"""``OptimalController``: minimum-time maneuvers, tracked by time-varying LQR, behind SB3's ``predict``.
+
+Per env: at the first observation (and whenever the goal changes) it plans a minimum-time
+maneuver on the env's grid (:class:`~controllers.optimal.min_time.MinTimeSolver`) and computes
+TVLQR gains along it (:mod:`.tracking`). Each step plays ``u_plan[k] - G_k (x - x_plan[k])``,
+clipped to ``u_max``. When the state strays more than ``replan_deviation`` from the plan it
+replans from where it is, warm-started from the rest of the plan. After the maneuver it holds
+``u = 0`` (the goal at rest is an equilibrium) while all four errors stay below
+``finish_tolerance``, and otherwise plans a new, small maneuver from the current state.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from numpy.typing import NDArray
+
+from controllers.observations import checked_observation, episode_starts
+from controllers.optimal.min_time import Maneuver, MinTimeConfig, MinTimeSolver
+from controllers.optimal.tracking import linearize, tvlqr
+from underactuated_env.dynamics import wrap_angle
+from underactuated_env.task import obs_to_state
+
+__all__ = ["OptimalConfig", "OptimalController", "PlanRecord"]
+
+
+@dataclass(frozen=True)
+class OptimalConfig:
+    """Tuning of :class:`OptimalController` (chosen on seeds 1000-1019; see docs/optimal-control.md)."""
+
+    solver: MinTimeConfig = field(default_factory=lambda: MinTimeConfig(durations=(2.0,)))
+    """Multi-start of the first plan of an episode (fewer starts than the T* command uses)."""
+    replan_deviation: float = 0.05
+    """Largest tracking error (rad, rad/s) before the controller replans from the current state."""
+    finish_tolerance: float = 5e-4
+    """After a maneuver, all four errors (rad, rad/s) below this: hold; above: a new small maneuver."""
+    finish_durations: tuple[float, ...] = (0.3, 1.0)
+    """Initial-guess durations [s] of the small finishing maneuvers."""
+    state_weight: tuple[float, float, float, float] = (100.0, 100.0, 1.0, 1.0)
+    """TVLQR weights on the errors of (q1, q2, dq1, dq2)."""
+    input_weight: float = 0.01
+    """TVLQR weight on ``u`` [per (rad/s^2)^2]."""
+    terminal_weight: float = 1e4
+    """TVLQR weight on the final state error (each coordinate)."""
+
+
+@dataclass
+class PlanRecord:
+    """One plan: the step it was made at, why, its duration and ``T*`` [s] and the wall time it took [s]."""
+
+    step: int
+    reason: str
+    T: float
+    T_free: float
+    seconds: float
+
+
+@dataclass
+class _Track:
+    goal: NDArray[np.float64]
+    maneuver: Maneuver | None = None
+    gains: NDArray[np.float64] | None = None
+    cursor: int = 0
+    steps: int = 0
+    plans: list[PlanRecord] = field(default_factory=list)
+
+
+class OptimalController:
+    """Minimum-time steering of the 2R arm for an env with coupling ``K``, period ``dt`` [s], input
+    bound ``u_max`` [rad/s^2] and speed bound ``max_velocity`` [rad/s]. Needs CasADi (the
+    ``[optimal]`` extra). Deterministic; batched ``predict`` keeps one plan per env index."""
+
+    def __init__(
+        self, K: float, dt: float, u_max: float, max_velocity: float, config: OptimalConfig | None = None
+    ) -> None:
+        self.config = config or OptimalConfig()
+        self.K, self.dt, self.u_max, self.max_velocity = float(K), float(dt), float(u_max), float(max_velocity)
+        self.solver = MinTimeSolver(K, u_max, dt, max_velocity, self.config.solver)
+        self._tracks: list[_Track | None] = []
+
+    @classmethod
+    def from_env(cls, env: gym.Env[Any, Any], config: OptimalConfig | None = None) -> OptimalController:
+        """Build from an ``Underactuated2R`` env's ``K``, ``dt``, ``u_max`` and ``max_velocity``."""
+        base: Any = env.unwrapped
+        for name in ("K", "dt", "u_max", "max_velocity"):
+            if not hasattr(base, name):
+                raise ValueError(f"env has no attribute {name!r}; expected an Underactuated2R env")
+        return cls(base.K, base.dt, base.u_max, base.max_velocity, config)
+
+    def reset(self) -> None:
+        """Forget every plan (start of new episodes)."""
+        self._tracks = []
+
+    @property
+    def plans(self) -> list[PlanRecord]:
+        """The plans of env 0's current episode."""
+        track = self._tracks[0] if self._tracks else None
+        return track.plans if track is not None else []
+
+    def predict(
+        self,
+        observation: NDArray[Any],
+        state: tuple[NDArray[Any], ...] | None = None,
+        episode_start: NDArray[Any] | None = None,
+        deterministic: bool = False,
+    ) -> tuple[NDArray[np.float32], tuple[NDArray[Any], ...] | None]:
+        """Actions ``(1,)`` or ``(n_envs, 1)`` float32 in [-1, 1] for observations ``(10,)`` or ``(n_envs, 10)``.
+
+        ``episode_start`` ``(n_envs,)`` clears the plan of each env where it is True; ``state`` is
+        passed through and ``deterministic`` ignored.
+        """
+        obs = checked_observation(observation, self.max_velocity)
+        rows = obs.reshape(-1, obs.shape[-1])
+        n = len(rows)
+        starts = episode_starts(episode_start, n) if episode_start is not None else []
+        if len(self._tracks) != n:
+            self._tracks = [None] * n
+        for j in starts:
+            self._tracks[j] = None
+        x, g = obs_to_state(rows)
+        u = np.array([self._control(j, x[j], g[j]) for j in range(n)])
+        actions = np.clip(u / self.u_max, -1.0, 1.0).astype(np.float32).reshape(n, 1)
+        return (actions[0] if obs.ndim == 1 else actions), state
+
+    # ------------------------------------------------------------------ one env
+    def _control(self, j: int, x: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
+        track = self._tracks[j]
+        if track is None or np.max(np.abs(wrap_angle(goal - track.goal))) > 1e-6:
+            track = self._tracks[j] = _Track(goal.copy())
+            self._plan(track, x, "start")
+        track.steps += 1
+        m = track.maneuver
+        if m is not None and track.cursor < m.periods:
+            deviation = self._deviation(x, m.states[track.cursor])
+            if np.max(np.abs(deviation)) > self.config.replan_deviation:
+                self._plan(track, x, "deviation", warm=m.u[track.cursor :])
+                m = track.maneuver
+                if m is None:
+                    return 0.0
+                deviation = self._deviation(x, m.states[0])
+            assert track.gains is not None
+            k = track.cursor
+            track.cursor += 1
+            return float(m.u[k] - track.gains[k] @ deviation)
+        errors = np.array([*wrap_angle(x[:2] - goal), x[2], x[3]])
+        if np.max(np.abs(errors)) > self.config.finish_tolerance:
+            self._plan(track, x, "finish", durations=self.config.finish_durations)
+            return self._control(j, x, goal) if track.maneuver is not None else 0.0
+        return 0.0
+
+    @staticmethod
+    def _deviation(x: NDArray[np.float64], planned: NDArray[np.float64]) -> NDArray[np.float64]:
+        """``x - planned`` with the angle differences wrapped (plans use unwrapped angles)."""
+        d = x - planned
+        d[:2] = wrap_angle(d[:2])
+        return d
+
+    def _plan(
+        self,
+        track: _Track,
+        x: NDArray[np.float64],
+        reason: str,
+        warm: NDArray[np.float64] | None = None,
+        durations: tuple[float, ...] | None = None,
+    ) -> None:
+        """A new maneuver from ``x`` and its gains; on failure, no maneuver (the controller holds)."""
+        t0 = time.perf_counter()
+        solver = self.solver
+        guesses = None
+        reps = None
+        if warm is not None and len(warm) > 0 and track.maneuver is not None:
+            guesses = [(len(warm) * self.dt, solver.resample(warm))]
+            # the same goal turn as the old plan, in the frame of the observed (wrapped) angles
+            planned = track.maneuver.states[track.cursor, :2]
+            reps = [track.maneuver.goal_angles - planned - wrap_angle(x[:2] - planned) + x[:2]]
+        elif durations is not None:
+            guesses = [(T, u) for T in durations for _, u in solver.initial_guesses()[: len(solver.config.profiles)]]
+        try:
+            m = solver.solve(x, track.goal, guesses, reps)
+        except RuntimeError:
+            if guesses is None:
+                track.maneuver = None
+                return
+            try:  # the warm start failed: a full multi-start
+                m = solver.solve(x, track.goal)
+            except RuntimeError:
+                track.maneuver = None
+                return
+        A, B = linearize(self.K, self.dt, solver.grid_substeps, m.states, m.u)
+        c = self.config
+        gains = tvlqr(A, B, np.diag(c.state_weight), c.input_weight, c.terminal_weight * np.eye(4))
+        track.maneuver, track.gains, track.cursor = m, gains.gains, 0
+        track.plans.append(PlanRecord(track.steps, reason, m.T, m.T_free, time.perf_counter() - t0))
