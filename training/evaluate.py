@@ -12,6 +12,10 @@ succeeds when all four errors are inside the tolerances (default 1e-3 rad, 1e-3 
 from its settling time to its end, and it settled at least ``--hold`` seconds before the
 end. Writes ``FILE.json`` (``summary`` and one record per episode) and ``FILE.csv``,
 atomically.
+
+With ``--t-star FILE`` (written by ``python -m training.min_time`` for the same suite, seed and
+episodes) every record carries the episode's minimum time ``T*`` and ``settle / T*``, and the
+summary their median and 90th percentile over successful episodes.
 """
 
 from __future__ import annotations
@@ -59,6 +63,9 @@ class EpisodeRecord:
     episode_return: float
     steps: int
     velocity_limit_exceeded: bool
+    t_star: float | None = None
+    """The episode's minimum time [s] from ``--t-star`` (an upper bound on the true minimum)."""
+    settle_over_t_star: float | None = None
 
 
 @dataclass
@@ -77,6 +84,8 @@ class EvalConfig:
     env_kwargs: dict[str, Any] = field(default_factory=dict)
     batch_size: int = 25
     """Episodes stepped together, one batched ``predict`` per step (blocks of consecutive indices)."""
+    t_star_file: str | None = None
+    """``training.min_time`` results for these episodes (``settle / T*`` per episode)."""
 
 
 def _make_env(cfg: EvalConfig) -> gym.Env[Any, Any]:
@@ -143,6 +152,7 @@ def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
         return float(np.percentile(values, q)) if len(values) else None
 
     finals = np.abs(np.array([r.final_errors for r in records])) if n else np.zeros((0, 4))
+    ratios = np.array([r.settle_over_t_star for r in ok if r.settle_over_t_star is not None], dtype=float)
     return {
         "episodes": n,
         "successes": len(ok),
@@ -156,6 +166,8 @@ def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
         "max_abs_u": float(max(r.max_abs_u for r in records)) if n else None,
         "return_mean": float(np.mean([r.episode_return for r in records])) if n else None,
         "velocity_limit_episodes": sum(r.velocity_limit_exceeded for r in records),
+        "settle_over_t_star_median": stat(ratios, 50),
+        "settle_over_t_star_p90": stat(ratios, 90),
     }
 
 
@@ -174,7 +186,36 @@ def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[Ep
         with worker_pool(workers) as pool:
             parts = list(pool.map(_run_episodes, [cfg] * workers, chunks))
         records = sorted((r for part in parts for r in part), key=lambda r: r.episode)
+    if cfg.t_star_file is not None:
+        t_star = load_t_star(Path(cfg.t_star_file), cfg)
+        for r in records:
+            r.t_star = t_star.get(r.seed)
+            if r.t_star is not None and r.settling_time is not None:
+                r.settle_over_t_star = r.settling_time / r.t_star
     return summarize(records), records
+
+
+def load_t_star(path: Path, cfg: EvalConfig) -> dict[int, float]:
+    """``seed -> T*`` [s] from a ``training.min_time`` file made for ``cfg``'s env id and env arguments.
+
+    Raises:
+        ValueError: if the file is missing, unreadable, for another suite or arm, or lacks an episode.
+    """
+    try:
+        data = json.loads(path.read_text())
+        config, episodes = data["config"], data["episodes"]
+        table = {int(e["seed"]): e["t_star"] for e in episodes}
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise ValueError(f"--t-star {path}: not a training.min_time results file ({err})") from None
+    if config.get("env_id") != cfg.env_id or config.get("env_kwargs", {}) != cfg.env_kwargs:
+        raise ValueError(
+            f"--t-star {path} was made for {config.get('env_id')} {config.get('env_kwargs')}, "
+            f"not {cfg.env_id} {cfg.env_kwargs}"
+        )
+    missing = [cfg.seed + i for i in range(cfg.episodes) if cfg.seed + i not in table]
+    if missing:
+        raise ValueError(f"--t-star {path} has no episode for seeds {missing[:5]}{' ...' if len(missing) > 5 else ''}")
+    return {seed: float(t) for seed, t in table.items() if t is not None}
 
 
 def write_json(path: Path, cfg: EvalConfig, summary: dict[str, Any], records: Sequence[EpisodeRecord]) -> None:
@@ -226,7 +267,7 @@ def parse_key_values(items: Sequence[str]) -> dict[str, Any]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--policy", required=True, help="reference, paper, zero, random or ALGO:PATH")
+    parser.add_argument("--policy", required=True, help="reference, paper, optimal, zero, random or ALGO:PATH")
     parser.add_argument("--env-id", default="Underactuated2R-v0")
     parser.add_argument("--episodes", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0, help="episode i resets with seed + i")
@@ -240,6 +281,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
     parser.add_argument("--workers", type=int, default=1, help="processes")
     parser.add_argument("--batch-size", type=int, default=25, help="episodes stepped together (one predict per step)")
+    parser.add_argument("--t-star", default=None, help="training.min_time results for these episodes (settle / T*)")
     args = parser.parse_args(argv)
     try:
         if args.episodes < 1 or args.batch_size < 1:
@@ -268,7 +310,10 @@ def main(argv: list[str] | None = None) -> int:
             velocity_tolerance=args.velocity_tolerance,
             env_kwargs=parse_key_values(args.env_kwargs),
             batch_size=args.batch_size,
+            t_star_file=args.t_star,
         )
+        if cfg.t_star_file is not None:
+            load_t_star(Path(cfg.t_star_file), cfg)  # checked before any rollout
         t0 = time.perf_counter()
         summary, records = evaluate(cfg, workers=args.workers)
     except (ValueError, TypeError, FileNotFoundError, gym.error.Error) as err:

@@ -1,8 +1,9 @@
 """Policies the harness can evaluate, all behind stable-baselines3's ``predict``.
 
 Spec strings: ``reference`` (the three-phase controller, improved planner), ``paper`` (the
-paper's design: eqs. 7 and 9, constant T2 = 1 s), ``zero`` (u = 0), ``random`` (uniform
-actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
+paper's design: eqs. 7 and 9, constant T2 = 1 s), ``optimal`` (minimum-time maneuvers tracked by
+TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` extra), ``zero``
+(u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
 ``a2c``, ``ddpg``).
 """
 
@@ -248,6 +249,14 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
     if spec == "paper":
         base = env.unwrapped
         return ThreePhaseController(base.K, base.dt, base.u_max, PAPER_CONFIG)  # type: ignore[attr-defined]
+    if spec == "optimal":
+        try:
+            from controllers.optimal import OptimalController
+        except ImportError as err:
+            raise ValueError(
+                f"policy 'optimal' needs CasADi: pip install 'underactuated-env[optimal]' ({err})"
+            ) from None
+        return OptimalController.from_env(env)
     if spec == "zero":
         return ConstantPolicy(0.0)
     if spec == "random":
@@ -256,5 +265,6 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
     if sep and algo.lower() in SB3_ALGOS and path:
         return _load_sb3(algo.lower(), Path(path), env)
     raise ValueError(
-        f"unknown policy {spec!r}: expected reference, paper, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
+        f"unknown policy {spec!r}: expected reference, paper, optimal, zero, random "
+        f"or ALGO:PATH with ALGO in {SB3_ALGOS}"
     )

@@ -52,8 +52,8 @@ class MinTimeConfig:
     """Fraction of ``max_velocity`` kept in reserve at the period boundaries."""
     durations: tuple[float, ...] = (2.0, 3.5)
     """Initial-guess durations [s] of the free-time stage."""
-    profiles: tuple[str, ...] = ("sin2", "-sin2", "sin1", "-sin1")
-    """Initial-guess input shapes: ``sinJ`` is ``0.8 u sin(2 pi J t / T)``, ``bangJ`` its sign, ``-`` negates."""
+    profiles: tuple[str, ...] = ("sin2", "neg-sin2", "sin1", "neg-sin1")
+    """Initial-guess input shapes: ``sinJ`` is ``0.8 u sin(2 pi J t / T)``, ``bangJ`` its sign, ``neg-`` negates."""
     turns: tuple[tuple[int, int], ...] = ((0, 0), (0, 1), (1, 0))
     """Goal representatives tried: ``(0, 0)`` the nearest turn of both angles, ``(0, 1)`` the
     second-nearest of q2, ``(1, 0)`` the second-nearest of q1, ``(1, 1)`` both."""
@@ -93,13 +93,24 @@ class Maneuver:
         return self.periods * self.dt
 
 
+def check_profile(name: str) -> tuple[float, str, int]:
+    """``(sign, kind, J)`` of an initial-guess profile name such as ``sin2``, ``neg-bang1``.
+
+    Raises:
+        ValueError: for anything else.
+    """
+    negated = name.startswith("neg-")
+    body = name[4:] if negated else name
+    kind, digits = body.rstrip("0123456789"), body[len(body.rstrip("0123456789")) :]
+    if kind not in ("sin", "bang") or not digits or int(digits) < 1:
+        raise ValueError(f"unknown profile {name!r}: expected sinJ or bangJ (J >= 1), optionally neg-sinJ, neg-bangJ")
+    return (-1.0 if negated else 1.0), kind, int(digits)
+
+
 def _profile(name: str, N: int, u: float) -> FloatArray:
-    sign = -1.0 if name.startswith("-") else 1.0
-    kind, j = name.lstrip("-")[:-1], int(name[-1])
+    sign, kind, j = check_profile(name)
     wave = np.sin(2.0 * math.pi * j * (np.arange(N) + 0.5) / N)
     shape = 0.8 * wave if kind == "sin" else np.sign(wave)
-    if kind not in ("sin", "bang"):
-        raise ValueError(f"unknown profile {name!r}: expected sinJ or bangJ, optionally with a leading '-'")
     return sign * u * shape
 
 
@@ -122,6 +133,10 @@ class MinTimeSolver:
         c = self.config
         if not 0.0 <= c.u_margin < 1.0 or not 0.0 <= c.v_margin < 1.0:
             raise ValueError(f"margins must lie in [0, 1), got u_margin={c.u_margin}, v_margin={c.v_margin}")
+        for name in c.profiles:
+            check_profile(name)
+        if not c.durations or not c.profiles or not c.turns:
+            raise ValueError("durations, profiles and turns must each hold at least one entry")
         self.u_bound = (1.0 - c.u_margin) * self.u_max
         self.v_bound = (1.0 - c.v_margin) * self.max_velocity
         self._free = FreeTimeNLP(
@@ -218,7 +233,9 @@ class MinTimeSolver:
         for rep in reps:
             candidates += [(sol, rep) for sol in self.free_time(s, rep, guesses)]
         if not candidates:
-            raise RuntimeError(f"no free-time start converged from state {s.tolist()} to goal {np.asarray(goal).tolist()}")
+            raise RuntimeError(
+                f"no free-time start converged from state {s.tolist()} to goal {np.asarray(goal).tolist()}"
+            )
         candidates.sort(key=lambda c: c[0].T)
         optima = tuple(sorted(c[0].T for c in candidates))
         for sol, rep in candidates[:3]:  # the grid stage from the best free-time optima

@@ -75,21 +75,37 @@ class OptimalController:
     ``[optimal]`` extra). Deterministic; batched ``predict`` keeps one plan per env index."""
 
     def __init__(
-        self, K: float, dt: float, u_max: float, max_velocity: float, config: OptimalConfig | None = None
+        self,
+        K: float,
+        dt: float,
+        u_max: float,
+        max_velocity: float,
+        config: OptimalConfig | None = None,
+        solver: MinTimeSolver | None = None,
     ) -> None:
         self.config = config or OptimalConfig()
         self.K, self.dt, self.u_max, self.max_velocity = float(K), float(dt), float(u_max), float(max_velocity)
-        self.solver = MinTimeSolver(K, u_max, dt, max_velocity, self.config.solver)
+        if solver is not None and (solver.K, solver.dt, solver.u_max, solver.max_velocity) != (
+            self.K,
+            self.dt,
+            self.u_max,
+            self.max_velocity,
+        ):
+            raise ValueError("solver was built for another arm (K, dt, u_max, max_velocity)")
+        self.solver = solver or MinTimeSolver(K, u_max, dt, max_velocity, self.config.solver)
+        """The planner; pass one to share its built transcriptions between controllers."""
         self._tracks: list[_Track | None] = []
 
     @classmethod
-    def from_env(cls, env: gym.Env[Any, Any], config: OptimalConfig | None = None) -> OptimalController:
+    def from_env(
+        cls, env: gym.Env[Any, Any], config: OptimalConfig | None = None, solver: MinTimeSolver | None = None
+    ) -> OptimalController:
         """Build from an ``Underactuated2R`` env's ``K``, ``dt``, ``u_max`` and ``max_velocity``."""
         base: Any = env.unwrapped
         for name in ("K", "dt", "u_max", "max_velocity"):
             if not hasattr(base, name):
                 raise ValueError(f"env has no attribute {name!r}; expected an Underactuated2R env")
-        return cls(base.K, base.dt, base.u_max, base.max_velocity, config)
+        return cls(base.K, base.dt, base.u_max, base.max_velocity, config, solver)
 
     def reset(self) -> None:
         """Forget every plan (start of new episodes)."""

@@ -1,0 +1,198 @@
+"""Minimum-time steering: every maneuver replayed on the env's integrator and on DOP853, physical
+lower bounds, the Gramian along a trajectory, TVLQR, and the controller's API and closed loop."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import underactuated_env  # noqa: F401  (registers the envs)
+from controllers.optimal import MinTimeConfig, MinTimeSolver, OptimalConfig, OptimalController
+from controllers.optimal.tracking import gramian, linearize, tvlqr
+from underactuated_env import dynamics, integrator
+
+K, U_MAX, DT, V_MAX = 0.5, 10.0, 0.025, 10.0
+PAPER_START = np.array([0.0, math.pi / 8, 0.0, 0.23])
+PAPER_GOAL = np.array([0.0, math.pi / 4])
+FAST = MinTimeConfig(durations=(2.0,), profiles=("sin2", "neg-sin2"), turns=((0, 0),))
+"""Two starts on one goal representative: enough for these cases, and quick."""
+
+
+@pytest.fixture(scope="module")
+def solver() -> MinTimeSolver:
+    return MinTimeSolver(K, U_MAX, DT, V_MAX, FAST)
+
+
+@pytest.fixture(scope="module")
+def paper_maneuver(solver: MinTimeSolver):  # type: ignore[no-untyped-def]
+    return solver.solve(PAPER_START, PAPER_GOAL)
+
+
+def _replay_env(start: np.ndarray, u: np.ndarray) -> np.ndarray:
+    xs = [start]
+    for uk in u:
+        xs.append(integrator.step(xs[-1], uk, K, DT))
+    return np.array(xs)
+
+
+def _replay_dop853(start: np.ndarray, u: np.ndarray, k: float = K) -> np.ndarray:
+    x = start.copy()
+    for uk in u:
+        x = solve_ivp(
+            lambda _t, y, uk=uk: dynamics.reduced_rhs(y, uk, k), (0.0, DT), x, method="DOP853", rtol=1e-12, atol=1e-12
+        ).y[:, -1]
+    return x
+
+
+def test_paper_case_maneuver_lands_on_the_goal_on_both_integrators(paper_maneuver) -> None:  # type: ignore[no-untyped-def]
+    m = paper_maneuver
+    goal = np.array([*m.goal_angles, 0.0, 0.0])
+    assert np.allclose(m.goal_angles, PAPER_GOAL)  # the nearest turn here
+    assert np.max(np.abs(_replay_env(PAPER_START, m.u)[-1] - goal)) < 1e-8
+    assert np.max(np.abs(_replay_dop853(PAPER_START, m.u) - goal)) < 1e-6
+    assert m.landing_error < 1e-8
+
+
+def test_paper_case_maneuver_respects_the_bounds_and_is_short(paper_maneuver, solver) -> None:  # type: ignore[no-untyped-def]
+    m = paper_maneuver
+    assert np.max(np.abs(m.u)) <= solver.u_bound + 1e-9
+    states = _replay_env(PAPER_START, m.u)
+    assert np.max(np.abs(states[:, 2:])) <= solver.v_bound + 1e-6
+    # 51.3 s for the paper's design and 29.25 s for the reference; the issue's solve found 2.0 s
+    assert 1.9 < m.T_free < 2.3
+    assert m.T_free <= m.T < m.T_free + 5 * DT  # the grid adds at most a few periods
+    assert m.periods == round(m.T / DT)
+
+
+def test_minimum_time_is_never_below_the_base_joints_own_bound(solver: MinTimeSolver) -> None:
+    """q1 is a double integrator: rest to rest over d needs at least 2 sqrt(d / u) whatever the elbow does."""
+    start = np.array([0.0, 0.3, 0.0, 0.0])
+    for d in (0.5, 1.5):
+        m = solver.solve(start, [d, 0.3 - d])
+        assert m.T_free >= 2.0 * math.sqrt(d / solver.u_bound) - 1e-6
+
+
+def test_goal_representatives_are_the_nearest_whole_turns(solver: MinTimeSolver) -> None:
+    full = MinTimeSolver(K, U_MAX, DT, V_MAX, MinTimeConfig(turns=((0, 0), (0, 1), (1, 0), (1, 1))))
+    reps = full.goal_representatives([3.0, -3.0, 0.0, 0.0], [-3.0, 3.0])
+    assert np.allclose(reps[0], [-3.0 + 2 * math.pi, 3.0 - 2 * math.pi])  # nearest: across the cut
+    assert np.allclose(reps[3], [-3.0, 3.0])
+    for rep in reps:
+        assert np.allclose(dynamics.wrap_angle(rep - np.array([-3.0, 3.0])), 0.0, atol=1e-12)
+
+
+def test_linearization_along_a_maneuver_is_controllable_but_not_at_rest(paper_maneuver, solver) -> None:  # type: ignore[no-untyped-def]
+    m = paper_maneuver
+    A, B = linearize(K, DT, solver.grid_substeps, m.states, m.u)
+    s_moving = np.linalg.svd(gramian(A, B), compute_uv=False)
+    assert s_moving[-1] / s_moving[0] > 1e-9  # full rank: every direction reachable to first order
+    rest = np.tile([0.0, 0.7, 0.0, 0.0], (m.periods + 1, 1))
+    A0, B0 = linearize(K, DT, solver.grid_substeps, rest, np.zeros(m.periods))
+    s_rest = np.linalg.svd(gramian(A0, B0), compute_uv=False)
+    assert s_rest[1] / s_rest[0] > 1e-6 and s_rest[2] / s_rest[0] < 1e-12  # rank 2 at an equilibrium
+
+
+def test_jacobians_match_finite_differences_of_the_env_integrator(paper_maneuver, solver) -> None:  # type: ignore[no-untyped-def]
+    m = paper_maneuver
+    k = m.periods // 2
+    A, _ = linearize(K, DT, solver.grid_substeps, m.states[k : k + 1], m.u[k : k + 1])
+    eps = 1e-6
+    for i in range(4):
+        e = np.zeros(4)
+        e[i] = eps
+        fd = (integrator.step(m.states[k] + e, m.u[k], K, DT) - integrator.step(m.states[k] - e, m.u[k], K, DT)) / (
+            2 * eps
+        )
+        assert np.allclose(A[0][:, i], fd, atol=1e-6)
+
+
+def test_tvlqr_corrects_a_perturbed_start_better_than_open_loop(paper_maneuver, solver) -> None:  # type: ignore[no-untyped-def]
+    m = paper_maneuver
+    A, B = linearize(K, DT, solver.grid_substeps, m.states, m.u)
+    gains = tvlqr(A, B, np.diag([100.0, 100.0, 1.0, 1.0]), 0.01, 1e4 * np.eye(4)).gains
+    goal = np.array([*m.goal_angles, 0.0, 0.0])
+    start = PAPER_START + np.array([0.0, 2e-3, 0.0, -2e-3])
+    open_loop = _replay_env(start, m.u)[-1]
+    x = start.copy()
+    for k in range(m.periods):
+        x = integrator.step(x, np.clip(m.u[k] - gains[k] @ (x - m.states[k]), -U_MAX, U_MAX), K, DT)
+    # saturation (the plan uses 98% of u_max) and second-order effects leave part of the error
+    assert np.max(np.abs(x - goal)) < 0.5 * np.max(np.abs(open_loop - goal))
+
+
+def _run(env: gym.Env, ctrl: OptimalController, seconds: float) -> tuple[float | None, np.ndarray]:
+    settle, obs = None, env.reset(options={"state": PAPER_START, "goal": PAPER_GOAL})[0]
+    ctrl.reset()
+    for k in range(round(seconds / DT)):
+        obs, _, terminated, _, info = env.step(ctrl.predict(obs)[0])
+        assert not info["velocity_limit_exceeded"]
+        settle = settle if info["is_success"] and settle is not None else ((k + 1) * DT if info["is_success"] else None)
+        assert not terminated
+    return settle, info["errors"]
+
+
+@pytest.mark.slow
+def test_controller_settles_the_paper_case_within_twice_t_star() -> None:
+    env = gym.make("Underactuated2R-v0", terminate_on_success=False)
+    ctrl = OptimalController.from_env(env, OptimalConfig(solver=FAST))
+    settle, errors = _run(env, ctrl, 8.0)
+    t_star = ctrl.plans[0].T_free
+    assert settle is not None and settle <= 2.0 * t_star
+    assert np.max(np.abs(errors)) < 1e-6  # and stays there (held at the goal at rest)
+
+
+def test_batched_predict_equals_single_predicts(solver: MinTimeSolver) -> None:
+    env = gym.make("Underactuated2R-v0")
+    obs = np.stack([env.reset(seed=s)[0] for s in (3, 4)])
+    batched = OptimalController.from_env(env, solver=solver)
+    actions, _ = batched.predict(obs)
+    for j in range(2):
+        single = OptimalController.from_env(env, solver=solver)
+        assert np.array_equal(single.predict(obs[j])[0], actions[j])
+    assert actions.shape == (2, 1) and actions.dtype == np.float32 and np.all(np.abs(actions) <= 1)
+    batched.predict(obs, episode_start=np.array([False, True]))  # env 1 starts afresh, env 0 plays on
+    first, second = batched._tracks
+    assert first is not None and second is not None
+    assert first.steps == 2 and second.steps == 1 and len(second.plans) == 1
+
+
+def test_controller_rejects_bad_input_and_keeps_its_plans(solver: MinTimeSolver) -> None:
+    env = gym.make("Underactuated2R-v0")
+    ctrl = OptimalController.from_env(env, solver=solver)
+    obs = env.reset(seed=1)[0]
+    ctrl.predict(obs)
+    before = (list(ctrl.plans), ctrl._tracks[0].cursor)  # type: ignore[union-attr]
+    bads = [np.zeros(9), np.full(10, np.nan), np.array(["a"] * 10), np.r_[1, 0, 1, 0, 50.0, 0, 1, 0, 1, 0]]
+    for bad in bads:
+        with pytest.raises(ValueError, match="observation"):
+            ctrl.predict(bad)
+    with pytest.raises(ValueError, match="episode_start"):
+        ctrl.predict(obs, episode_start=np.array([True, False]))
+    assert (ctrl.plans, ctrl._tracks[0].cursor) == before  # type: ignore[union-attr]
+    with pytest.raises(ValueError, match="another arm"):
+        OptimalController(1.0, DT, U_MAX, V_MAX, solver=solver)
+
+
+def test_min_time_command_and_settle_over_t_star(tmp_path: Path) -> None:
+    from training import evaluate, min_time
+
+    out = tmp_path / "t_star.json"
+    kwargs = ["max_velocity=10.0"]
+    fast = ["--durations", "2.0", "--profiles", "sin2", "neg-sin2"]
+    assert min_time.main(["--episodes", "1", "--seed", "7", "--out", str(out), "--env-kwargs", *kwargs, *fast]) == 0
+    data = json.loads(out.read_text())
+    record = data["episodes"][0]
+    assert record["seed"] == 7 and record["landing_error"] < 1e-8
+    assert record["t_star"] == min(record["local_optima"]) and record["t_grid"] >= record["t_star"]
+    cfg = evaluate.EvalConfig(policy="zero", episodes=1, seed=7, horizon=20.0, env_kwargs={"max_velocity": 10.0})
+    assert evaluate.load_t_star(out, cfg) == {7: record["t_star"]}
+    with pytest.raises(ValueError, match="made for"):
+        evaluate.load_t_star(out, evaluate.EvalConfig(policy="zero", episodes=1, seed=7))
+    with pytest.raises(ValueError, match="no episode"):
+        evaluate.load_t_star(out, evaluate.EvalConfig(policy="zero", episodes=2, seed=7, env_kwargs=cfg.env_kwargs))
