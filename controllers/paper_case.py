@@ -12,6 +12,9 @@ prints the phases and the settling time to |angle errors| < 1e-3 rad and
 * ``fig3_error_samples.png``: q2 and dq2 errors sampled every T2 = 1 s in the second phase
   (analogue of the paper's Fig. 3), linear and logarithmic;
 * ``fig4_q2_error.png``: the q2 error time history (analogue of Fig. 4);
+* ``fig4_optimal.png``: q2 error and u of the paper's design, the reference and the
+  minimum-time controller (:class:`controllers.optimal.OptimalController`, when CasADi is
+  installed) on one time axis, with a zoom on the first 4 s;
 * ``paper_case.gif``: an animation of the arm under the paper's controller;
 * ``summary.json``: the figures printed.
 """
@@ -111,6 +114,45 @@ def write_figures(paper: Trajectory, improved: Trajectory, out: Path) -> None:
     plt.close(fig)
 
 
+def run_optimal(horizon: float = HORIZON) -> Trajectory | None:
+    """The paper case under the minimum-time controller, or None without CasADi."""
+    try:
+        from controllers.optimal import OptimalController
+    except ImportError:
+        return None
+    steps = round(horizon / underactuated_env.DEFAULT_DT)
+    env = gym.make("Underactuated2RPaper-v0", terminate_on_success=False, max_episode_steps=steps)
+    trajectory = rollout(env, OptimalController.from_env(env), seed=0, options={"state": list(PAPER_START)})
+    env.close()
+    return trajectory
+
+
+def write_optimal_figure(runs: dict[str, Trajectory], out: Path) -> None:
+    """q2 error and u of every run on one time axis (left) and over the first 4 s (right)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(11, 5.5), sharex="col")
+    for name, traj in runs.items():
+        for col, end in ((0, traj.times[-1]), (1, 4.0)):
+            keep = traj.times <= end
+            axes[0, col].plot(traj.times[keep], traj.errors[keep, 1], label=name)
+            held = traj.times[:-1] <= end  # u[k] is held from times[k]
+            axes[1, col].step(traj.times[:-1][held], traj.u[held], where="post")
+    axes[0, 0].set(ylabel="q2 - q2_goal [rad]", title="paper case (Sect. 4.3): whole run")
+    axes[0, 1].set(title="first 4 s")
+    axes[1, 0].set(xlabel="time [s]", ylabel="u [rad/s^2]")
+    axes[1, 1].set(xlabel="time [s]")
+    axes[0, 0].legend(fontsize=8)
+    for ax in axes.flat:
+        ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    save_figure(fig, out / "fig4_optimal.png")
+    plt.close(fig)
+
+
 def write_gif(traj: Trajectory, out: Path, seconds_per_frame: float = 0.2, fps: float = 20.0) -> None:
     renderer = ArmRenderer(size=240)
     dt = float(traj.times[1] - traj.times[0])
@@ -144,14 +186,30 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  settling time (|e1|, |e2| < 1e-3 rad and |dq1|, |dq2| < 1e-3 rad/s from then on): {t_settle} s")
         print(f"  final errors: {np.array2string(traj.errors[-1], precision=2)}; max |u| = {np.abs(traj.u).max():.3f}")
     write_figures(trajectories["paper"], trajectories["improved"], args.out)
+    optimal = run_optimal()
+    written = ["fig3_error_samples.png", "fig4_q2_error.png"]
+    if optimal is None:
+        print("minimum-time controller skipped: CasADi is not installed (pip install 'underactuated-env[optimal]')")
+    else:
+        t_settle = settling_time(optimal.times, optimal.errors)
+        summary["optimal"] = {
+            "settling_time_s": t_settle,
+            "final_errors": optimal.errors[-1].tolist(),
+            "max_abs_u": float(np.abs(optimal.u).max()),
+        }
+        print(f"== minimum-time controller ==\n  settling time: {t_settle} s; max |u| = {np.abs(optimal.u).max():.3f}")
+        runs = {
+            "paper (eq. 9, T2 = 1 s)": trajectories["paper"],
+            "reference (model planner)": trajectories["improved"],
+            "minimum time + TVLQR": optimal,
+        }
+        write_optimal_figure(runs, args.out)
+        written.append("fig4_optimal.png")
     if not args.no_gif:
         write_gif(trajectories["paper"], args.out)
     atomic_write_text(args.out / "summary.json", json.dumps(summary, indent=2) + "\n")
-    print(
-        f"wrote {args.out}/fig3_error_samples.png, fig4_q2_error.png"
-        + ("" if args.no_gif else ", paper_case.gif")
-        + ", summary.json"
-    )
+    written += [] if args.no_gif else ["paper_case.gif"]
+    print(f"wrote {args.out}/{', '.join([*written, 'summary.json'])}")
     return 0
 
 
