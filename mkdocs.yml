@@ -18,6 +18,7 @@ nav:
   - Overview: index.md
   - Environment: environment.md
   - Reference controller: reference-controller.md
+  - Minimum-time steering: optimal-control.md
   - Performance: performance.md
   - RL baselines: rl-baselines.md
   - Robustness: robustness.md

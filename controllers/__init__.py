@@ -3,7 +3,11 @@
 :class:`ThreePhaseController` is the three-phase steering controller of De Luca, Mattone
 and Oriolo (1996) (alignment, transition, contraction by iterative steering on a
 nilpotent approximation), behind stable-baselines3's ``predict`` interface.
+:class:`OptimalController` (minimum-time maneuvers tracked by TVLQR) is imported on first use,
+as it needs CasADi (``pip install underactuated-env[optimal]``).
 """
+
+from typing import Any
 
 from controllers.alignment import bang_bang_alignment, paper_terminal_law
 from controllers.nilpotent import CycleProfile, NilpotentApproximation
@@ -13,8 +17,17 @@ __all__ = [
     "ControllerConfig",
     "CycleProfile",
     "NilpotentApproximation",
+    "OptimalController",
     "PhaseRecord",
     "ThreePhaseController",
     "bang_bang_alignment",
     "paper_terminal_law",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    if name == "OptimalController":  # lazily: the core install has no CasADi
+        from controllers.optimal import OptimalController
+
+        return OptimalController
+    raise AttributeError(f"module 'controllers' has no attribute {name!r}")

@@ -196,3 +196,17 @@ def test_min_time_command_and_settle_over_t_star(tmp_path: Path) -> None:
         evaluate.load_t_star(out, evaluate.EvalConfig(policy="zero", episodes=1, seed=7))
     with pytest.raises(ValueError, match="no episode"):
         evaluate.load_t_star(out, evaluate.EvalConfig(policy="zero", episodes=2, seed=7, env_kwargs=cfg.env_kwargs))
+
+
+def test_core_imports_do_not_need_casadi() -> None:
+    """controllers and the harness import without CasADi; OptimalController loads on first use."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, controllers, training.policies, training.leaderboard, underactuated_env\n"
+        "assert 'casadi' not in sys.modules, 'casadi imported eagerly'\n"
+        "from controllers import OptimalController\n"
+        "assert 'casadi' in sys.modules and OptimalController.__name__ == 'OptimalController'\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)

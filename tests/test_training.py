@@ -129,7 +129,7 @@ def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
     (tmp_path / "ppo" / "curriculum" / "config.yaml").write_text("env_id: Underactuated2R-v0\n")
     by_suite = {suite.name: suite_policies(suite, tmp_path) for suite in SUITES}
     random_goals = dict(by_suite["random goals"])
-    assert list(random_goals)[:4] == ["reference", "paper", "zero", "random"]
+    assert list(random_goals)[:5] == ["reference", "optimal", "paper", "zero", "random"]
     assert random_goals[f"ppo:{tmp_path}/ppo/Underactuated2R-v0/model.zip"] == "Underactuated2R-v0"
     assert random_goals[f"ppo:{tmp_path}/ppo/curriculum/model.zip"] == "Underactuated2R-v0"
     assert random_goals[f"sac:{tmp_path}/sac/Underactuated2RGoal-v0/model.zip"] == "Underactuated2RGoal-v0"
@@ -145,9 +145,13 @@ def test_leaderboard_writes_one_json_per_suite_and_policy_and_one_tidy_csv(tmp_p
 
     out = tmp_path / "board"
     argv = ["--episodes", "1", "--horizon", "12", "--agents", str(tmp_path / "none"), "--out", str(out)]
-    assert leaderboard([*argv, "--workers", "1"]) == 0
+    assert leaderboard([*argv, "--workers", "1", "--policies", "reference", "paper", "zero", "random"]) == 0
+    before = (out / "random-goals" / "reference.json").read_text()
+    assert leaderboard([*argv, "--workers", "1", "--policies", "zero"]) == 0  # reruns zero, keeps the others
+    assert (out / "random-goals" / "reference.json").read_text() == before
     rows = list(csv.DictReader((out / "leaderboard.csv").open()))
     assert len(rows) == len(SUITES) * 4 and list(rows[0]) == list(COLUMNS)
+    assert [r["policy"] for r in rows[:4]] == ["reference", "paper", "zero", "random"]
     for row in rows:
         suite = next(s for s in SUITES if s.name == row["suite"])
         record = yaml.safe_load((out / suite.slug / f"{row['policy']}.json").read_text())  # JSON is YAML
@@ -156,4 +160,6 @@ def test_leaderboard_writes_one_json_per_suite_and_policy_and_one_tidy_csv(tmp_p
     assert "| random goals | `reference` |" in (out / "leaderboard.md").read_text()
     with pytest.raises(SystemExit):  # argparse's usage error, nothing written
         leaderboard(["--episodes", "0", "--out", str(tmp_path / "other")])
+    with pytest.raises(SystemExit):
+        leaderboard([*argv[:-1], str(tmp_path / "other"), "--policies", "nosuch"])
     assert not (tmp_path / "other").exists()

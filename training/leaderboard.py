@@ -1,16 +1,21 @@
 """The leaderboard: every policy on the same seeded episodes of every suite.
 
-    python -m training.leaderboard [--episodes 50] [--seed 1000] [--out results/leaderboard]
+    python -m training.leaderboard [--episodes 50] [--seed 1000] [--out results/leaderboard] \\
+        [--policies optimal ...]
 
-Runs the reference controller (improved and paper designs), the trivial baselines and
-every committed agent (``agents/<algo>/<run>/model.zip``) through ``training.evaluate`` on the
-suites of :data:`SUITES` (random goals, the paper's goal, near goals) and writes into ``--out``:
+Runs the reference controller (improved and paper designs), the minimum-time controller
+(``optimal``, when CasADi is installed), the trivial baselines and every committed agent
+(``agents/<algo>/<run>/model.zip``) through ``training.evaluate`` on the suites of :data:`SUITES`
+(random goals, the paper's goal, near goals) and writes into ``--out``:
 ``<suite>/<policy>.json`` (the evaluation: config, summary, one record per episode), one tidy
 ``leaderboard.csv`` (a row per suite and policy) and ``leaderboard.md`` (the same table). A policy
 is named by its baseline name or ``<algo>-<run>``; an agent is evaluated on the env it was trained on.
 Success = all four errors below 1e-3 (rad, rad/s) from the settling
 time to the end of a 200 s episode, settled at least 10 s before the end; the "coarse"
-column applies the same test at 0.05 (from the same rollouts).
+column applies the same test at 0.05 (from the same rollouts). ``--policies`` runs only the
+named policies (baseline names, ``<algo>-<run>`` names or specs); the table then shows every stored
+evaluation in ``--out`` made with the same episodes, seed and horizon, so adding one policy does
+not rerun the others.
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ from __future__ import annotations
 import argparse
 import csv
 import io
+import json
 import math
 import shlex
 import sys
@@ -30,7 +36,7 @@ from underactuated_env.io import atomic_write_text
 
 __all__ = ["SUITES", "Suite", "committed_agents", "main", "policy_name", "suite_policies"]
 
-BASELINES = ("reference", "paper", "zero", "random")
+BASELINES = ("reference", "optimal", "paper", "zero", "random")
 GOAL_ENV_ID = "Underactuated2RGoal-v0"
 
 
@@ -81,13 +87,19 @@ def suite_policies(suite: Suite, agents: Path) -> list[tuple[str, str]]:
     Agents trained on the goal variant run on it with the suite's kwargs (same episodes as
     ``Underactuated2R-v0``), so they join the suites of that env id.
     """
-    out = [(spec, suite.env_id) for spec in BASELINES]
+    out = [(spec, suite.env_id) for spec in BASELINES if spec != "optimal" or _has_casadi()]
     for algo, env_id, path in committed_agents(agents):
         if env_id == suite.env_id:
             out.append((f"{algo}:{path}", env_id))
         elif env_id == GOAL_ENV_ID and suite.env_id == "Underactuated2R-v0":
             out.append((f"{algo}:{path}", GOAL_ENV_ID))
     return out
+
+
+def _has_casadi() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("casadi") is not None
 
 
 def policy_name(spec: str) -> str:
@@ -113,6 +125,27 @@ COLUMNS = (
 """The tidy CSV's columns: one row per suite and policy; times [s], success rates in [0, 1]."""
 
 
+def stored_results(
+    out: Path, episodes: int, seed: int, horizon: float
+) -> list[tuple[Suite, str, dict[str, Any], dict[str, Any]]]:
+    """``(suite, policy name, config, summary)`` of every ``out/<suite>/<policy>.json`` made with these
+    episodes, seed and horizon: baselines first (in :data:`BASELINES` order), then agents by name."""
+    found = []
+    for suite in SUITES:
+        for path in sorted((out / suite.slug).glob("*.json")):
+            try:
+                data = json.loads(path.read_text())
+                cfg, summary = data["config"], data["summary"]
+            except (OSError, ValueError, KeyError):
+                continue  # not an evaluation file
+            if (cfg.get("episodes"), cfg.get("seed"), cfg.get("horizon")) != (episodes, seed, horizon):
+                continue
+            name = path.stem
+            rank = BASELINES.index(name) if name in BASELINES else len(BASELINES)
+            found.append((SUITES.index(suite), rank, name, suite, cfg, summary))
+    return [(suite, name, cfg, summary) for _, _, name, suite, cfg, summary in sorted(found, key=lambda f: f[:3])]
+
+
 def _fmt(value: Any, unit: str = "") -> str:
     return "-" if value is None else f"{value:.1f}{unit}"
 
@@ -125,6 +158,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--agents", type=Path, default=Path("agents"), help="folder of agents/<algo>/<run>/model.zip")
     parser.add_argument("--out", type=Path, default=Path("results/leaderboard"), help="output folder")
     parser.add_argument("--workers", type=int, default=2, help="processes per evaluation")
+    parser.add_argument(
+        "--policies", nargs="+", default=None, help="run only these (names or specs); the table keeps the others"
+    )
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error(f"--episodes must be >= 1, got {args.episodes}")
@@ -132,33 +168,40 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--workers must be >= 1, got {args.workers}")
     if not (math.isfinite(args.horizon) and args.horizon > 10.0):
         parser.error(f"--horizon must be a finite number of seconds > 10 (the hold), got {args.horizon}")
+    runs = [(suite, spec, env_id) for suite in SUITES for spec, env_id in suite_policies(suite, args.agents)]
+    if args.policies is not None:
+        wanted = set(args.policies)
+        runs = [r for r in runs if r[1] in wanted or policy_name(r[1]) in wanted]
+        unknown = wanted - {r[1] for r in runs} - {policy_name(r[1]) for r in runs}
+        if unknown:
+            parser.error(f"--policies: no baseline or committed agent named {sorted(unknown)}")
+    for suite, spec, env_id in runs:
+        cfg = EvalConfig(
+            policy=spec,
+            env_id=env_id,
+            episodes=args.episodes,
+            seed=args.seed,
+            horizon=args.horizon,
+            env_kwargs=dict(suite.env_kwargs),
+        )
+        summary, records = evaluate(cfg, workers=args.workers)
+        write_json(args.out / suite.slug / f"{policy_name(spec)}.json", cfg, summary, records)
+        print(f"{suite.name}: {policy_name(spec)} {summary['success_rate']:.0%}", flush=True)
     rows: list[str] = []
     tidy = io.StringIO()
     writer = csv.writer(tidy)
     writer.writerow(COLUMNS)
-    for suite in SUITES:
-        for spec, env_id in suite_policies(suite, args.agents):
-            cfg = EvalConfig(
-                policy=spec,
-                env_id=env_id,
-                episodes=args.episodes,
-                seed=args.seed,
-                horizon=args.horizon,
-                env_kwargs=dict(suite.env_kwargs),
-            )
-            summary, records = evaluate(cfg, workers=args.workers)
-            name = policy_name(spec)
-            write_json(args.out / suite.slug / f"{name}.json", cfg, summary, records)
-            writer.writerow(
-                [suite.name, name, spec, env_id, args.episodes, args.seed, *(summary[k] for k in COLUMNS[6:])]
-            )
-            rows.append(
-                f"| {suite.name} | `{name}` | {summary['success_rate']:.0%} "
-                f"| {_fmt(summary['settling_time_median'], ' s')} "
-                f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
-                f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
-            )
-            print(rows[-1], flush=True)
+    for suite, name, cfg_stored, summary in stored_results(args.out, args.episodes, args.seed, args.horizon):
+        writer.writerow(
+            [suite.name, name, cfg_stored["policy"], cfg_stored["env_id"], args.episodes, args.seed]
+            + [summary[k] for k in COLUMNS[6:]]
+        )
+        rows.append(
+            f"| {suite.name} | `{name}` | {summary['success_rate']:.0%} "
+            f"| {_fmt(summary['settling_time_median'], ' s')} "
+            f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
+            f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
+        )
     command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.leaderboard", *(argv or sys.argv[1:])])
     table = "\n".join(
         [

@@ -212,6 +212,12 @@ class MinTimeSolver:
         options = [_nearest_turns(float(s[i]), float(g[i])) for i in range(2)]
         return [np.array([options[0][i], options[1][j]]) for i, j in self.config.turns]
 
+    @staticmethod
+    def nearest_representative(state: ArrayLike, goal: ArrayLike) -> FloatArray:
+        """The goal angles + whole turns nearest to the state's angles [rad]."""
+        s, g = np.asarray(state, dtype=np.float64), np.asarray(goal, dtype=np.float64)
+        return np.array([_nearest_turns(float(s[i]), float(g[i]))[0] for i in range(2)])
+
     def solve(
         self,
         state: ArrayLike,

@@ -193,8 +193,10 @@ class OptimalController:
             # the same goal turn as the old plan, in the frame of the observed (wrapped) angles
             planned = track.maneuver.states[track.cursor, :2]
             reps = [track.maneuver.goal_angles - planned - wrap_angle(x[:2] - planned) + x[:2]]
-        elif durations is not None:
-            guesses = [(T, u) for T in durations for _, u in solver.initial_guesses()[: len(solver.config.profiles)]]
+        elif durations is not None:  # a small correction: the nearest turn, the first two profiles
+            profiles = solver.initial_guesses()[: min(2, len(solver.config.profiles))]
+            guesses = [(T, u) for T in durations for _, u in profiles]
+            reps = [solver.nearest_representative(x, track.goal)]
         try:
             m = solver.solve(x, track.goal, guesses, reps)
         except RuntimeError:
