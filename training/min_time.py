@@ -30,7 +30,7 @@ from training.evaluate import parse_key_values
 from training.workers import worker_pool
 from underactuated_env.io import atomic_write_text
 
-__all__ = ["main", "min_times"]
+__all__ = ["main", "min_times", "summarize"]
 
 
 def _solve_episodes(
@@ -91,25 +91,37 @@ def min_times(
         with worker_pool(workers) as pool:
             parts = list(pool.map(_solve_episodes, [env_id] * workers, [kwargs] * workers, chunks, [starts] * workers))
         records = sorted((r for part in parts for r in part), key=lambda r: r["seed"])
+    config = {"env_id": env_id, "episodes": episodes, "seed": seed, "env_kwargs": kwargs, "starts": starts}
+    return {"config": config, "summary": summarize(records), "episodes": records}
+
+
+def summarize(records: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """Medians and 90th percentiles of ``T*`` [s] and of the solve time [s], and the multi-start spread:
+    the fraction of converged starts that land within 1% of the best, and the median local optimum
+    over the best (1.0 if every start finds the same optimum)."""
     solved = [r for r in records if r["t_star"] is not None]
     t = np.array([r["t_star"] for r in solved])
     secs = np.array([r["seconds"] for r in records])
-    spread = np.array([r["local_optima"][1] / r["t_star"] - 1 if len(r["local_optima"]) > 1 else 0 for r in solved])
-    summary = {
-        "episodes": episodes,
+
+    def stat(values: Any, q: float) -> float | None:
+        return float(np.percentile(values, q)) if len(values) else None
+
+    within = [r["starts_within_1pct"] / len(r["local_optima"]) for r in solved]
+    spread = [float(np.median(r["local_optima"])) / r["t_star"] for r in solved]
+    return {
+        "episodes": len(records),
         "solved": len(solved),
-        "t_star_median": float(np.median(t)) if len(t) else None,
-        "t_star_p90": float(np.percentile(t, 90)) if len(t) else None,
+        "t_star_median": stat(t, 50),
+        "t_star_p90": stat(t, 90),
         "t_star_min": float(t.min()) if len(t) else None,
         "t_star_max": float(t.max()) if len(t) else None,
         "landing_error_max": max((r["landing_error"] for r in solved), default=None),
-        "starts_within_1pct_median": float(np.median([r["starts_within_1pct"] for r in solved])) if solved else None,
-        "second_optimum_gap_median": float(np.median(spread)) if len(spread) else None,
-        "seconds_per_episode_median": float(np.median(secs)),
-        "seconds_per_episode_p90": float(np.percentile(secs, 90)),
+        "starts_within_1pct_fraction_median": stat(within, 50),
+        "median_optimum_over_best_median": stat(spread, 50),
+        "median_optimum_over_best_p90": stat(spread, 90),
+        "seconds_per_episode_median": stat(secs, 50),
+        "seconds_per_episode_p90": stat(secs, 90),
     }
-    config = {"env_id": env_id, "episodes": episodes, "seed": seed, "env_kwargs": kwargs, "starts": starts}
-    return {"config": config, "summary": summary, "episodes": records}
 
 
 def main(argv: list[str] | None = None) -> int:
