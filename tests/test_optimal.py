@@ -210,3 +210,26 @@ def test_core_imports_do_not_need_casadi() -> None:
         "assert 'casadi' in sys.modules and OptimalController.__name__ == 'OptimalController'\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_min_time_summary_states_the_multi_start_spread() -> None:
+    from training.min_time import summarize
+
+    def record(optima: list[float], seconds: float) -> dict[str, object]:
+        best = min(optima)
+        within = sum(t <= 1.01 * best for t in optima)
+        return {
+            "t_star": best,
+            "local_optima": optima,
+            "starts_within_1pct": within,
+            "landing_error": 1e-9,
+            "seconds": seconds,
+        }
+
+    failed = {"t_star": None, "seconds": 5.0}
+    s = summarize([record([2.0, 2.01, 4.0], 10.0), record([3.0, 3.0, 3.0], 20.0), failed])
+    assert (s["episodes"], s["solved"]) == (3, 2)
+    assert s["t_star_median"] == 2.5 and (s["t_star_min"], s["t_star_max"]) == (2.0, 3.0)
+    assert s["starts_within_1pct_fraction_median"] == pytest.approx((2 / 3 + 1.0) / 2)
+    assert s["median_optimum_over_best_median"] == pytest.approx((2.01 / 2.0 + 1.0) / 2)
+    assert s["seconds_per_episode_median"] == 10.0
