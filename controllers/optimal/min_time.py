@@ -180,9 +180,10 @@ class MinTimeSolver:
                 found.append(sol)
         return sorted(found, key=lambda s: s.T)
 
-    def resample(self, u: FloatArray) -> FloatArray:
-        """A piecewise-constant input ``u (m,)`` on equal intervals, resampled onto ``intervals`` of them."""
-        N = self.config.intervals
+    def resample(self, u: FloatArray, intervals: int | None = None) -> FloatArray:
+        """A piecewise-constant input ``u (m,)`` on equal intervals, resampled onto ``intervals`` of them
+        (default: the free-time stage's ``config.intervals``)."""
+        N = self.config.intervals if intervals is None else intervals
         t = (np.arange(N) + 0.5) / N
         return np.asarray(u, dtype=np.float64)[np.minimum((t * len(u)).astype(int), len(u) - 1)]
 
@@ -193,9 +194,7 @@ class MinTimeSolver:
         xg = np.concatenate([finite_vector("goal_angles", goal_angles, 2), [0.0, 0.0]])
         n0 = max(1, math.ceil(warm.T / self.dt - 1e-9))
         for n in range(n0, n0 + self.config.extra_periods + 1):
-            # the free-time input, stretched onto n periods, and its rollout as the guess
-            t = (np.arange(n) + 0.5) / n
-            u = warm.u[np.minimum((t * len(warm.u)).astype(int), len(warm.u) - 1)]
+            u = self.resample(warm.u, n)  # the free-time input stretched onto n periods, rolled out as the guess
             nlp = self._grid.get(n)
             if nlp is None:
                 nlp = self._grid[n] = GridNLP(self.K, n, self.dt, self.u_bound, self.v_bound, self.grid_substeps)
