@@ -10,9 +10,23 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from underactuated_env.params import MAX_K
 from underactuated_env.task import OBS_DIM
+from underactuated_env.validation import positive_finite
 
-__all__ = ["checked_observation", "episode_starts", "observation_limit"]
+__all__ = ["checked_arm", "checked_observation", "episode_starts", "observation_limit"]
+
+
+def checked_arm(K: Any, dt: Any, u_max: Any, max_velocity: Any) -> tuple[float, float, float, float]:
+    """``(K, dt, u_max, max_velocity)`` as floats, each a finite number > 0 and ``K <= MAX_K`` (as the env).
+
+    Raises:
+        ValueError: naming the first argument that is not.
+    """
+    K = positive_finite("K", K)
+    if K > MAX_K:
+        raise ValueError(f"K must be at most {MAX_K:g} (the largest an arm realizes), got {K!r}")
+    return K, positive_finite("dt", dt), positive_finite("u_max", u_max), positive_finite("max_velocity", max_velocity)
 
 
 def observation_limit(max_velocity: float) -> float:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -273,3 +274,80 @@ def test_robustness_refuses_bad_flags_and_two_policies_sharing_an_output(
     assert robustness([*base, "--policies", f"ppo:{ppo}", f"ppo:./{ppo}"]) == 2
     assert "share an output file" in capsys.readouterr().err
     assert not (tmp_path / "rb").exists()
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"dt": 1e-320}, "dt must be at least"),
+        ({"dt": 1e300}, "substeps"),
+        ({"impulse_magnitude": 1e300, "impulse_count": 1}, "substeps"),
+    ],
+)
+def test_periods_and_impulses_out_of_reach_are_refused_by_name(kwargs: dict[str, Any], match: str) -> None:
+    with pytest.raises(ValueError, match=match):
+        Underactuated2REnv(**kwargs)
+
+
+@pytest.mark.parametrize(
+    "action", [np.array([True]), np.array([1 + 0j]), ["0.5"], np.array([0.5 + 0.5j], dtype=np.complex64)]
+)
+def test_bool_complex_and_string_actions_are_refused_and_change_nothing(action: object) -> None:
+    env = Underactuated2REnv(actuator_noise=0.1, action_delay=1)
+    env.reset(seed=3)
+    state, rng = env.state.copy(), env.np_random.bit_generator.state
+    with pytest.raises(ValueError, match="action"):
+        env.step(action)
+    assert np.array_equal(env.state, state) and env.np_random.bit_generator.state == rng
+    venv = Underactuated2RVectorEnv(num_envs=2)
+    venv.reset(seed=3)
+    vstate = venv.state.copy()
+    with pytest.raises(ValueError, match="actions"):
+        venv.step(np.repeat(np.asarray(action).reshape(1, 1), 2, axis=0))
+    assert np.array_equal(venv.state, vstate)
+
+
+@pytest.mark.parametrize("seed", [-1, 1.5, "0", True, np.float64(2.0)])
+def test_bad_reset_seeds_are_refused_before_the_generator_changes(seed: object) -> None:
+    env = Underactuated2REnv()
+    env.reset(seed=5)
+    state, rng = env.state.copy(), env.np_random.bit_generator.state
+    with pytest.raises(ValueError, match="seed"):
+        env.reset(seed=seed)  # type: ignore[arg-type]
+    assert np.array_equal(env.state, state) and env.np_random.bit_generator.state == rng
+    venv = Underactuated2RVectorEnv(num_envs=3)
+    venv.reset(seed=5)
+    states = [r.bit_generator.state for r in venv._rngs]
+    for bad in (seed, [0, 1, seed], [0, 1]):
+        with pytest.raises(ValueError, match="seed"):
+            venv.reset(seed=bad)  # type: ignore[arg-type]
+    assert [r.bit_generator.state for r in venv._rngs] == states
+    env.reset(seed=np.int64(7))  # numpy integers are seeds
+    venv.reset(seed=[np.int64(1), None, 2])
+
+
+def test_huge_observation_noise_keeps_the_observation_in_its_space_without_overflow() -> None:
+    env = Underactuated2REnv(observation_noise=1e300)
+    obs, _ = env.reset(seed=0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no float32 overflow on the way
+        for _ in range(3):
+            obs, *_ = env.step(np.array([0.5], dtype=np.float32))
+            assert env.observation_space.contains(obs)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [({"K": True}, "K"), ({"K": 1e300}, "K must be at most"), ({"dt": 0.0}, "dt"), ({"u_max": "10"}, "u_max")],
+)
+def test_controllers_refuse_arms_the_env_refuses(kwargs: dict[str, Any], name: str) -> None:
+    from controllers import ThreePhaseController
+
+    args = {"K": 0.5, "dt": 0.025, "u_max": 10.0, **kwargs}
+    with pytest.raises(ValueError, match=name):
+        ThreePhaseController(**args)
+    pytest.importorskip("casadi")
+    from controllers import OptimalController
+
+    with pytest.raises(ValueError, match=name):
+        OptimalController(max_velocity=10.0, **args)

@@ -36,6 +36,7 @@ import gymnasium as gym
 import numpy as np
 
 import underactuated_env
+from training import cli
 from training.policies import load_policy
 from training.workers import worker_pool
 from underactuated_env.evaluation import Trajectory, rollout_batch, settling_time
@@ -284,21 +285,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--t-star", default=None, help="training.min_time results for these episodes (settle / T*)")
     args = parser.parse_args(argv)
     try:
-        if args.episodes < 1 or args.batch_size < 1:
-            raise ValueError(f"--episodes and --batch-size must be >= 1, got {args.episodes}, {args.batch_size}")
+        cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
+        cli.count("--batch-size", args.batch_size, cli.MAX_EPISODES)
+        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        cli.seed("--seed", args.seed, span=args.episodes)
         if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
             raise ValueError(f"need horizon > hold >= 0, got horizon={args.horizon}, hold={args.hold}")
-        for flag in ("angle_tolerance", "velocity_tolerance"):
-            value = getattr(args, flag)
-            if not (math.isfinite(value) and value > 0):
-                raise ValueError(f"--{flag.replace('_', '-')} must be a finite number > 0, got {value}")
-        if args.workers < 1:
-            raise ValueError(f"--workers must be >= 1, got {args.workers}")
+        cli.positive("--angle-tolerance", args.angle_tolerance)
+        cli.positive("--velocity-tolerance", args.velocity_tolerance)
         known = (*underactuated_env.ENV_IDS, underactuated_env.GOAL_ENV_ID)
         if args.env_id not in known:
             raise ValueError(f"--env-id must be one of {', '.join(known)}, got {args.env_id!r}")
-        if args.out.suffix != ".json":
-            raise ValueError(f"--out must name a .json file (a .csv is written beside it), got {args.out}")
+        cli.writable_file("--out", args.out, (".json",))
+        cli.writable_file("--out", args.out.with_suffix(".csv"))
         cfg = EvalConfig(
             policy=args.policy,
             env_id=args.env_id,

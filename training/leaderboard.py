@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from training import cli
 from training.evaluate import EvalConfig, evaluate, write_json
 from underactuated_env.io import atomic_write_text
 
@@ -162,12 +163,16 @@ def main(argv: list[str] | None = None) -> int:
         "--policies", nargs="+", default=None, help="run only these (names or specs); the table keeps the others"
     )
     args = parser.parse_args(argv)
-    if args.episodes < 1:
-        parser.error(f"--episodes must be >= 1, got {args.episodes}")
-    if args.workers < 1:
-        parser.error(f"--workers must be >= 1, got {args.workers}")
-    if not (math.isfinite(args.horizon) and args.horizon > 10.0):
-        parser.error(f"--horizon must be a finite number of seconds > 10 (the hold), got {args.horizon}")
+    try:
+        cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
+        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        cli.seed("--seed", args.seed, span=args.episodes)
+        if not (math.isfinite(args.horizon) and args.horizon > 10.0):
+            raise ValueError(f"--horizon must be a finite number of seconds > 10 (the hold), got {args.horizon}")
+        cli.existing_folder("--agents", args.agents)
+        cli.writable_folder("--out", args.out)
+    except ValueError as err:
+        parser.error(str(err))
     runs = [(suite, spec, env_id) for suite in SUITES for spec, env_id in suite_policies(suite, args.agents)]
     if args.policies is not None:
         wanted = set(args.policies)

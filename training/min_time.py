@@ -26,6 +26,7 @@ import gymnasium as gym
 import numpy as np
 
 import underactuated_env
+from training import cli
 from training.evaluate import parse_key_values
 from training.workers import worker_pool
 from underactuated_env.io import atomic_write_text
@@ -138,12 +139,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     try:
-        if args.episodes < 1 or args.workers < 1:
-            raise ValueError(f"--episodes and --workers must be >= 1, got {args.episodes}, {args.workers}")
+        cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
+        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        cli.seed("--seed", args.seed, span=args.episodes)
         if args.env_id not in underactuated_env.ENV_IDS:
             raise ValueError(f"--env-id must be one of {', '.join(underactuated_env.ENV_IDS)}, got {args.env_id!r}")
-        if args.out.suffix != ".json":
-            raise ValueError(f"--out must name a .json file, got {args.out}")
+        cli.writable_file("--out", args.out, (".json",))
         kwargs = parse_key_values(args.env_kwargs)
         gym.make(args.env_id, **kwargs).close()  # the arguments, checked before any solve
         try:
@@ -152,8 +153,11 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError(f"T* needs CasADi: pip install 'underactuated-env[optimal]' ({err})") from None
         starts: dict[str, Any] = {}
         if args.durations is not None:
-            if not all(math.isfinite(d) and d > 0 for d in args.durations):
-                raise ValueError(f"--durations must be finite numbers > 0, got {args.durations}")
+            from controllers.optimal import MinTimeConfig
+
+            T_max = MinTimeConfig().T_max
+            if not all(math.isfinite(d) and 0 < d <= T_max for d in args.durations):
+                raise ValueError(f"--durations must be finite numbers in (0, {T_max:g}] s, got {args.durations}")
             starts["durations"] = tuple(args.durations)
         if args.profiles is not None:
             from controllers.optimal.min_time import check_profile

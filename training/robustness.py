@@ -33,6 +33,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from training import cli
 from training.evaluate import EvalConfig, _run_episodes, summarize
 from training.leaderboard import committed_agents, policy_name
 from training.workers import worker_pool
@@ -275,8 +276,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("results/robustness_benchmark"))
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args(argv)
-    if args.episodes < 1 or args.workers < 1 or not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
-        print("error: need --episodes >= 1, --workers >= 1 and a finite --horizon > --hold >= 0", file=sys.stderr)
+    try:
+        cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
+        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        cli.seed("--seed", args.seed, span=args.episodes)
+        if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
+            raise ValueError(f"need a finite --horizon > --hold >= 0, got {args.horizon} and {args.hold}")
+        if args.policies is None:
+            cli.existing_folder("--agents", args.agents)
+        if args.categories == []:
+            raise ValueError("--categories needs at least one name when given")
+        cli.writable_folder("--out", args.out)
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
         return 2
     if args.policies is None:
         policies = default_policies(args.agents)

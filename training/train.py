@@ -15,6 +15,7 @@ checkpoints in ``checkpoints/`` and periodic evaluations (mean return and succes
 from __future__ import annotations
 
 import argparse
+import math
 import shlex
 import signal
 import sys
@@ -28,6 +29,7 @@ import yaml
 from stable_baselines3.common.callbacks import BaseCallback
 
 import underactuated_env  # noqa: F401  (registers the envs)
+from training import cli
 from training.evaluate import parse_key_values
 from underactuated_env.io import atomic_path, atomic_write_text
 from underactuated_env.wrappers import load_wrapper
@@ -35,6 +37,10 @@ from underactuated_env.wrappers import load_wrapper
 __all__ = ["ALGOS", "TrainConfig", "load_defaults", "main", "train"]
 
 ALGOS = ("ppo", "sac", "td3")
+MAX_TIMESTEPS = 10**10
+"""Most env steps (and largest step interval) a run takes."""
+EVAL_SEED_OFFSET = 10_000
+"""The evaluation env is seeded ``seed + EVAL_SEED_OFFSET``."""
 HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
 _ZOO_KEYS = (
     "n_envs",
@@ -94,11 +100,15 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
     hyper.update(parse_key_values(args.hyperparams))
     env_kwargs = dict(defaults.get("env_kwargs") or {})
     env_kwargs.update(parse_key_values(args.env_kwargs))
-    if args.total_timesteps < 1:
-        raise ValueError(f"--total-timesteps must be >= 1, got {args.total_timesteps}")
-    n_envs = int(args.n_envs if args.n_envs is not None else defaults.get("n_envs", 1))
-    if n_envs < 1:
-        raise ValueError(f"--n-envs must be >= 1, got {n_envs}")
+    cli.count("--total-timesteps", args.total_timesteps, MAX_TIMESTEPS)
+    n_envs = cli.count("--n-envs", int(args.n_envs if args.n_envs is not None else defaults.get("n_envs", 1)), 1024)
+    cli.seed("--seed", args.seed, span=EVAL_SEED_OFFSET + 1)
+    cli.count("--eval-freq", args.eval_freq, MAX_TIMESTEPS)
+    cli.count("--eval-episodes", args.eval_episodes, 100_000)
+    cli.count("--checkpoint-freq", args.checkpoint_freq, MAX_TIMESTEPS)
+    cli.count("--torch-threads", args.torch_threads, cli.MAX_WORKERS)
+    cli.writable_folder("--out", args.out)
+    _check_hyperparams(hyper)
     wrapper = args.env_wrapper if args.env_wrapper is not None else defaults.get("env_wrapper")
     wrapper = None if wrapper in (None, "", "none") else str(wrapper)
     if wrapper is not None:
@@ -127,6 +137,54 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         torch_threads=int(args.torch_threads),
         command=" ".join(shlex.quote(a) for a in ["python", "-m", "training.train", *sys.argv[1:]]),
     )
+
+
+_UNIT_INTERVAL = ("gamma", "gae_lambda", "tau")
+_POSITIVE = ("learning_rate", "clip_range", "max_grad_norm", "target_policy_noise", "target_noise_clip")
+_COUNTS = ("n_steps", "batch_size", "n_epochs", "buffer_size", "policy_delay")
+
+
+def _check_hyperparams(hyper: dict[str, Any]) -> None:
+    """Refuse out-of-range values of the common hyperparameters by name (SB3 would assert, or train on NaN)."""
+    for key, value in hyper.items():
+        number = isinstance(value, int | float) and not isinstance(value, bool)
+        if key in _UNIT_INTERVAL and not (number and 0 < value <= 1):
+            raise ValueError(f"--hyperparams {key} must be a number in (0, 1], got {value!r}")
+        if key in _POSITIVE and not (number and math.isfinite(value) and value > 0):
+            raise ValueError(f"--hyperparams {key} must be a finite number > 0, got {value!r}")
+        if key in _COUNTS and not (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
+            raise ValueError(f"--hyperparams {key} must be an int >= 1, got {value!r}")
+
+
+def check_buildable(cfg: TrainConfig) -> None:
+    """Build the env and the model once (one env, nothing trained or written), so that an unknown env
+    argument or hyperparameter fails before the run starts.
+
+    Raises:
+        ValueError: naming what SB3 or the env refused.
+    """
+    import stable_baselines3 as sb3
+    from stable_baselines3.common.env_util import make_vec_env
+
+    wrapper = None if cfg.env_wrapper is None else load_wrapper(cfg.env_wrapper)
+    try:
+        venv = make_vec_env(
+            f"underactuated_env:{cfg.env_id}", n_envs=1, env_kwargs=cfg.env_kwargs, wrapper_class=wrapper
+        )
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"--env-kwargs {cfg.env_kwargs}: {err}") from None
+    try:
+        getattr(sb3, cfg.algo.upper())(
+            cfg.policy,
+            venv,
+            device="cpu",
+            verbose=0,
+            **_constructor_kwargs(cfg, int(np.prod(venv.action_space.shape or (1,)))),
+        )
+    except Exception as err:  # SB3 raises TypeError, ValueError or AssertionError; a bad expression anything
+        raise ValueError(f"--hyperparams {cfg.hyperparams}: {type(err).__name__}: {err}") from None
+    finally:
+        venv.close()
 
 
 def parse_curriculum(value: Any) -> dict[str, Any]:
@@ -265,7 +323,9 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
         env_id, n_envs=cfg.n_envs, seed=cfg.seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls, wrapper_class=wrapper
     )
     # the evaluations use the benchmark's goal distribution, whatever the curriculum
-    eval_env = make_vec_env(env_id, n_envs=1, seed=cfg.seed + 10_000, env_kwargs=cfg.env_kwargs, wrapper_class=wrapper)
+    eval_env = make_vec_env(
+        env_id, n_envs=1, seed=cfg.seed + EVAL_SEED_OFFSET, env_kwargs=cfg.env_kwargs, wrapper_class=wrapper
+    )
     if cfg.normalize:
         gamma = float(cfg.hyperparams.get("gamma", 0.99))
         venv = VecNormalize(venv, gamma=gamma)
@@ -354,6 +414,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         cfg = resolve(args)
+        check_buildable(cfg)
     except (ValueError, gym.error.Error, yaml.YAMLError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

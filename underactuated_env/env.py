@@ -17,7 +17,9 @@ from underactuated_env.params import DEFAULT_K, ArmParameters
 from underactuated_env.rendering import ArmRenderer
 from underactuated_env.task import OBS_DIM, Task, clip_action, encode_one, scale_start_and_goal, state_to_obs
 from underactuated_env.validation import (
+    action_array,
     boolean,
+    check_seed,
     check_step_bounds,
     finite_vector,
     nonnegative_finite,
@@ -354,7 +356,8 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[NDArray[np.float32], dict[str, Any]]:
-        options = {} if options is None else options  # every check before the generator is touched
+        seed = check_seed("seed", seed)  # every check before the generator is touched
+        options = {} if options is None else options
         if not isinstance(options, dict):
             raise ValueError(f"options must be a dict, got {type(options).__name__}")
         unknown = set(options) - {"state", "goal"}
@@ -411,10 +414,10 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return state_to_obs(noisy, self.goal, self.max_velocity)
 
     def step(self, action: ArrayLike) -> tuple[NDArray[np.float32], SupportsFloat, bool, bool, dict[str, Any]]:
-        if type(action) is np.ndarray and action.shape == (1,):  # the common case, without a conversion
+        if type(action) is np.ndarray and action.shape == (1,) and action.dtype.kind == "f":  # the common case
             a0 = float(action[0])
         else:
-            a = np.asarray(action, dtype=np.float64)
+            a = action_array("action", action)
             if a.shape != (1,):
                 raise ValueError(f"action must have shape (1,), got shape {a.shape}: {action!r}")
             a0 = float(a[0])

@@ -17,9 +17,15 @@ if TYPE_CHECKING:
 MAX_SUBSTEPS = 10_000
 """Most integrator substeps one step may need (the env's constructor refuses settings that need more)."""
 
+MIN_DT = 1e-6
+"""Shortest control period [s] the env accepts (shorter ones only add rounding; ``1 / dt`` must stay finite)."""
+
 __all__ = [
     "MAX_SUBSTEPS",
+    "MIN_DT",
+    "action_array",
     "boolean",
+    "check_seed",
     "check_step_bounds",
     "finite_vector",
     "nonnegative_finite",
@@ -69,6 +75,23 @@ def nonnegative_int(name: str, value: Any, maximum: int | None = None) -> int:
     return int(value)
 
 
+def check_seed(name: str, seed: Any) -> int | None:
+    """``seed`` as an int if it is ``None`` or an integer >= 0 (a Python or numpy one, not a bool)."""
+    if seed is None:
+        return None
+    if isinstance(seed, bool | np.bool_) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise ValueError(f"{name} must be None or an int >= 0, got {seed!r} of type {type(seed).__name__}")
+    return int(seed)
+
+
+def action_array(name: str, value: Any) -> NDArray[np.float64]:
+    """``value`` as a float64 array if it holds real numbers (ints or floats; not bools, strings or complex)."""
+    raw = np.asarray(value) if not isinstance(value, str | bytes) else np.asarray(None)
+    if raw.dtype.kind not in "iuf":
+        raise ValueError(f"{name} must hold real numbers, got {value!r} (dtype {raw.dtype})")
+    return raw.astype(np.float64)
+
+
 def finite_vector(name: str, value: Any, length: int) -> NDArray[np.float64]:
     raw = np.asarray(value) if not isinstance(value, str | bytes) else np.asarray(None)
     if raw.dtype.kind not in "iuf":  # bools, strings, complex and objects are not coordinates
@@ -87,7 +110,10 @@ def check_step_bounds(K: float, dt: float, u_max: float, max_velocity: float, d:
     The fastest state a step starts from is at the velocity bound; from there one period needs
     :func:`integrator.substeps_for` substeps (more with friction), at most :data:`MAX_SUBSTEPS`.
     """
-    speed = max_velocity + u_max * dt
+    if dt < MIN_DT:
+        raise ValueError(f"dt must be at least {MIN_DT:g} s, got {dt!r}")
+    # the fastest a step can start from: the bound, one period of input, and every impulse at once
+    speed = max_velocity + u_max * dt + d.impulse_count * d.impulse_magnitude
     u_abs = u_max + 10.0 * d.actuator_noise  # the noise's far tail
     K_max = max(K, d.plant_K_range[1] if d.plant_K_range else K)
     omega = max(1.0, K_max) * speed + 2.0 * math.sqrt(K_max * u_abs)  # integrator.substeps_for's rate
@@ -95,7 +121,7 @@ def check_step_bounds(K: float, dt: float, u_max: float, max_velocity: float, d:
     if not n <= MAX_SUBSTEPS:
         raise ValueError(
             f"K={K}, dt={dt}, u_max={u_max}, max_velocity={max_velocity} (and the disturbances) would need "
-            f"{math.ceil(n):g} integrator substeps per step, more than {MAX_SUBSTEPS}: choose a smaller dt, u_max, "
+            f"{n:.3g} integrator substeps per step, more than {MAX_SUBSTEPS}: choose a smaller dt, u_max, "
             "max_velocity or K"
         )
     worst = (

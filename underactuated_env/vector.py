@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from underactuated_env import dynamics, integrator
 from underactuated_env.env import Underactuated2REnv
 from underactuated_env.task import clip_action, state_to_obs
-from underactuated_env.validation import nonnegative_int
+from underactuated_env.validation import action_array, check_seed, nonnegative_int
 
 __all__ = ["Underactuated2RVectorEnv"]
 
@@ -116,10 +116,8 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         ``options`` may hold ``"state"`` ``(N, 4)`` or ``(4,)`` and ``"goal"`` ``(N, 2)`` or ``(2,)``.
         """
         values = self._reset_options(options)  # every check before anything changes
-        if seed is not None:
-            seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed)
-            if len(seeds) != self.num_envs:
-                raise ValueError(f"need {self.num_envs} seeds, got {len(seeds)}")
+        seeds = self._reset_seeds(seed)
+        if seeds is not None:
             self._rngs = [seeding.np_random(s)[0] for s in seeds]
         self._draw(np.arange(self.num_envs))
         if "state" in values:
@@ -130,6 +128,20 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.goal = dynamics.wrap_angle(self.goal)
         self._needs_reset[:] = False
         return self._obs(), {}
+
+    def _reset_seeds(self, seed: Any) -> list[int | None] | None:
+        """``seed`` as one seed per sub-env (``seed + i`` from an int), checked, without side effects."""
+        if seed is None:
+            return None
+        if isinstance(seed, int | np.integer) and not isinstance(seed, bool | np.bool_):
+            first = check_seed("seed", seed)
+            assert first is not None
+            return [first + i for i in range(self.num_envs)]
+        if not isinstance(seed, list | tuple):
+            raise ValueError(f"seed must be None, an int >= 0 or a list of {self.num_envs} of them, got {seed!r}")
+        if len(seed) != self.num_envs:
+            raise ValueError(f"seed must list one seed per sub-env ({self.num_envs}), got {len(seed)}")
+        return [check_seed(f"seed[{i}]", s) for i, s in enumerate(seed)]
 
     def _reset_options(self, options: dict[str, Any] | None) -> dict[str, NDArray[np.float64]]:
         """``options["state"]`` as ``(N, 4)`` and ``options["goal"]`` as ``(N, 2)``, checked, without side effects."""
@@ -161,7 +173,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
     def step(
         self, actions: ArrayLike
     ) -> tuple[NDArray[np.float32], NDArray[Any], NDArray[Any], NDArray[Any], dict[str, Any]]:
-        a = np.asarray(actions, dtype=np.float64)
+        a = actions if type(actions) is np.ndarray and actions.dtype == np.float64 else action_array("actions", actions)
         if a.shape != (self.num_envs, 1):
             raise ValueError(f"actions must have shape ({self.num_envs}, 1), got {a.shape}")
         if not np.all(np.isfinite(a)):

@@ -4,13 +4,26 @@ Per env: at the first observation (and whenever the goal changes) it plans a min
 maneuver on the env's grid (:class:`~controllers.optimal.min_time.MinTimeSolver`) and computes
 TVLQR gains along it (:mod:`.tracking`). Each step plays ``u_plan[k] - G_k (x - x_plan[k])``,
 clipped to ``u_max``. When the state strays more than ``replan_deviation`` from the plan it
-replans from where it is, warm-started from the rest of the plan. After the maneuver it holds
-``u = 0`` (the goal at rest is an equilibrium) while all four errors stay below
-``finish_tolerance``, and otherwise plans a new, small maneuver from the current state.
+replans from where it is, warm-started from the rest of the plan.
+
+The end game, after a maneuver:
+
+- all four errors below ``finish_tolerance``: hold ``u = 0`` (the goal at rest is an equilibrium);
+- otherwise a new, small finishing maneuver from the current state, up to ``finish_attempts`` in
+  a row. Under persistent noise each lands at the noise floor, so the controller then stops trying
+  and **holds**: a PD law on the base joint (``u = -kp e1 - kd dq1``; the base is a double
+  integrator) keeps q1 and dq1 near the goal, while the elbow, which the input reaches only through
+  the coupling, drifts slowly. When any error grows above ``resume_tolerance`` (hysteresis) a new
+  round of finishing maneuvers starts.
+
+Planning is rationed: two plans of one env are at least ``min_replan_interval`` seconds of
+episode time apart (the first plan and a goal change excepted), so a noisy episode cannot turn
+into a storm of solves; between plans the controller keeps tracking or holding.
 """
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -19,7 +32,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_observation, episode_starts
+from controllers.observations import checked_arm, checked_observation, episode_starts
 from controllers.optimal.min_time import Maneuver, MinTimeConfig, MinTimeSolver
 from controllers.optimal.tracking import linearize, tvlqr
 from underactuated_env.dynamics import wrap_angle
@@ -38,8 +51,19 @@ class OptimalConfig:
     """Largest tracking error (rad, rad/s) before the controller replans from the current state."""
     finish_tolerance: float = 5e-4
     """After a maneuver, all four errors (rad, rad/s) below this: hold; above: a new small maneuver."""
-    finish_durations: tuple[float, ...] = (0.3, 1.0)
-    """Initial-guess durations [s] of the small finishing maneuvers."""
+    finish_durations: tuple[float, ...] = (2.0, 1.0)
+    """Initial-guess durations [s] of the small finishing maneuvers, tried in turn up to the first that
+    converges (a finish takes about 1-1.5 s whatever the error: it is a bang-bang loop, not a nudge)."""
+    finish_attempts: int = 3
+    """Finishing maneuvers in a row that may end above ``finish_tolerance`` before the controller holds."""
+    resume_tolerance: float = 0.02
+    """While holding, an error (rad, rad/s) above this starts a new round of finishing maneuvers."""
+    hold_gains: tuple[float, float] = (25.0, 10.0)
+    """``(kp, kd)`` [1/s^2, 1/s] of the base-joint PD law while holding."""
+    min_replan_interval: float = 1.0
+    """Episode time [s] between two plans of one env (the first plan of a goal excepted)."""
+    plan_budget: int = 12
+    """Most solves per goal, failed ones included; once spent, the controller only tracks and holds."""
     state_weight: tuple[float, float, float, float] = (100.0, 100.0, 1.0, 1.0)
     """TVLQR weights on the errors of (q1, q2, dq1, dq2)."""
     input_weight: float = 0.01
@@ -66,6 +90,12 @@ class _Track:
     gains: NDArray[np.float64] | None = None
     cursor: int = 0
     steps: int = 0
+    finishes: int = 0
+    """Finishing maneuvers in this round (one round after the maneuver, one per resume)."""
+    failures: int = 0
+    """Solves that returned no maneuver."""
+    last_plan: int = 0
+    """The step of the last plan."""
     plans: list[PlanRecord] = field(default_factory=list)
 
 
@@ -83,8 +113,10 @@ class OptimalController:
         config: OptimalConfig | None = None,
         solver: MinTimeSolver | None = None,
     ) -> None:
+        self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
+        if config is not None and not isinstance(config, OptimalConfig):
+            raise ValueError(f"config must be an OptimalConfig or None, got {config!r}")
         self.config = config or OptimalConfig()
-        self.K, self.dt, self.u_max, self.max_velocity = float(K), float(dt), float(u_max), float(max_velocity)
         if solver is not None and (solver.K, solver.dt, solver.u_max, solver.max_velocity) != (
             self.K,
             self.dt,
@@ -149,24 +181,53 @@ class OptimalController:
             track = self._tracks[j] = _Track(goal.copy())
             self._plan(track, x, "start")
         track.steps += 1
+        c = self.config
         m = track.maneuver
         if m is not None and track.cursor < m.periods:
             deviation = self._deviation(x, m.states[track.cursor])
-            if np.max(np.abs(deviation)) > self.config.replan_deviation:
+            if np.max(np.abs(deviation)) > c.replan_deviation and self._may_plan(track):
                 self._plan(track, x, "deviation", warm=m.u[track.cursor :])
                 m = track.maneuver
                 if m is None:
-                    return 0.0
+                    return self._hold(x, goal)
                 deviation = self._deviation(x, m.states[0])
-            assert track.gains is not None
-            k = track.cursor
-            track.cursor += 1
-            return float(m.u[k] - track.gains[k] @ deviation)
+            return self._track(track, deviation)
         errors = np.array([*wrap_angle(x[:2] - goal), x[2], x[3]])
-        if np.max(np.abs(errors)) > self.config.finish_tolerance:
-            self._plan(track, x, "finish", durations=self.config.finish_durations)
-            return self._control(j, x, goal) if track.maneuver is not None else 0.0
-        return 0.0
+        worst = float(np.max(np.abs(errors)))
+        if worst <= c.finish_tolerance:
+            return 0.0
+        if worst > c.resume_tolerance and track.finishes >= c.finish_attempts:
+            track.finishes = 0  # drifted out of the band while holding: a new round
+        if track.finishes < c.finish_attempts and self._may_plan(track):
+            track.finishes += 1
+            self._plan(track, x, "finish", durations=c.finish_durations)
+            m = track.maneuver
+            if m is not None and track.cursor < m.periods:
+                return self._track(track, self._deviation(x, m.states[0]))
+        return self._hold(x, goal)
+
+    @staticmethod
+    def _track(track: _Track, deviation: NDArray[np.float64]) -> float:
+        """TVLQR along the maneuver: ``u_plan[k] - G_k deviation``, and the cursor moves on."""
+        assert track.maneuver is not None and track.gains is not None
+        k = track.cursor
+        track.cursor += 1
+        return float(track.maneuver.u[k] - track.gains[k] @ deviation)
+
+    def _may_plan(self, track: _Track) -> bool:
+        """Whether ``min_replan_interval`` has passed since this env's last plan and the budget lasts."""
+        c = self.config
+        if len(track.plans) + track.failures >= c.plan_budget:
+            return False
+        return (track.steps - track.last_plan) * self.dt >= c.min_replan_interval - 1e-9
+
+    def _hold(self, x: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
+        """The base-joint PD law of the hold, ``0`` once the base errors are below ``finish_tolerance``."""
+        e1 = float(wrap_angle(x[0] - goal[0]))
+        if max(abs(e1), abs(float(x[2]))) <= self.config.finish_tolerance:
+            return 0.0
+        kp, kd = self.config.hold_gains
+        return -kp * e1 - kd * float(x[2])
 
     @staticmethod
     def _deviation(x: NDArray[np.float64], planned: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -185,6 +246,7 @@ class OptimalController:
     ) -> None:
         """A new maneuver from ``x`` and its gains; on failure, no maneuver (the controller holds)."""
         t0 = time.perf_counter()
+        track.last_plan = track.steps
         solver = self.solver
         guesses = None
         reps = None
@@ -197,17 +259,21 @@ class OptimalController:
             profiles = solver.initial_guesses()[: min(2, len(solver.config.profiles))]
             guesses = [(T, u) for T in durations for _, u in profiles]
             reps = [solver.nearest_representative(x, track.goal)]
-        try:
-            m = solver.solve(x, track.goal, guesses, reps)
-        except RuntimeError:
-            if guesses is None:
-                track.maneuver = None
-                return
-            try:  # the warm start failed: a full multi-start
+        m: Maneuver | None = None
+        if durations is not None and guesses is not None:  # a finish: the guesses in turn, to the first that works
+            for guess in guesses:
+                with contextlib.suppress(RuntimeError):
+                    m = solver.solve(x, track.goal, [guess], reps)
+                    break
+        else:
+            with contextlib.suppress(RuntimeError):
+                m = solver.solve(x, track.goal, guesses, reps)
+        if m is None and warm is not None:  # the warm start failed: a full multi-start
+            with contextlib.suppress(RuntimeError):
                 m = solver.solve(x, track.goal)
-            except RuntimeError:
-                track.maneuver = None
-                return
+        if m is None:  # no maneuver: the controller holds (a failed finish is retried after the interval)
+            track.maneuver, track.failures = None, track.failures + 1
+            return
         A, B = linearize(self.K, self.dt, solver.grid_substeps, m.states, m.u)
         c = self.config
         gains = tvlqr(A, B, np.diag(c.state_weight), c.input_weight, c.terminal_weight * np.eye(4))

@@ -16,13 +16,12 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_observation, episode_starts, observation_limit
+from controllers.observations import checked_arm, checked_observation, episode_starts, observation_limit
 from controllers.three_phase.config import ControllerConfig
 from controllers.three_phase.steering import Steering
 from controllers.three_phase.transition import EpisodeMemory
 from underactuated_env.env import DEFAULT_MAX_VELOCITY
 from underactuated_env.task import OBS_DIM
-from underactuated_env.validation import positive_finite
 
 __all__ = ["PhaseRecord", "ThreePhaseController"]
 
@@ -132,10 +131,7 @@ class ThreePhaseController:
         config: ControllerConfig | None = None,
         max_velocity: float = DEFAULT_MAX_VELOCITY,
     ) -> None:
-        self.K = positive_finite("K", K)
-        self.dt = positive_finite("dt", dt)
-        self.u_max = positive_finite("u_max", u_max)
-        self.max_velocity = positive_finite("max_velocity", max_velocity)
+        self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
         if config is not None and not isinstance(config, ControllerConfig):
             raise ValueError(f"config must be a ControllerConfig or None, got {config!r}")
         self.config = config or ControllerConfig()
