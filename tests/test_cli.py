@@ -30,7 +30,7 @@ def test_output_paths_are_checked_without_creating_anything(tmp_path: Path) -> N
     assert cli.writable_file("--out", tmp_path / "new" / "deeper" / "r.json", (".json",)).name == "r.json"
     assert cli.writable_folder("--out", tmp_path / "new" / "run") == tmp_path / "new" / "run"
     assert not (tmp_path / "new").exists()  # checking creates nothing
-    with pytest.raises(ValueError, match="must name a .json file"):
+    with pytest.raises(ValueError, match=r"must name a \.json file"):
         cli.writable_file("--out", tmp_path / "r.csv", (".json",))
     with pytest.raises(ValueError, match="is a folder"):
         cli.writable_file("--out", tmp_path)

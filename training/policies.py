@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from controllers import ThreePhaseController
+from controllers.latency import compensate
 from controllers.paper_case import PAPER_CONFIG
 from underactuated_env.wrappers import load_wrapper
 
@@ -244,11 +245,12 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         ValueError: unknown spec, or a model file that is missing, corrupt, of another
             algorithm or made for another env.
     """
+    # the model-based policies are told the env's declared delays (controllers.latency)
     if spec == "reference":
-        return ThreePhaseController.from_env(env)
+        return compensate(ThreePhaseController.from_env(env), env)
     if spec == "paper":
         base = env.unwrapped
-        return ThreePhaseController(base.K, base.dt, base.u_max, PAPER_CONFIG)  # type: ignore[attr-defined]
+        return compensate(ThreePhaseController(base.K, base.dt, base.u_max, PAPER_CONFIG), env)  # type: ignore[attr-defined]
     if spec == "optimal":
         try:
             from controllers.optimal import OptimalController
@@ -256,7 +258,7 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
             raise ValueError(
                 f"policy 'optimal' needs CasADi: pip install 'underactuated-env[optimal]' ({err})"
             ) from None
-        return OptimalController.from_env(env)
+        return compensate(OptimalController.from_env(env), env)
     if spec == "zero":
         return ConstantPolicy(0.0)
     if spec == "random":
