@@ -19,7 +19,9 @@ GOAL = np.array([1.2, 0.5])
 class _PD:
     """A memoryless law of the observation: PD on the base joint plus a term in dq2 (moves both links)."""
 
-    def predict(self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False):
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
         x, g = obs_to_state(np.asarray(observation, dtype=np.float64))
         e1 = np.angle(np.exp(1j * (x[..., 0] - g[..., 0])))
         u = -(6.0 * e1 + 3.0 * x[..., 2] + 0.5 * x[..., 3]) / 10.0

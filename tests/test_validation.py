@@ -297,7 +297,7 @@ def test_bool_complex_and_string_actions_are_refused_and_change_nothing(action: 
     env.reset(seed=3)
     state, rng = env.state.copy(), env.np_random.bit_generator.state
     with pytest.raises(ValueError, match="action"):
-        env.step(action)
+        env.step(action)  # type: ignore[arg-type]
     assert np.array_equal(env.state, state) and env.np_random.bit_generator.state == rng
     venv = Underactuated2RVectorEnv(num_envs=2)
     venv.reset(seed=3)
@@ -322,8 +322,8 @@ def test_bad_reset_seeds_are_refused_before_the_generator_changes(seed: object) 
         with pytest.raises(ValueError, match="seed"):
             venv.reset(seed=bad)  # type: ignore[arg-type]
     assert [r.bit_generator.state for r in venv._rngs] == states
-    env.reset(seed=np.int64(7))  # numpy integers are seeds
-    venv.reset(seed=[np.int64(1), None, 2])
+    env.reset(seed=np.int64(7))  # numpy integers are seeds  # type: ignore[arg-type]
+    venv.reset(seed=[np.int64(1), None, 2])  # type: ignore[list-item]
 
 
 def test_huge_observation_noise_keeps_the_observation_in_its_space_without_overflow() -> None:
