@@ -322,7 +322,7 @@ def test_bad_reset_seeds_are_refused_before_the_generator_changes(seed: object) 
         with pytest.raises(ValueError, match="seed"):
             venv.reset(seed=bad)  # type: ignore[arg-type]
     assert [r.bit_generator.state for r in venv._rngs] == states
-    env.reset(seed=np.int64(7))  # numpy integers are seeds  # type: ignore[arg-type]
+    env.reset(seed=np.int64(7))  # type: ignore[arg-type]  # numpy integers are seeds
     venv.reset(seed=[np.int64(1), None, 2])  # type: ignore[list-item]
 
 
