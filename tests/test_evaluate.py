@@ -141,3 +141,26 @@ def test_results_do_not_depend_on_the_worker_count() -> None:
     one, _ = evaluate(cfg, workers=1)
     two, _ = evaluate(cfg, workers=2)
     assert one == two
+
+
+def test_the_tolerance_ladder_scores_a_known_error_history() -> None:
+    """Errors that shrink by 10x at 10, 20 and 30 s (then stay): each rung settles when its decade starts."""
+    from training.evaluate import LADDER, EvalConfig, _record, summarize
+    from underactuated_env.evaluation import Trajectory
+
+    times = np.arange(0.0, 60.0 + 1e-9, 0.5)
+    level = np.where(times < 10, 0.5, np.where(times < 20, 0.07, np.where(times < 30, 7e-3, 7e-4)))
+    states = np.zeros((len(times), 4))
+    states[:, 3] = level * np.where(np.arange(len(times)) % 2, 1.0, -1.0)  # |dq2| = level, sign alternating
+    n = len(times) - 1
+    traj = Trajectory(times, states, np.zeros(2), np.zeros(n), np.zeros(n), np.zeros(n), False, True, False)
+    cfg = EvalConfig(policy="zero", horizon=60.0, hold=10.0)
+    record = _record(cfg, 0, 0, traj)
+    assert record.settling_time_at == {"0.1": 10.0, "0.05": 20.0, "0.01": 20.0, "0.001": 30.0}
+    assert record.closest_approach == pytest.approx(7e-4)
+    late = _record(EvalConfig(policy="zero", horizon=60.0, hold=35.0), 0, 0, traj)  # 0.001 settles too late
+    assert late.settling_time_at["0.001"] is None and late.settling_time_at["0.1"] == 10.0
+    summary = summarize([record, late])
+    assert list(summary["success_rate_at"]) == list(LADDER)
+    assert summary["success_rate_at"] == {"0.1": 1.0, "0.05": 1.0, "0.01": 1.0, "0.001": 0.5}
+    assert summary["settling_time_median_at"]["0.001"] == 30.0

@@ -144,7 +144,8 @@ def test_leaderboard_writes_one_json_per_suite_and_policy_and_one_tidy_csv(tmp_p
     from training.leaderboard import main as leaderboard
 
     out = tmp_path / "board"
-    argv = ["--episodes", "1", "--horizon", "12", "--agents", str(tmp_path / "none"), "--out", str(out)]
+    (tmp_path / "no-agents").mkdir()  # an empty agents folder: baselines only
+    argv = ["--episodes", "1", "--horizon", "12", "--agents", str(tmp_path / "no-agents"), "--out", str(out)]
     assert leaderboard([*argv, "--workers", "1", "--policies", "reference", "paper", "zero", "random"]) == 0
     before = (out / "random-goals" / "reference.json").read_text()
     assert leaderboard([*argv, "--workers", "1", "--policies", "zero"]) == 0  # reruns zero, keeps the others

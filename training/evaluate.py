@@ -42,7 +42,10 @@ from training.workers import worker_pool
 from underactuated_env.evaluation import Trajectory, rollout_batch, settling_time
 from underactuated_env.io import atomic_write_text
 
-__all__ = ["EpisodeRecord", "evaluate", "main", "summarize"]
+__all__ = ["LADDER", "EpisodeRecord", "evaluate", "main", "summarize"]
+
+LADDER = ("0.1", "0.05", "0.01", "0.001")
+"""The tolerance ladder every episode is scored at (rad and rad/s alike), from one rollout."""
 
 
 @dataclass
@@ -67,6 +70,11 @@ class EpisodeRecord:
     t_star: float | None = None
     """The episode's minimum time [s] from ``--t-star`` (an upper bound on the true minimum)."""
     settle_over_t_star: float | None = None
+    settling_time_at: dict[str, float | None] = field(default_factory=dict)
+    """Per rung of :data:`LADDER` (keys ``"0.1"`` ... ``"0.001"``): the settling time [s] at that tolerance
+    (angles in rad and velocities in rad/s alike), or None where the episode did not settle and hold there."""
+    closest_approach: float | None = None
+    """The smallest, over the episode, of the largest of the four absolute errors (rad, rad/s)."""
 
 
 @dataclass
@@ -126,6 +134,11 @@ def _record(cfg: EvalConfig, i: int, seed: int, traj: Trajectory) -> EpisodeReco
     end = float(traj.times[-1])
     limit = traj.velocity_limit_exceeded
     dt = float(traj.times[1] - traj.times[0]) if len(traj.times) > 1 else 0.0
+    ladder: dict[str, float | None] = {}
+    for rung in LADDER:
+        t = settling_time(traj.times, errors, float(rung), float(rung))
+        ladder[rung] = t if t is not None and t <= end - cfg.hold and not limit else None
+    worst = np.max(np.abs(errors), axis=1) if len(errors) else np.zeros(0)
     return EpisodeRecord(
         episode=i,
         seed=seed,
@@ -140,6 +153,8 @@ def _record(cfg: EvalConfig, i: int, seed: int, traj: Trajectory) -> EpisodeReco
         episode_return=float(np.sum(traj.rewards)),
         steps=len(traj.u),
         velocity_limit_exceeded=traj.velocity_limit_exceeded,
+        settling_time_at=ladder,
+        closest_approach=float(worst.min()) if len(worst) else None,
     )
 
 
@@ -169,6 +184,16 @@ def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
         "velocity_limit_episodes": sum(r.velocity_limit_exceeded for r in records),
         "settle_over_t_star_median": stat(ratios, 50),
         "settle_over_t_star_p90": stat(ratios, 90),
+        "success_rate_at": {
+            k: sum(r.settling_time_at.get(k) is not None for r in records) / n if n else 0.0 for k in LADDER
+        },
+        "settling_time_median_at": {
+            k: stat(np.array([t for r in records if (t := r.settling_time_at.get(k)) is not None], dtype=float), 50)
+            for k in LADDER
+        },
+        "closest_approach_median": stat(
+            np.array([r.closest_approach for r in records if r.closest_approach is not None], dtype=float), 50
+        ),
     }
 
 
@@ -234,13 +259,21 @@ def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records:
         ["episode", "seed", "success", "settling_time", "control_effort", "max_abs_u", "return", "steps"]
         + [f"goal_{k}" for k in ("q1", "q2")]
         + [f"final_{k}" for k in ("e1", "e2", "dq1", "dq2")]
+        + [f"settling_time_at_{k}" for k in LADDER]
+        + ["closest_approach"]
     )
+
+    def opt(value: float | None, fmt: str) -> str:
+        return "" if value is None else format(value, fmt)
+
     for r in records:
         writer.writerow(
-            [r.episode, r.seed, int(r.success), "" if r.settling_time is None else f"{r.settling_time:.3f}"]
+            [r.episode, r.seed, int(r.success), opt(r.settling_time, ".3f")]
             + [f"{r.control_effort:.6g}", f"{r.max_abs_u:.6g}", f"{r.episode_return:.6g}", r.steps]
             + [f"{g:.6f}" for g in r.goal]
             + [f"{e:.3e}" for e in r.final_errors]
+            + [opt(r.settling_time_at.get(k), ".3f") for k in LADDER]
+            + [opt(r.closest_approach, ".3e")]
         )
     atomic_write_text(path.with_suffix(".csv"), buf.getvalue())
 

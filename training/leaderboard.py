@@ -156,7 +156,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, default=50, help="episodes per suite (seeds seed .. seed + N - 1)")
     parser.add_argument("--seed", type=int, default=1000, help="seed of the first episode")
     parser.add_argument("--horizon", type=float, default=200.0, help="episode length [s]")
-    parser.add_argument("--agents", type=Path, default=Path("agents"), help="folder of agents/<algo>/<run>/model.zip")
+    parser.add_argument(
+        "--agents",
+        type=Path,
+        default=None,
+        help="folder of agents/<algo>/<run>/model.zip (default: agents, if it exists)",
+    )
     parser.add_argument("--out", type=Path, default=Path("results/leaderboard"), help="output folder")
     parser.add_argument("--workers", type=int, default=2, help="processes per evaluation")
     parser.add_argument(
@@ -169,7 +174,9 @@ def main(argv: list[str] | None = None) -> int:
         cli.seed("--seed", args.seed, span=args.episodes)
         if not (math.isfinite(args.horizon) and args.horizon > 10.0):
             raise ValueError(f"--horizon must be a finite number of seconds > 10 (the hold), got {args.horizon}")
-        cli.existing_folder("--agents", args.agents)
+        if args.agents is not None:  # given: it must exist (the default may be absent, e.g. outside the repo)
+            cli.existing_folder("--agents", args.agents)
+        args.agents = Path("agents") if args.agents is None else args.agents
         cli.writable_folder("--out", args.out)
     except ValueError as err:
         parser.error(str(err))
@@ -180,6 +187,10 @@ def main(argv: list[str] | None = None) -> int:
         unknown = wanted - {r[1] for r in runs} - {policy_name(r[1]) for r in runs}
         if unknown:
             parser.error(f"--policies: no baseline or committed agent named {sorted(unknown)}")
+    try:  # e.g. ppo:a/model.zip and ppo:./a/model.zip would both write <suite>/a.json
+        cli.distinct_outputs([args.out / suite.slug / f"{policy_name(spec)}.json" for suite, spec, _ in runs])
+    except ValueError as err:
+        parser.error(str(err))
     for suite, spec, env_id in runs:
         cfg = EvalConfig(
             policy=spec,

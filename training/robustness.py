@@ -268,7 +268,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=2000)
     parser.add_argument("--horizon", type=float, default=120.0, help="episode length [s]")
     parser.add_argument("--hold", type=float, default=10.0, help="a success holds the tolerance this long [s]")
-    parser.add_argument("--agents", type=Path, default=Path("agents"))
+    parser.add_argument(
+        "--agents", type=Path, default=None, help="folder of committed agents (default: agents, if it exists)"
+    )
     parser.add_argument(
         "--policies", nargs="*", default=None, help="specs as in training.evaluate (default: baselines + agents)"
     )
@@ -282,8 +284,9 @@ def main(argv: list[str] | None = None) -> int:
         cli.seed("--seed", args.seed, span=args.episodes)
         if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
             raise ValueError(f"need a finite --horizon > --hold >= 0, got {args.horizon} and {args.hold}")
-        if args.policies is None:
+        if args.agents is not None:  # given: it must exist (the default may be absent, e.g. outside the repo)
             cli.existing_folder("--agents", args.agents)
+        args.agents = Path("agents") if args.agents is None else args.agents
         if args.categories == []:
             raise ValueError("--categories needs at least one name when given")
         cli.writable_folder("--out", args.out)
