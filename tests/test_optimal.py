@@ -233,3 +233,46 @@ def test_min_time_summary_states_the_multi_start_spread() -> None:
     assert s["starts_within_1pct_fraction_median"] == pytest.approx((2 / 3 + 1.0) / 2)
     assert s["median_optimum_over_best_median"] == pytest.approx((2.01 / 2.0 + 1.0) / 2)
     assert s["seconds_per_episode_median"] == 10.0
+
+
+class _FailingSolver:
+    """A planner that never finds a maneuver (the worst case of the end game), counting its calls."""
+
+    def __init__(self) -> None:
+        self.K, self.dt, self.u_max, self.max_velocity, self.config = K, DT, U_MAX, V_MAX, FAST
+        self.grid_substeps = 1
+        self.calls = 0
+
+    def initial_guesses(self) -> list[tuple[float, np.ndarray]]:
+        return [(2.0, np.zeros(FAST.intervals))] * 2
+
+    nearest_representative = staticmethod(MinTimeSolver.nearest_representative)
+
+    def solve(self, *args: object, **kwargs: object) -> None:
+        self.calls += 1
+        raise RuntimeError("no maneuver")
+
+
+def test_the_end_game_is_rationed_and_holds_the_base_when_no_plan_is_found() -> None:
+    """With every solve failing, plans are tried at most ``plan_budget`` times, at least
+    ``min_replan_interval`` apart, and meanwhile the base-joint PD law brings q1 to its goal."""
+    env = gym.make("Underactuated2R-v0", terminate_on_success=False)
+    fake = _FailingSolver()
+    cfg = OptimalConfig()
+    ctrl = OptimalController.from_env(env, cfg, solver=fake)  # type: ignore[arg-type]
+    goal = np.array([0.4, 1.0])
+    obs = env.reset(options={"state": [0.45, 1.03, 0.0, 0.0], "goal": goal})[0]  # e1 = 0.05, e2 = 0.03
+    attempts = []
+    for k in range(round(30.0 / DT)):
+        before = fake.calls
+        action = ctrl.predict(obs)[0]
+        if fake.calls > before:
+            attempts.append(k)
+        x = env.unwrapped.state  # type: ignore[attr-defined]
+        e1 = float(dynamics.wrap_angle(x[0] - goal[0]))
+        hold = -cfg.hold_gains[0] * e1 - cfg.hold_gains[1] * x[2]
+        assert action[0] == pytest.approx(np.clip(hold / U_MAX, -1, 1), abs=1e-6)
+        obs, _, _, _, info = env.step(action)
+    assert 1 < len(attempts) <= cfg.plan_budget
+    assert min(np.diff(attempts)) * DT >= cfg.min_replan_interval - 1e-9
+    assert abs(info["errors"][0]) < 1e-6 and abs(info["errors"][2]) < 1e-6  # the base at its goal, at rest

@@ -74,7 +74,8 @@ class OptimalConfig:
 
 @dataclass
 class PlanRecord:
-    """One plan: the step it was made at, why, its duration and ``T*`` [s] and the wall time it took [s]."""
+    """One plan: the step it was made at (0 = the episode's first), why, its duration and ``T*`` [s] and
+    the wall time it took [s]."""
 
     step: int
     reason: str
@@ -95,7 +96,7 @@ class _Track:
     failures: int = 0
     """Solves that returned no maneuver."""
     last_plan: int = 0
-    """The step of the last plan."""
+    """The step of the last plan (1-based, as ``steps``)."""
     plans: list[PlanRecord] = field(default_factory=list)
 
 
@@ -177,10 +178,13 @@ class OptimalController:
     # ------------------------------------------------------------------ one env
     def _control(self, j: int, x: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
         track = self._tracks[j]
-        if track is None or np.max(np.abs(wrap_angle(goal - track.goal))) > 1e-6:
+        new = track is None or np.max(np.abs(wrap_angle(goal - track.goal))) > 1e-6
+        if new:
             track = self._tracks[j] = _Track(goal.copy())
+        assert track is not None
+        track.steps += 1  # this call's step, 1-based
+        if new:
             self._plan(track, x, "start")
-        track.steps += 1
         c = self.config
         m = track.maneuver
         if m is not None and track.cursor < m.periods:
@@ -222,12 +226,9 @@ class OptimalController:
         return (track.steps - track.last_plan) * self.dt >= c.min_replan_interval - 1e-9
 
     def _hold(self, x: NDArray[np.float64], goal: NDArray[np.float64]) -> float:
-        """The base-joint PD law of the hold, ``0`` once the base errors are below ``finish_tolerance``."""
-        e1 = float(wrap_angle(x[0] - goal[0]))
-        if max(abs(e1), abs(float(x[2]))) <= self.config.finish_tolerance:
-            return 0.0
+        """The base-joint PD law of the hold, ``-kp e1 - kd dq1`` [rad/s^2]."""
         kp, kd = self.config.hold_gains
-        return -kp * e1 - kd * float(x[2])
+        return -kp * float(wrap_angle(x[0] - goal[0])) - kd * float(x[2])
 
     @staticmethod
     def _deviation(x: NDArray[np.float64], planned: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -278,4 +279,4 @@ class OptimalController:
         c = self.config
         gains = tvlqr(A, B, np.diag(c.state_weight), c.input_weight, c.terminal_weight * np.eye(4))
         track.maneuver, track.gains, track.cursor = m, gains.gains, 0
-        track.plans.append(PlanRecord(track.steps, reason, m.T, m.T_free, time.perf_counter() - t0))
+        track.plans.append(PlanRecord(track.steps - 1, reason, m.T, m.T_free, time.perf_counter() - t0))
