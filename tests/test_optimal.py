@@ -276,3 +276,14 @@ def test_the_end_game_is_rationed_and_holds_the_base_when_no_plan_is_found() -> 
     assert 1 < len(attempts) <= cfg.plan_budget
     assert min(np.diff(attempts)) * DT >= cfg.min_replan_interval - 1e-9
     assert abs(info["errors"][0]) < 1e-6 and abs(info["errors"][2]) < 1e-6  # the base at its goal, at rest
+
+
+def test_the_grid_transcriptions_kept_are_bounded_and_least_recently_used_go_first() -> None:
+    small = MinTimeSolver(K, U_MAX, DT, V_MAX, MinTimeConfig(grid_cache=2))
+    first = small._grid_nlp(4)
+    small._grid_nlp(5)
+    assert small._grid_nlp(4) is first  # a hit is reused (and becomes the most recent)
+    small._grid_nlp(6)  # evicts 5, the least recently used
+    assert list(small._grid) == [4, 6]
+    with pytest.raises(ValueError, match="grid_cache"):
+        MinTimeSolver(K, U_MAX, DT, V_MAX, MinTimeConfig(grid_cache=0))

@@ -22,6 +22,7 @@ keeps some authority and the speed between nodes stays inside the env's limit.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -61,6 +62,8 @@ class MinTimeConfig:
     """Longest maneuver the free-time stage may return [s]."""
     extra_periods: int = 4
     """Grid lengths tried after ``ceil(T* / dt)`` before giving up."""
+    grid_cache: int = 24
+    """Grid transcriptions kept built (one per length; a T* run over 200 episodes otherwise held ~100, 7 GB)."""
 
 
 @dataclass(frozen=True)
@@ -135,6 +138,8 @@ class MinTimeSolver:
             raise ValueError(f"margins must lie in [0, 1), got u_margin={c.u_margin}, v_margin={c.v_margin}")
         for name in c.profiles:
             check_profile(name)
+        if isinstance(c.grid_cache, bool) or not isinstance(c.grid_cache, int) or c.grid_cache < 1:
+            raise ValueError(f"grid_cache must be an int >= 1, got {c.grid_cache!r}")
         if not c.durations or not c.profiles or not c.turns:
             raise ValueError("durations, profiles and turns must each hold at least one entry")
         self.u_bound = (1.0 - c.u_margin) * self.u_max
@@ -142,7 +147,8 @@ class MinTimeSolver:
         self._free = FreeTimeNLP(
             self.K, c.intervals, self.u_bound, self.v_bound, c.free_substeps, (4.0 * self.dt, c.T_max)
         )
-        self._grid: dict[int, GridNLP] = {}
+        self._grid: OrderedDict[int, GridNLP] = OrderedDict()
+        """Built grid transcriptions by length, least recently used first (at most ``grid_cache``)."""
         # the env's substep rule at the plan's speed and input bounds, so the plan is as accurate as the env
         self.grid_substeps = int(integrator.substeps_for(self.v_bound + self.u_bound * self.dt, self.u_bound, dt, K))
 
@@ -187,6 +193,17 @@ class MinTimeSolver:
         t = (np.arange(N) + 0.5) / N
         return np.asarray(u, dtype=np.float64)[np.minimum((t * len(u)).astype(int), len(u) - 1)]
 
+    def _grid_nlp(self, n: int) -> GridNLP:
+        """The grid transcription of ``n`` periods, built on first use; the cache keeps the
+        ``grid_cache`` most recently used (each holds a compiled IPOPT problem of tens of MB)."""
+        nlp = self._grid.get(n)
+        if nlp is None:
+            nlp = self._grid[n] = GridNLP(self.K, n, self.dt, self.u_bound, self.v_bound, self.grid_substeps)
+            while len(self._grid) > self.config.grid_cache:
+                self._grid.popitem(last=False)
+        self._grid.move_to_end(n)
+        return nlp
+
     def on_grid(self, state: ArrayLike, goal_angles: ArrayLike, warm: Solution) -> tuple[Solution, float] | None:
         """The grid stage from the free-time solution ``warm``: the shortest feasible grid solution and
         its replayed landing error, or None when ``extra_periods`` longer grids fail too."""
@@ -195,9 +212,7 @@ class MinTimeSolver:
         n0 = max(1, math.ceil(warm.T / self.dt - 1e-9))
         for n in range(n0, n0 + self.config.extra_periods + 1):
             u = self.resample(warm.u, n)  # the free-time input stretched onto n periods, rolled out as the guess
-            nlp = self._grid.get(n)
-            if nlp is None:
-                nlp = self._grid[n] = GridNLP(self.K, n, self.dt, self.u_bound, self.v_bound, self.grid_substeps)
+            nlp = self._grid_nlp(n)
             sol = nlp.solve(x0, xg, n * self.dt, u, self._rollout(x0, u, self.dt))
             if sol.success:
                 replay = self._rollout(x0, sol.u, self.dt)
