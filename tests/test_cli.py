@@ -136,3 +136,20 @@ def test_min_time_refuses_bad_counts_and_durations(tmp_path: Path, capsys: pytes
         assert main(["--episodes", "1", "--out", str(out), *flags]) == 2
         assert match in _one_line_error(capsys.readouterr().err)
     assert not out.exists()
+
+
+def test_a_model_path_that_is_a_folder_is_named_as_such(tmp_path: Path) -> None:
+    import gymnasium as gym
+
+    from training.policies import load_policy
+
+    env = gym.make("Underactuated2R-v0")
+    run = tmp_path / "run"
+    run.mkdir()
+    with pytest.raises(ValueError, match=r"is a folder$"):
+        load_policy(f"ppo:{run}", env)
+    (run / "model.zip").write_bytes(b"")
+    with pytest.raises(ValueError, match=r"is a folder; did you mean .*model\.zip\?"):
+        load_policy(f"ppo:{run}", env)
+    with pytest.raises(ValueError, match="does not exist"):
+        load_policy(f"ppo:{tmp_path / 'missing.zip'}", env)

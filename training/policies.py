@@ -93,6 +93,9 @@ def saved_algorithm(path: Path) -> str | None:
 def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
     """Load a stable-baselines3 model, checking file, algorithm and spaces before any rollout."""
     if not path.is_file():
+        if path.is_dir():
+            hint = f"; did you mean {path / 'model.zip'}?" if (path / "model.zip").is_file() else ""
+            raise ValueError(f"model file {path} is a folder{hint}")
         raise ValueError(f"model file {path} does not exist")
     if not zipfile.is_zipfile(path):
         raise ValueError(f"model file {path} is not a stable-baselines3 zip archive (corrupt or wrong file)")
