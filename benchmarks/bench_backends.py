@@ -68,7 +68,7 @@ def rate(fn: Callable[[], Any], repeats: int) -> float:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m benchmarks.bench_backends", description=__doc__.splitlines()[0])
     parser.add_argument("--states", type=int, default=16384)
     parser.add_argument("--repeats", type=int, default=20)
     args = parser.parse_args()

@@ -23,7 +23,11 @@ from training.evaluate import parse_key_values
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m benchmarks.bench_optimal",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--seed", type=int, default=3000, help="episode i resets with seed + i")
     parser.add_argument("--horizon", type=float, default=20.0, help="episode length [s]")

@@ -29,7 +29,9 @@ def rate(venv: VecEnv, timesteps: int) -> float:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m benchmarks.bench_sb3", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--n-envs", type=int, nargs="+", default=[16, 256])
     parser.add_argument("--rollouts", type=int, default=8, help="PPO rollouts (of 128 steps per env) per run")

@@ -161,7 +161,11 @@ def write_gif(traj: Trajectory, out: Path, seconds_per_frame: float = 0.2, fps: 
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m controllers.paper_case",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     parser.add_argument("--out", type=Path, default=Path("results/paper"), help="output folder")
     parser.add_argument("--no-gif", action="store_true", help="skip the animation")
     args = parser.parse_args(argv)

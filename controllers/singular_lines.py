@@ -22,7 +22,11 @@ from underactuated_env.evaluation import rollout, settling_time
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m controllers.singular_lines",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     parser.add_argument("--starts", type=int, default=4)
     parser.add_argument("--seconds", type=float, default=200.0)
     args = parser.parse_args(argv)

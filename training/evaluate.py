@@ -300,10 +300,12 @@ def parse_key_values(items: Sequence[str]) -> dict[str, Any]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m training.evaluate", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--policy", required=True, help="reference, paper, optimal, zero, random or ALGO:PATH")
-    parser.add_argument("--env-id", default="Underactuated2R-v0")
-    parser.add_argument("--episodes", type=int, default=200)
+    parser.add_argument("--env-id", default="Underactuated2R-v0", help="the suite")
+    parser.add_argument("--episodes", type=int, default=200, help="episodes (seeds seed .. seed + episodes - 1)")
     parser.add_argument("--seed", type=int, default=0, help="episode i resets with seed + i")
     parser.add_argument("--out", type=Path, required=True, help="results file (.json; a .csv is written beside it)")
     parser.add_argument("--horizon", type=float, default=150.0, help="episode length [s]")
@@ -312,7 +314,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--angle-tolerance", type=float, default=1e-3, help="[rad]")
     parser.add_argument("--velocity-tolerance", type=float, default=1e-3, help="[rad/s]")
-    parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument(
+        "--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's arguments (true/false are booleans)"
+    )
     parser.add_argument("--workers", type=int, default=1, help="processes")
     parser.add_argument("--batch-size", type=int, default=25, help="episodes stepped together (one predict per step)")
     parser.add_argument("--t-star", default=None, help="training.min_time results for these episodes (settle / T*)")

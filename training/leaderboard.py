@@ -152,7 +152,9 @@ def _fmt(value: Any, unit: str = "") -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m training.leaderboard", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--episodes", type=int, default=50, help="episodes per suite (seeds seed .. seed + N - 1)")
     parser.add_argument("--seed", type=int, default=1000, help="seed of the first episode")
     parser.add_argument("--horizon", type=float, default=200.0, help="episode length [s]")

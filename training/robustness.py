@@ -263,9 +263,11 @@ def default_policies(agents: Path) -> list[tuple[str, str]]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m training.robustness", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("--episodes", type=int, default=20, help="episodes per (policy, level)")
-    parser.add_argument("--seed", type=int, default=2000)
+    parser.add_argument("--seed", type=int, default=2000, help="episode i of every level resets with seed + i")
     parser.add_argument("--horizon", type=float, default=120.0, help="episode length [s]")
     parser.add_argument("--hold", type=float, default=10.0, help="a success holds the tolerance this long [s]")
     parser.add_argument(
@@ -274,9 +276,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--policies", nargs="*", default=None, help="specs as in training.evaluate (default: baselines + agents)"
     )
-    parser.add_argument("--categories", nargs="*", default=None, choices=[c.name for c in CATEGORIES])
-    parser.add_argument("--out", type=Path, default=Path("results/robustness_benchmark"))
-    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--categories",
+        nargs="*",
+        default=None,
+        choices=[c.name for c in CATEGORIES],
+        help="run only these (default: all)",
+    )
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=Path("results/robustness_benchmark"),
+        help="output folder (results.json, table.md, plots)",
+    )
+    parser.add_argument("--workers", type=int, default=2, help="processes")
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, cli.MAX_EPISODES)

@@ -356,7 +356,7 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
                 eval_freq=max(1, cfg.eval_freq // per_env),
                 log_path=str(out / "eval"),
                 deterministic=True,
-                verbose=0,
+                verbose=1,  # prints each evaluation's mean return and success rate while training runs
             ),
         ]
     )
@@ -376,15 +376,23 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--algo", required=True, choices=ALGOS)
-    parser.add_argument("--env-id", default="Underactuated2R-v0")
-    parser.add_argument("--total-timesteps", type=int, required=True)
-    parser.add_argument("--seed", type=int, default=0)
+    parser = argparse.ArgumentParser(
+        prog="python -m training.train", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--algo", required=True, choices=ALGOS, help="stable-baselines3 algorithm")
+    parser.add_argument(
+        "--env-id", default="Underactuated2R-v0", help="the env to train on (its YAML entry gives the defaults)"
+    )
+    parser.add_argument("--total-timesteps", type=int, required=True, help="env steps to train for")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the model and the training envs")
     parser.add_argument("--out", type=Path, required=True, help="run folder")
     parser.add_argument("--n-envs", type=int, default=None, help="parallel envs (default from the YAML)")
-    parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE")
-    parser.add_argument("--hyperparams", nargs="*", default=[], metavar="KEY=VALUE")
+    parser.add_argument(
+        "--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's arguments (over the YAML's)"
+    )
+    parser.add_argument(
+        "--hyperparams", nargs="*", default=[], metavar="KEY=VALUE", help="algorithm arguments (over the YAML's)"
+    )
     parser.add_argument(
         "--env-wrapper",
         default=None,
@@ -400,7 +408,7 @@ def main(argv: list[str] | None = None) -> int:
         "succeeded at a rate >= THRESHOLD; goals anywhere once it reaches pi. Default from the YAML, 'none'",
     )
     parser.add_argument("--eval-freq", type=int, default=20000, help="env steps between evaluations")
-    parser.add_argument("--eval-episodes", type=int, default=10)
+    parser.add_argument("--eval-episodes", type=int, default=10, help="episodes per evaluation")
     parser.add_argument("--checkpoint-freq", type=int, default=100000, help="env steps between checkpoints")
     parser.add_argument(
         "--vec-env",
@@ -410,7 +418,7 @@ def main(argv: list[str] | None = None) -> int:
         "in-process (DummyVecEnv) is usually faster",
     )
     parser.add_argument("--torch-threads", type=int, default=1, help="torch CPU threads")
-    parser.add_argument("--no-progress-bar", action="store_true")
+    parser.add_argument("--no-progress-bar", action="store_true", help="no tqdm progress bar")
     args = parser.parse_args(argv)
     try:
         cfg = resolve(args)
