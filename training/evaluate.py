@@ -177,7 +177,9 @@ def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
         "settling_time_median": stat(times, 50),
         "settling_time_p90": stat(times, 90),
         "settling_time_max": float(times.max()) if len(times) else None,
-        "final_abs_error_median": np.median(finals, axis=0).tolist() if n else None,
+        "final_abs_error_median": dict(zip(("e1", "e2", "dq1", "dq2"), np.median(finals, axis=0).tolist(), strict=True))
+        if n
+        else None,
         "control_effort_median": float(np.median([r.control_effort for r in records])) if n else None,
         "max_abs_u": float(max(r.max_abs_u for r in records)) if n else None,
         "return_mean": float(np.mean([r.episode_return for r in records])) if n else None,
