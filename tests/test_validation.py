@@ -351,3 +351,21 @@ def test_controllers_refuse_arms_the_env_refuses(kwargs: dict[str, Any], name: s
 
     with pytest.raises(ValueError, match=name):
         OptimalController(max_velocity=10.0, **args)
+
+
+def test_goal_env_compute_reward_refuses_bad_goals_and_infos_by_name() -> None:
+    from underactuated_env.goal_env import Underactuated2RGoalEnv
+
+    env = Underactuated2RGoalEnv()
+    obs, _ = env.reset(seed=0)
+    ag, dg = obs["achieved_goal"], obs["desired_goal"]
+    assert env.compute_reward(np.stack([ag, dg]), np.stack([dg, dg]), [{}, {}]).tolist() == [-1.0, 0.0]
+    for a, d, info, match in (
+        (ag[:3], dg, {}, "achieved_goal must have shape"),
+        (ag, np.full(6, np.nan), {}, "desired_goal contains NaN"),
+        (np.array(["a"] * 6), dg, {}, "achieved_goal must hold real numbers"),
+        (np.zeros((2, 6)), np.zeros((3, 6)), None, "one shape"),
+        (np.zeros((2, 6)), np.zeros((2, 6)), [{}], "one dict per goal"),
+    ):
+        with pytest.raises(ValueError, match=match):
+            env.compute_reward(a, d, info)

@@ -30,6 +30,19 @@ from underactuated_env.env import Underactuated2REnv
 __all__ = ["Underactuated2RGoalEnv"]
 
 
+def _goals(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """``value`` as float64 ``(..., 6)`` of finite real numbers, or ``ValueError`` naming it."""
+    raw = np.asarray(value)
+    if raw.dtype.kind not in "iuf":
+        raise ValueError(f"{name} must hold real numbers, got dtype {raw.dtype}")
+    if raw.ndim == 0 or raw.shape[-1] != 6:
+        raise ValueError(f"{name} must have shape (..., 6), got {raw.shape}")
+    out = raw.astype(np.float64)
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"{name} contains NaN or inf")
+    return out
+
+
 class Underactuated2RGoalEnv(Underactuated2REnv):
     """:class:`Underactuated2REnv` with a ``Dict`` observation and a sparse goal reward."""
 
@@ -54,14 +67,18 @@ class Underactuated2RGoalEnv(Underactuated2REnv):
 
     def compute_reward(self, achieved_goal: ArrayLike, desired_goal: ArrayLike, info: Any) -> NDArray[np.float32]:
         """0 where the goal is reached within the tolerances, -1 elsewhere; ``(...)`` for ``(..., 6)`` inputs."""
-        a = np.asarray(achieved_goal, dtype=np.float64)
-        d = np.asarray(desired_goal, dtype=np.float64)
+        a = _goals("achieved_goal", achieved_goal)
+        d = _goals("desired_goal", desired_goal)
+        if a.shape != d.shape:
+            raise ValueError(f"achieved_goal and desired_goal must have one shape, got {a.shape} and {d.shape}")
         e1 = np.arctan2(a[..., 1] * d[..., 0] - a[..., 0] * d[..., 1], a[..., 0] * d[..., 0] + a[..., 1] * d[..., 1])
         e2 = np.arctan2(a[..., 3] * d[..., 2] - a[..., 2] * d[..., 3], a[..., 2] * d[..., 2] + a[..., 3] * d[..., 3])
         reached = self.task.success(e1, e2, a[..., 4] - d[..., 4], a[..., 5] - d[..., 5])
         limit = np.zeros(reached.shape, dtype=bool)
         if info is not None:
             infos = [info] if isinstance(info, dict) else list(np.asarray(info, dtype=object).reshape(-1))
+            if len(infos) != reached.size or not all(isinstance(i, dict) for i in infos):
+                raise ValueError(f"info must be one dict per goal ({reached.size}), got {len(infos)} entries")
             limit = np.array([bool(i.get("velocity_limit_exceeded", False)) for i in infos]).reshape(reached.shape)
         reward = self.task.sparse_reward(reached, limit)
         return reward.astype(np.float32)
