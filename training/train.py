@@ -19,6 +19,7 @@ import math
 import shlex
 import signal
 import sys
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -304,8 +305,8 @@ class GoalCurriculum(BaseCallback):
         return True
 
 
-def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
-    """Train and save; returns the model path."""
+def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseCallback] = ()) -> Path:
+    """Train and save; returns the model path. ``callbacks`` run after the run's own (e.g. a tuner's pruning)."""
     import stable_baselines3 as sb3
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
     from stable_baselines3.common.env_util import make_vec_env
@@ -341,7 +342,7 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
     )
     per_env = max(1, cfg.n_envs)
     extra = [] if cfg.goal_curriculum is None else [GoalCurriculum(cfg.goal_curriculum, cfg.total_timesteps)]
-    callbacks = CallbackList(
+    everything = CallbackList(
         [
             *extra,
             CheckpointCallback(
@@ -358,11 +359,12 @@ def train(cfg: TrainConfig, progress_bar: bool = True) -> Path:
                 deterministic=True,
                 verbose=1,  # prints each evaluation's mean return and success rate while training runs
             ),
+            *callbacks,
         ]
     )
     atomic_write_text(out / "config.yaml", yaml.safe_dump(asdict(cfg), sort_keys=False))
     try:  # the envs (subprocesses with --vec-env subproc) are closed however training ends
-        model.learn(total_timesteps=cfg.total_timesteps, callback=callbacks, progress_bar=progress_bar)
+        model.learn(total_timesteps=cfg.total_timesteps, callback=everything, progress_bar=progress_bar)
         with atomic_path(out / "model.zip", suffix=".zip") as tmp:
             model.save(tmp)
         if cfg.normalize:
