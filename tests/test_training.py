@@ -164,3 +164,14 @@ def test_leaderboard_writes_one_json_per_suite_and_policy_and_one_tidy_csv(tmp_p
     with pytest.raises(SystemExit):
         leaderboard([*argv[:-1], str(tmp_path / "other"), "--policies", "nosuch"])
     assert not (tmp_path / "other").exists()
+
+
+def test_training_asks_sb3_for_the_steps_it_really_takes(tmp_path: Path) -> None:
+    """PPO stops at the first whole rollout past the total; the run asks for exactly that many, so the
+    progress bar's total (SB3's ``_total_timesteps``) is the number of steps taken."""
+    out = tmp_path / "ppo"
+    args = ["--algo", "ppo", "--total-timesteps", "100", "--n-envs", "1", "--out", str(out), "--no-progress-bar"]
+    assert main([*args, "--hyperparams", "n_steps=64", "batch_size=32", "n_epochs=1"]) == 0
+    model = PPO.load(out / "model.zip", device="cpu")
+    assert model.num_timesteps == 128 and model._total_timesteps == 128
+    assert yaml.safe_load((out / "config.yaml").read_text())["total_timesteps"] == 100  # what was asked, as given

@@ -364,7 +364,11 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
     )
     atomic_write_text(out / "config.yaml", yaml.safe_dump(asdict(cfg), sort_keys=False))
     try:  # the envs (subprocesses with --vec-env subproc) are closed however training ends
-        model.learn(total_timesteps=cfg.total_timesteps, callback=everything, progress_bar=progress_bar)
+        # SB3 stops at the first whole rollout (n_steps x n_envs, or n_envs) past the total: ask for exactly
+        # that many, so that the progress bar's total is the number of steps taken
+        rollout = cfg.n_envs * int(getattr(model, "n_steps", 1))
+        steps = -(-cfg.total_timesteps // rollout) * rollout
+        model.learn(total_timesteps=steps, callback=everything, progress_bar=progress_bar)
         with atomic_path(out / "model.zip", suffix=".zip") as tmp:
             model.save(tmp)
         if cfg.normalize:
