@@ -280,6 +280,38 @@ def write_results(path: Path, cfg: EvalConfig, summary: dict[str, Any], records:
     atomic_write_text(path.with_suffix(".csv"), buf.getvalue())
 
 
+def format_summary(cfg: EvalConfig, summary: dict[str, Any]) -> str:
+    """The summary as labelled lines, with units (the JSON file holds the same figures)."""
+
+    def num(value: float | None, fmt: str = ".3g") -> str:
+        return "-" if value is None else format(value, fmt)
+
+    n = summary["episodes"]
+    ladder = ", ".join(f"{k}: {v:.0%}" for k, v in summary.get("success_rate_at", {}).items())
+    finals = summary["final_abs_error_median"] or {}
+    lines = [
+        f"{cfg.policy} on {cfg.env_id} {cfg.env_kwargs or ''}".rstrip()
+        + f": {n} episodes from seed {cfg.seed}, {cfg.horizon:g} s each",
+        f"  success at {cfg.angle_tolerance:g} rad / {cfg.velocity_tolerance:g} rad/s (held {cfg.hold:g} s): "
+        f"{summary['successes']}/{n} ({summary['success_rate']:.1%})",
+        f"  settling time [s]: median {num(summary['settling_time_median'])}, "
+        f"p90 {num(summary['settling_time_p90'])}, max {num(summary['settling_time_max'])}",
+        f"  success on the tolerance ladder [rad, rad/s]: {ladder}",
+        f"  closest approach (largest |error|) median: {num(summary.get('closest_approach_median'))}",
+        "  final |error| median: " + ", ".join(f"{k} {num(v)}" for k, v in finals.items()) + " [rad, rad/s]",
+        f"  effort int u^2 dt median: {num(summary['control_effort_median'])} [rad^2/s^3], "
+        f"max |u|: {num(summary['max_abs_u'])} [rad/s^2]",
+        f"  mean return: {num(summary['return_mean'], '.1f')}, "
+        f"velocity-limit episodes: {summary['velocity_limit_episodes']}",
+    ]
+    if summary.get("settle_over_t_star_median") is not None:
+        lines.append(
+            f"  settle / T*: median {num(summary['settle_over_t_star_median'])}, "
+            f"p90 {num(summary['settle_over_t_star_p90'])}"
+        )
+    return "\n".join(lines)
+
+
 def parse_key_values(items: Sequence[str]) -> dict[str, Any]:
     """``["K=0.5", "goal=[0,1]", "flag=False"]`` -> ``{"K": 0.5, "goal": [0, 1], "flag": False}``.
 
@@ -303,7 +335,11 @@ def parse_key_values(items: Sequence[str]) -> dict[str, Any]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m training.evaluate", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+        prog="python -m training.evaluate",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.evaluate --policy reference --episodes 20"
+        " --seed 0 --horizon 200 --out results/eval/reference_20.json",
     )
     parser.add_argument("--policy", required=True, help="reference, paper, optimal, zero, random or ALGO:PATH")
     parser.add_argument("--env-id", default="Underactuated2R-v0", help="the suite")
@@ -358,7 +394,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)  # a user's mistake: one line, no traceback
         return 2
     write_results(args.out, cfg, summary, records)
-    print(json.dumps(summary, indent=1))
+    print(format_summary(cfg, summary))
     elapsed = time.perf_counter() - t0
     print(f"{len(records)} episodes in {elapsed:.0f} s; wrote {args.out} and {args.out.with_suffix('.csv')}")
     return 0

@@ -153,7 +153,10 @@ def _fmt(value: Any, unit: str = "") -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m training.leaderboard", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+        prog="python -m training.leaderboard",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.leaderboard --episodes 50 --seed 1000 --policies reference zero",
     )
     parser.add_argument("--episodes", type=int, default=50, help="episodes per suite (seeds seed .. seed + N - 1)")
     parser.add_argument("--seed", type=int, default=1000, help="seed of the first episode")

@@ -127,7 +127,11 @@ def summarize(records: Sequence[dict[str, Any]]) -> dict[str, Any]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m training.min_time", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+        prog="python -m training.min_time",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.min_time --env-id Underactuated2R-v0"
+        " --episodes 5 --seed 0 --out runs/t_star_5.json",
     )
     parser.add_argument("--env-id", default="Underactuated2R-v0", help="the suite whose episodes to solve")
     parser.add_argument("--episodes", type=int, default=200, help="episodes (seeds seed .. seed + episodes - 1)")

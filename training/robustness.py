@@ -264,7 +264,11 @@ def default_policies(agents: Path) -> list[tuple[str, str]]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m training.robustness", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+        prog="python -m training.robustness",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.robustness --episodes 5"
+        " --policies reference --categories impulse --out runs/robustness-try",
     )
     parser.add_argument("--episodes", type=int, default=20, help="episodes per (policy, level)")
     parser.add_argument("--seed", type=int, default=2000, help="episode i of every level resets with seed + i")

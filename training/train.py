@@ -383,7 +383,10 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m training.train", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+        prog="python -m training.train",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.train --algo ppo --total-timesteps 200000 --seed 0 --out runs/ppo-try",
     )
     parser.add_argument("--algo", required=True, choices=ALGOS, help="stable-baselines3 algorithm")
     parser.add_argument(

@@ -167,7 +167,11 @@ def objective(trial: Any, args: argparse.Namespace, fixed: dict[str, Any]) -> fl
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="python -m training.tune", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+        prog="python -m training.tune",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.tune --algo ppo --n-trials 10"
+        " --trial-timesteps 100000 --storage runs/ppo.log --study-name ppo-try",
     )
     parser.add_argument("--algo", required=True, choices=ALGOS, help="stable-baselines3 algorithm")
     parser.add_argument("--env-id", default="Underactuated2R-v0", help="the env (its YAML entry gives the defaults)")
