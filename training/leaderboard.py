@@ -33,6 +33,7 @@ from typing import Any
 
 from training import cli
 from training.evaluate import EvalConfig, evaluate, write_json
+from training.intervals import wilson
 from underactuated_env.io import atomic_write_text
 
 __all__ = ["SUITES", "Suite", "committed_agents", "main", "policy_name", "suite_policies"]
@@ -217,8 +218,9 @@ def main(argv: list[str] | None = None) -> int:
             [suite.name, name, cfg_stored["policy"], cfg_stored["env_id"], args.episodes, args.seed]
             + [summary[k] for k in COLUMNS[6:]]
         )
+        low, high = wilson(summary["successes"], summary["episodes"])
         rows.append(
-            f"| {suite.name} | `{name}` | {summary['success_rate']:.0%} "
+            f"| {suite.name} | `{name}` | {summary['success_rate']:.0%} [{low:.0%}, {high:.0%}] "
             f"| {_fmt(summary['settling_time_median'], ' s')} "
             f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
             f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
@@ -234,8 +236,8 @@ def main(argv: list[str] | None = None) -> int:
             + ". Agents trained on the goal variant run on it with the same episodes. Per-policy evaluations: "
             "`<suite>/<policy>.json`; the whole table: `leaderboard.csv`.",
             "",
-            "| suite | policy | success (1e-3) | settling median | p90 | success (0.05) | median int u^2 dt "
-            "| mean return |",
+            "| suite | policy | success (1e-3) [95% Wilson] | settling median | p90 | success (0.05) "
+            "| median int u^2 dt | mean return |",
             "|-----|--------|---:|---:|---:|---:|---:|---:|",
             *rows,
             "",
