@@ -369,3 +369,14 @@ def test_goal_env_compute_reward_refuses_bad_goals_and_infos_by_name() -> None:
     ):
         with pytest.raises(ValueError, match=match):
             env.compute_reward(a, d, info)
+
+
+def test_arm_parameters_and_the_goal_relative_transform_refuse_bools_and_bad_speeds() -> None:
+    from underactuated_env.params import ArmParameters
+    from underactuated_env.wrappers import goal_relative
+
+    with pytest.raises(ValueError, match="m2"):
+        ArmParameters(m2=True)
+    for bad in (0.0, -1.0, float("inf"), True):
+        with pytest.raises(ValueError, match="max_velocity"):
+            goal_relative(np.zeros(10), bad)

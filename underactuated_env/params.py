@@ -44,7 +44,7 @@ class ArmParameters:
     def __post_init__(self) -> None:
         for field in fields(self):
             value = getattr(self, field.name)
-            if not isinstance(value, int | float) or not math.isfinite(value):
+            if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
                 raise ValueError(f"ArmParameters.{field.name} must be a finite number, got {value!r}")
             if field.name in ("I1", "I2", "d1"):
                 if value < 0:

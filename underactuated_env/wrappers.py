@@ -10,6 +10,7 @@ env by applying the same function to what it sees (``training.policies`` does).
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import gymnasium as gym
@@ -31,6 +32,8 @@ def goal_relative(obs: ArrayLike, max_velocity: float = 10.0) -> NDArray[np.floa
     with ``e_i = q_i - q_i_goal`` [rad], ``v = max_velocity`` [rad/s] (velocities scaled to
     [-1, 1]) and ``|e| = sqrt(e1^2 + e2^2)`` of the wrapped errors, scaled to [0, sqrt 2].
     """
+    if isinstance(max_velocity, bool) or not (isinstance(max_velocity, int | float) and 0 < max_velocity < math.inf):
+        raise ValueError(f"max_velocity must be a finite number > 0, got {max_velocity!r}")
     state, goal = obs_to_state(obs)
     e1 = state[..., 0] - goal[..., 0]
     e2 = state[..., 1] - goal[..., 1]
