@@ -32,7 +32,8 @@ def goal_relative(obs: ArrayLike, max_velocity: float = 10.0) -> NDArray[np.floa
     with ``e_i = q_i - q_i_goal`` [rad], ``v = max_velocity`` [rad/s] (velocities scaled to
     [-1, 1]) and ``|e| = sqrt(e1^2 + e2^2)`` of the wrapped errors, scaled to [0, sqrt 2].
     """
-    if isinstance(max_velocity, bool) or not (isinstance(max_velocity, int | float) and 0 < max_velocity < math.inf):
+    real = isinstance(max_velocity, int | float | np.integer | np.floating) and not isinstance(max_velocity, bool)
+    if not (real and 0 < max_velocity < math.inf):
         raise ValueError(f"max_velocity must be a finite number > 0, got {max_velocity!r}")
     state, goal = obs_to_state(obs)
     e1 = state[..., 0] - goal[..., 0]
