@@ -175,3 +175,26 @@ def test_training_asks_sb3_for_the_steps_it_really_takes(tmp_path: Path) -> None
     model = PPO.load(out / "model.zip", device="cpu")
     assert model.num_timesteps == 128 and model._total_timesteps == 128
     assert yaml.safe_load((out / "config.yaml").read_text())["total_timesteps"] == 100  # what was asked, as given
+
+
+def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_path: Path) -> None:
+    from training.leaderboard import SUITES, committed_agents, grouped_rows, policy_name, seed_groups
+
+    out = tmp_path / "agents" / "ppo" / "tiny"
+    args = ["--algo", "ppo", "--total-timesteps", "64", "--n-envs", "1", "--out", str(out), "--no-progress-bar"]
+    assert main([*args, "--seeds", "4", "7", "--hyperparams", "n_steps=64", "batch_size=32", "n_epochs=1"]) == 0
+    for k in (4, 7):
+        assert yaml.safe_load((out / f"seed-{k}" / "config.yaml").read_text())["seed"] == k
+    found = committed_agents(tmp_path / "agents")
+    assert [(algo, path.parent.name) for algo, _, path in found] == [("ppo", "seed-4"), ("ppo", "seed-7")]
+    names = [policy_name(f"{algo}:{path}") for algo, _, path in found]
+    assert names == ["ppo-tiny-seed-4", "ppo-tiny-seed-7"]
+    assert seed_groups([*names, "ppo-other", "reference"]) == {"ppo-tiny": names}
+    # three seeds with known success rates: at n = 3 the IQM trims nothing (the mean, 0.5), and the bootstrap
+    # interval over seeds spans the runs' range
+    summaries = [{"success_rate": r, "success_rate_coarse": 1.0} for r in (0.2, 0.4, 0.9)]
+    stored: list[Any] = [(SUITES[0], f"ppo-tiny-seed-{k}", {}, s) for k, s in enumerate(summaries)]
+    (row,) = grouped_rows(stored)
+    assert row.startswith(f"| {SUITES[0].name} | `ppo-tiny` | 3 | ")
+    assert row.endswith("| 50% [20%, 90%] | 100% [100%, 100%] |")
+    assert main([*args, "--seeds", "1", "1"]) == 2  # repeated seeds are refused

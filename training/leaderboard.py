@@ -33,7 +33,7 @@ from typing import Any
 
 from training import cli
 from training.evaluate import EvalConfig, evaluate, write_json
-from training.intervals import wilson
+from training.intervals import iqm_interval, wilson
 from underactuated_env.io import atomic_write_text
 
 __all__ = ["SUITES", "Suite", "committed_agents", "main", "policy_name", "suite_policies"]
@@ -74,12 +74,13 @@ def committed_agents(root: Path) -> list[tuple[str, str, Path]]:
     import yaml
 
     found = []
-    for path in root.glob("*/*/model.zip"):
+    for path in [*root.glob("*/*/model.zip"), *root.glob("*/*/seed-*/model.zip")]:
         config = path.with_name("config.yaml")
-        env_id = path.parent.name
+        run = path.parent.parent if path.parent.name.startswith("seed-") else path.parent
+        env_id = run.name
         if config.is_file():
             env_id = str((yaml.safe_load(config.read_text()) or {}).get("env_id", env_id))
-        found.append((path.parent.parent.name, env_id, path))
+        found.append((run.parent.name, env_id, path))
     return sorted(found)
 
 
@@ -105,9 +106,41 @@ def _has_casadi() -> bool:
 
 
 def policy_name(spec: str) -> str:
-    """``reference`` -> ``reference``; ``ppo:agents/ppo/curriculum/model.zip`` -> ``ppo-curriculum``."""
+    """``reference`` -> ``reference``; ``ppo:agents/ppo/curriculum/model.zip`` -> ``ppo-curriculum``;
+    one seed of a multi-seed run, ``ppo:agents/ppo/curriculum/seed-1/model.zip`` -> ``ppo-curriculum-seed-1``."""
     algo, sep, path = spec.partition(":")
-    return f"{algo}-{Path(path).parent.name}" if sep else spec
+    if not sep:
+        return spec
+    folder = Path(path).parent
+    if folder.name.startswith("seed-"):
+        return f"{algo}-{folder.parent.name}-{folder.name}"
+    return f"{algo}-{folder.name}"
+
+
+def seed_groups(names: list[str]) -> dict[str, list[str]]:
+    """Runs of one configuration: ``{"ppo-curriculum": ["ppo-curriculum-seed-0", ...]}`` for names
+    ending in ``-seed-<k>`` (two or more of them)."""
+    groups: dict[str, list[str]] = {}
+    for name in names:
+        base, sep, k = name.rpartition("-seed-")
+        if sep and k.isdigit():
+            groups.setdefault(base, []).append(name)
+    return {base: sorted(runs) for base, runs in groups.items() if len(runs) >= 2}
+
+
+def grouped_rows(stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]]) -> list[str]:
+    """Markdown rows, per suite and multi-seed configuration: the IQM over seeds of the success rate at
+    1e-3 and at 0.05 with its 95% bootstrap interval over seeds (``training.intervals``)."""
+    rows = []
+    for suite in SUITES:
+        here = {name: summary for s, name, _, summary in stored if s == suite}
+        for base, runs in sorted(seed_groups(list(here)).items()):
+            cells = []
+            for key in ("success_rate", "success_rate_coarse"):
+                point, low, high = iqm_interval([[here[r][key] for r in runs]])
+                cells.append(f"{point:.0%} [{low:.0%}, {high:.0%}]")
+            rows.append(f"| {suite.name} | `{base}` | {len(runs)} | {cells[0]} | {cells[1]} |")
+    return rows
 
 
 COLUMNS = (
@@ -213,7 +246,8 @@ def main(argv: list[str] | None = None) -> int:
     tidy = io.StringIO()
     writer = csv.writer(tidy)
     writer.writerow(COLUMNS)
-    for suite, name, cfg_stored, summary in stored_results(args.out, args.episodes, args.seed, args.horizon):
+    stored = stored_results(args.out, args.episodes, args.seed, args.horizon)
+    for suite, name, cfg_stored, summary in stored:
         writer.writerow(
             [suite.name, name, cfg_stored["policy"], cfg_stored["env_id"], args.episodes, args.seed]
             + [summary[k] for k in COLUMNS[6:]]
@@ -225,6 +259,7 @@ def main(argv: list[str] | None = None) -> int:
             f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
             f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
         )
+    groups = grouped_rows(stored)
     command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.leaderboard", *(argv or sys.argv[1:])])
     table = "\n".join(
         [
@@ -241,6 +276,19 @@ def main(argv: list[str] | None = None) -> int:
             "|-----|--------|---:|---:|---:|---:|---:|---:|",
             *rows,
             "",
+            *(
+                [
+                    "Configurations trained with several seeds (`agents/<algo>/<run>/seed-<k>/`): the IQM over "
+                    "seeds of the success rate, with its 95% bootstrap interval over seeds.",
+                    "",
+                    "| suite | configuration | seeds | success (1e-3), IQM [95% CI] | success (0.05), IQM [95% CI] |",
+                    "|-----|--------|---:|---:|---:|",
+                    *groups,
+                    "",
+                ]
+                if groups
+                else []
+            ),
         ]
     )
     atomic_write_text(args.out / "leaderboard.csv", tidy.getvalue())

@@ -394,6 +394,13 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--total-timesteps", type=int, required=True, help="env steps to train for")
     parser.add_argument("--seed", type=int, default=0, help="seed of the model and the training envs")
+    parser.add_argument(
+        "--seeds",
+        type=int,
+        nargs="+",
+        default=None,
+        help="train the configuration once per seed, into --out/seed-<k>/ (the leaderboard groups them)",
+    )
     parser.add_argument("--out", type=Path, required=True, help="run folder")
     parser.add_argument("--n-envs", type=int, default=None, help="parallel envs (default from the YAML)")
     parser.add_argument(
@@ -430,17 +437,25 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-progress-bar", action="store_true", help="no tqdm progress bar")
     args = parser.parse_args(argv)
     try:
-        cfg = resolve(args)
-        check_buildable(cfg)
+        if args.seeds is not None and len(set(args.seeds)) != len(args.seeds):
+            raise ValueError(f"--seeds must be distinct, got {args.seeds}")
+        runs = []
+        for seed in [args.seed] if args.seeds is None else args.seeds:  # every run checked before the first starts
+            one = argparse.Namespace(**vars(args))
+            one.seed = seed
+            one.out = args.out if args.seeds is None else args.out / f"seed-{seed}"
+            runs.append(resolve(one))
+        check_buildable(runs[0])
     except (ValueError, gym.error.Error, yaml.YAMLError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     previous = signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))  # unwinds: envs close
     try:
-        path = train(cfg, progress_bar=not args.no_progress_bar)
+        for cfg in runs:
+            path = train(cfg, progress_bar=not args.no_progress_bar)
+            print(f"wrote {path} and {Path(cfg.out) / 'config.yaml'}")
     finally:
         signal.signal(signal.SIGTERM, previous)
-    print(f"wrote {path} and {Path(cfg.out) / 'config.yaml'}")
     return 0
 
 
