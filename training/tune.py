@@ -42,6 +42,13 @@ __all__ = ["SEARCH_SPACES", "main", "objective", "sample", "storage_for"]
 EVAL_SEED = 100_000
 """First seed of the trials' evaluation episodes."""
 
+_OFF_POLICY: dict[str, tuple[str, Any]] = {
+    "learning_rate": ("log", (1e-5, 1e-3)),
+    "batch_size": ("choice", (128, 256, 512)),
+    "gamma": ("choice", (0.99, 0.995, 0.999)),
+    "tau": ("choice", (0.005, 0.01, 0.02)),
+    "learning_starts": ("choice", (1000, 10000)),
+}
 SEARCH_SPACES: dict[str, dict[str, tuple[str, Any]]] = {
     "ppo": {
         "learning_rate": ("log", (1e-5, 1e-3)),
@@ -53,21 +60,8 @@ SEARCH_SPACES: dict[str, dict[str, tuple[str, Any]]] = {
         "clip_range": ("choice", (0.1, 0.2, 0.3)),
         "n_epochs": ("choice", (5, 10, 20)),
     },
-    "sac": {
-        "learning_rate": ("log", (1e-5, 1e-3)),
-        "batch_size": ("choice", (128, 256, 512)),
-        "gamma": ("choice", (0.99, 0.995, 0.999)),
-        "tau": ("choice", (0.005, 0.01, 0.02)),
-        "learning_starts": ("choice", (1000, 10000)),
-    },
-    "td3": {
-        "learning_rate": ("log", (1e-5, 1e-3)),
-        "batch_size": ("choice", (128, 256, 512)),
-        "gamma": ("choice", (0.99, 0.995, 0.999)),
-        "tau": ("choice", (0.005, 0.01, 0.02)),
-        "learning_starts": ("choice", (1000, 10000)),
-        "policy_delay": ("choice", (1, 2)),
-    },
+    "sac": _OFF_POLICY,
+    "td3": {**_OFF_POLICY, "policy_delay": ("choice", (1, 2))},
 }
 """Per algorithm: hyperparameter -> (kind, range): ``log``/``float`` (low, high) or ``choice`` (values)."""
 

@@ -67,14 +67,13 @@ def state_to_obs(state: ArrayLike, goal: ArrayLike, max_velocity: float | None =
     obs[..., 1] = s1
     obs[..., 2] = c2
     obs[..., 3] = s2
-    v = s[..., 2:4] if max_velocity is None else np.clip(s[..., 2:4], -max_velocity, max_velocity)
-    obs[..., 4:6] = v  # clipped before the cast to float32, which would overflow beyond 3.4e38
+    # clipped before the cast to float32 (which would overflow beyond 3.4e38); rounding is monotone, so the
+    # float32 value stays within float32(max_velocity), the observation space's bound
+    obs[..., 4:6] = s[..., 2:4] if max_velocity is None else np.clip(s[..., 2:4], -max_velocity, max_velocity)
     obs[..., 6] = g1c
     obs[..., 7] = g1s
     obs[..., 8] = g2c
     obs[..., 9] = g2s
-    if max_velocity is not None:  # the float32 rounding of a clipped value must not leave the bound
-        np.clip(obs[..., 4:6], -np.float32(max_velocity), np.float32(max_velocity), out=obs[..., 4:6])
     return obs
 
 
