@@ -9,7 +9,7 @@ replans from where it is, warm-started from the rest of the plan.
 The end game, after a maneuver:
 
 - all four errors below ``finish_tolerance``: hold ``u = 0`` (the goal at rest is an equilibrium);
-- otherwise a new, small finishing maneuver from the current state, up to ``finish_attempts`` in
+- otherwise a new finishing maneuver from the current state, up to ``finish_attempts`` in
   a row. Under persistent noise each lands at the noise floor, so the controller then stops trying
   and **holds**: a PD law on the base joint (``u = -kp e1 - kd dq1``; the base is a double
   integrator) keeps q1 and dq1 near the goal, while the elbow, which the input reaches only through
