@@ -33,7 +33,7 @@ import sys
 import tempfile
 import time
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -141,13 +141,27 @@ def _collect_block(cfg: CollectConfig, indices: Sequence[int]) -> list[Episode]:
         env.close()
 
 
-def collect(cfg: CollectConfig, workers: int = 1, block: int = 5) -> list[Episode]:
-    """Every episode of ``cfg`` in seed order, spread over ``workers`` processes in blocks of ``block``."""
+def collect(
+    cfg: CollectConfig, workers: int = 1, block: int = 5, log: Callable[[str], None] | None = None
+) -> list[Episode]:
+    """Every episode of ``cfg`` in seed order, spread over ``workers`` processes in blocks of ``block``;
+    ``log`` hears of each finished block."""
     blocks = [list(range(i, min(i + block, cfg.episodes))) for i in range(0, cfg.episodes, block)]
+    episodes: list[Episode] = []
+
+    def done(result: list[Episode]) -> None:
+        episodes.extend(result)
+        if log is not None:
+            log(f"  {len(episodes)}/{cfg.episodes} episodes, {sum(len(e.actions) for e in episodes)} steps")
+
     if workers == 1:
-        return [ep for b in blocks for ep in _collect_block(cfg, b)]
+        for b in blocks:
+            done(_collect_block(cfg, b))
+        return episodes
     with worker_pool(workers) as pool:
-        return [ep for result in pool.map(_collect_block, [cfg] * len(blocks), blocks) for ep in result]
+        for result in pool.map(_collect_block, [cfg] * len(blocks), blocks):
+            done(result)
+    return episodes
 
 
 def write_dataset(cfg: CollectConfig, episodes: Sequence[Episode], out: Path, dataset_id: str) -> Path:
@@ -291,7 +305,7 @@ def main(argv: list[str] | None = None) -> int:
         cfg.make_env().close()  # bad env kwargs fail here, before any episode
         load_policy(cfg.policy, cfg.make_env(), seed=cfg.seed)  # and a bad policy spec
         t0 = time.perf_counter()
-        episodes = collect(cfg, workers=args.workers)
+        episodes = collect(cfg, workers=args.workers, log=lambda m: print(m, flush=True))
         target = write_dataset(cfg, episodes, args.out, dataset_id)
     except (ValueError, TypeError, FileNotFoundError, FileExistsError, gym.error.Error) as err:
         print(f"error: {err}", file=sys.stderr)
