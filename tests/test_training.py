@@ -158,7 +158,14 @@ def test_leaderboard_writes_one_json_per_suite_and_policy_and_one_tidy_csv(tmp_p
         record = yaml.safe_load((out / suite.slug / f"{row['policy']}.json").read_text())  # JSON is YAML
         assert record["config"]["policy"] == row["spec"] and record["config"]["env_kwargs"] == suite.env_kwargs
         assert float(row["success_rate"]) == record["summary"]["success_rate"]
-    assert "| random goals | `reference` |" in (out / "leaderboard.md").read_text()
+    text = (out / "leaderboard.md").read_text()
+    assert "| random goals | `reference` |" in text
+    ladder = record["summary"]["success_rate_at"]  # the last row's: its ladder cell quotes the file
+    line = next(x for x in text.splitlines() if x.startswith(f"| {row['suite']} | `{row['policy']}` |"))
+    assert " / ".join(f"{ladder[r]:.0%}" for r in ("0.1", "0.05", "0.01", "0.001")) in line
+    for suite in SUITES:  # a success-against-tolerance figure per suite, linked from the table
+        assert (out / suite.slug / "success_vs_tolerance.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"({suite.slug}/success_vs_tolerance.png)" in text
     with pytest.raises(SystemExit):  # argparse's usage error, nothing written
         leaderboard(["--episodes", "0", "--out", str(tmp_path / "other")])
     with pytest.raises(SystemExit):

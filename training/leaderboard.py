@@ -32,9 +32,9 @@ from pathlib import Path
 from typing import Any
 
 from training import cli
-from training.evaluate import EvalConfig, evaluate, write_json
+from training.evaluate import LADDER, EvalConfig, evaluate, write_json
 from training.intervals import iqm_interval, wilson
-from underactuated_env.io import atomic_write_text
+from underactuated_env.io import atomic_path, atomic_write_text
 
 __all__ = ["SUITES", "Suite", "committed_agents", "main", "policy_name", "suite_policies"]
 
@@ -181,6 +181,62 @@ def stored_results(
     return [(suite, name, cfg, summary) for _, _, name, suite, cfg, summary in sorted(found, key=lambda f: f[:3])]
 
 
+def tolerance_figures(stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]], out: Path) -> list[Path]:
+    """One ``<suite>/success_vs_tolerance.png`` per suite: each policy's success rate at every rung of the
+    ladder with its 95% Wilson interval over episodes (policies whose file predates the ladder are left
+    out). Returns the figures written; none without matplotlib (the ``[plots]`` extra)."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return []
+    written = []
+    for suite in SUITES:
+        lines = [(name, summary) for s, name, _, summary in stored if s == suite and summary.get("success_rate_at")]
+        if not lines:
+            continue
+        fig, ax = plt.subplots(figsize=(6.4, 4.0))
+        rungs = sorted(LADDER, key=float)
+        x = [float(r) for r in rungs]
+        for k, (name, summary) in enumerate(lines):
+            n = int(summary["episodes"])
+            rates = [float(summary["success_rate_at"][r]) for r in rungs]
+            bounds = [wilson(round(rate * n), n) for rate in rates]
+            shift = 1.0 + 0.04 * (k - len(lines) / 2)  # side by side, so the bars stay apart
+            ax.errorbar(
+                [v * shift for v in x],
+                rates,
+                yerr=[[r - b[0] for r, b in zip(rates, bounds, strict=True)],
+                      [b[1] - r for r, b in zip(rates, bounds, strict=True)]],
+                marker="o",
+                capsize=3,
+                label=name,
+            )  # fmt: skip
+        ax.set_xscale("log")
+        ax.set_xticks(x, rungs)
+        ax.set_xlabel("tolerance [rad, rad/s] (settled and held for the last 10 s)")
+        ax.set_ylabel("success rate (95% Wilson interval)")
+        ax.set_ylim(-0.03, 1.03)
+        ax.set_title(f"{suite.name}: {lines[0][1]['episodes']} episodes")
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+        fig.tight_layout()
+        path = out / suite.slug / "success_vs_tolerance.png"
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format="png", dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def _ladder(summary: dict[str, Any]) -> str:
+    rates = summary.get("success_rate_at")
+    if not rates:
+        return "-"
+    return " / ".join(f"{float(rates[r]):.0%}" for r in sorted(LADDER, key=float, reverse=True))
+
+
 def _fmt(value: Any, unit: str = "") -> str:
     return "-" if value is None else f"{value:.1f}{unit}"
 
@@ -257,7 +313,7 @@ def main(argv: list[str] | None = None) -> int:
             f"| {suite.name} | `{name}` | {summary['success_rate']:.0%} [{low:.0%}, {high:.0%}] "
             f"| {_fmt(summary['settling_time_median'], ' s')} "
             f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
-            f"| {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
+            f"| {_ladder(summary)} | {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
         )
     groups = grouped_rows(stored)
     command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.leaderboard", *(argv or sys.argv[1:])])
@@ -272,8 +328,8 @@ def main(argv: list[str] | None = None) -> int:
             "`<suite>/<policy>.json`; the whole table: `leaderboard.csv`.",
             "",
             "| suite | policy | success (1e-3) [95% Wilson] | settling median | p90 | success (0.05) "
-            "| median int u^2 dt | mean return |",
-            "|-----|--------|---:|---:|---:|---:|---:|---:|",
+            "| ladder 0.1 / 0.05 / 0.01 / 0.001 | median int u^2 dt | mean return |",
+            "|-----|--------|---:|---:|---:|---:|---:|---:|---:|",
             *rows,
             "",
             *(
@@ -291,6 +347,13 @@ def main(argv: list[str] | None = None) -> int:
             ),
         ]
     )
+    figures = tolerance_figures(stored, args.out)
+    if figures:
+        table += (
+            "\nSuccess against tolerance, per suite: "
+            + ", ".join(f"[{p.parent.name}]({p.parent.name}/{p.name})" for p in figures)
+            + ".\n"
+        )
     atomic_write_text(args.out / "leaderboard.csv", tidy.getvalue())
     atomic_write_text(args.out / "leaderboard.md", table)
     print(f"wrote {args.out / 'leaderboard.md'} and {args.out / 'leaderboard.csv'}")
