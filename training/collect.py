@@ -44,7 +44,7 @@ from numpy.typing import NDArray
 
 import underactuated_env
 from training import cli
-from training.evaluate import parse_key_values
+from training.evaluate import episode_env, parse_key_values
 from training.policies import load_policy
 from training.workers import worker_pool
 from underactuated_env.evaluation import goal_errors
@@ -70,9 +70,7 @@ class CollectConfig:
     env_kwargs: dict[str, Any] = field(default_factory=dict)
 
     def make_env(self) -> gym.Env[Any, Any]:
-        dt = float(self.env_kwargs.get("dt", underactuated_env.DEFAULT_DT))
-        steps = round(self.horizon / dt)
-        return gym.make(self.env_id, terminate_on_success=False, max_episode_steps=steps, **self.env_kwargs)
+        return episode_env(self.env_id, self.horizon, self.env_kwargs)
 
 
 @dataclass
@@ -302,8 +300,11 @@ def main(argv: list[str] | None = None) -> int:
             settled_for=args.settled_for,
             env_kwargs=parse_key_values(args.env_kwargs),
         )
-        cfg.make_env().close()  # bad env kwargs fail here, before any episode
-        load_policy(cfg.policy, cfg.make_env(), seed=cfg.seed)  # and a bad policy spec
+        env = cfg.make_env()  # bad env kwargs fail here, before any episode
+        try:
+            load_policy(cfg.policy, env, seed=cfg.seed)  # and a bad policy spec
+        finally:
+            env.close()
         t0 = time.perf_counter()
         episodes = collect(cfg, workers=args.workers, log=lambda m: print(m, flush=True))
         target = write_dataset(cfg, episodes, args.out, dataset_id)

@@ -97,9 +97,14 @@ class EvalConfig:
     """``training.min_time`` results for these episodes (``settle / T*`` per episode)."""
 
 
+def episode_env(env_id: str, horizon: float, env_kwargs: dict[str, Any]) -> gym.Env[Any, Any]:
+    """``env_id`` with ``env_kwargs``, running ``horizon`` seconds [s] without stopping at success."""
+    dt = float(env_kwargs.get("dt", underactuated_env.DEFAULT_DT))
+    return gym.make(env_id, terminate_on_success=False, max_episode_steps=round(horizon / dt), **env_kwargs)
+
+
 def _make_env(cfg: EvalConfig) -> gym.Env[Any, Any]:
-    dt = float(cfg.env_kwargs.get("dt", underactuated_env.DEFAULT_DT))
-    return gym.make(cfg.env_id, terminate_on_success=False, max_episode_steps=round(cfg.horizon / dt), **cfg.env_kwargs)
+    return episode_env(cfg.env_id, cfg.horizon, cfg.env_kwargs)
 
 
 def _blocks(episodes: Sequence[int], size: int) -> list[list[int]]:
