@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["bang_bang_alignment", "continuous_minimum_time", "paper_terminal_law"]
+__all__ = ["bang_bang_alignment", "continuous_minimum_time", "hold_input", "paper_terminal_law"]
 
 
 def paper_terminal_law(error: float, velocity: float, gamma: float) -> float:
@@ -29,6 +29,18 @@ def paper_terminal_law(error: float, velocity: float, gamma: float) -> float:
     if s == 0.0:
         s = velocity
     return -gamma * math.copysign(1.0, s) if s != 0.0 else 0.0
+
+
+def hold_input(error: float, velocity: float, frequency: float, u_bound: float) -> float:
+    """Critically damped PD on the base: ``u = -w^2 e - 2 w dq1`` [rad/s^2], clipped to ``u_bound``.
+
+    ``error`` [rad], ``velocity`` [rad/s], ``frequency`` ``w`` [rad/s]. Under the zero-order hold the
+    closed loop ``ddq1 = u`` is stable for ``w dt`` up to about 1 (tests check ``w dt = 0.2``). The
+    elbow follows: ``p = (1 + K cos q2) dq1 + dq2`` obeys ``dp/dt = -K sin q2 dq1 (dq1 + dq2)``, in which
+    the input does not appear, so holding ``q1`` and ``dq1`` near zero holds ``dq2`` near ``p``.
+    """
+    u = -frequency * frequency * error - 2.0 * frequency * velocity
+    return -u_bound if u < -u_bound else (u_bound if u > u_bound else u)
 
 
 def continuous_minimum_time(error: float, velocity: float, u_max: float) -> float:

@@ -74,6 +74,21 @@ class ControllerConfig:
     hold_velocity: float = 1e-7
     """... until |dq2| [rad/s] is below this; then the arm holds still (u = 0): the drift left
     moves q2 by 1e-5 rad in 100 s."""
+    practical_band: float = 0.0
+    """Practical stabilization under noise [rad] (0: off, the exact end game above). Under noise the elbow
+    is judged as it will be once the base is back on its goal, ``e2 + c e1`` and ``p = dq2 + c dq1``
+    with ``c = 1 + K cos q2`` (both unchanged by the input to first order). Once the base is aligned,
+    that elbow error is below the band and ``p`` would not carry it out of ``band_exit`` times the band
+    within ``hold_drift_time``, the base is held on its goal by a PD law (:func:`hold_input`, one step at
+    a time) instead of steering on; steering resumes when an error leaves the wider band (hysteresis).
+    :func:`~controllers.three_phase.policy.noise_settings` sets it from an env's declared noise."""
+    band_exit: float = 4.0
+    """Hysteresis of the practical band: steering resumes above this multiple of it [-]."""
+    hold_drift_time: float = 120.0
+    """The band is entered only when the elbow's momentum would take at least this long [s] to carry
+    it out of ``band_exit`` times the band."""
+    hold_frequency: float = 8.0
+    """Natural frequency [rad/s] of the critically damped PD that holds the base in the band."""
 
     def __post_init__(self) -> None:
         if self.T2_min > self.T2_max:
@@ -88,6 +103,8 @@ class ControllerConfig:
             "min_speed",
             "max_coast",
             "gamma",
+            "hold_frequency",
+            "hold_drift_time",
         ):
             value = getattr(self, name)
             if not math.isfinite(value) or value <= 0:
@@ -98,6 +115,10 @@ class ControllerConfig:
             value = getattr(self, name)
             if not 0 < value < 1 and not (name == "amplitude_fraction" and value == 1):
                 raise ValueError(f"ControllerConfig.{name} must lie in (0, 1), got {value!r}")
+        if not math.isfinite(self.practical_band) or self.practical_band < 0:
+            raise ValueError(f"ControllerConfig.practical_band must be finite and >= 0, got {self.practical_band!r}")
+        if not math.isfinite(self.band_exit) or self.band_exit < 1:
+            raise ValueError(f"ControllerConfig.band_exit must be finite and >= 1, got {self.band_exit!r}")
         if self.planner not in ("nilpotent", "model"):
             raise ValueError(f"ControllerConfig.planner must be 'nilpotent' or 'model', got {self.planner!r}")
         if self.alignment not in ("bang_bang", "paper"):

@@ -23,7 +23,7 @@ from controllers.three_phase.transition import EpisodeMemory
 from underactuated_env.env import DEFAULT_MAX_VELOCITY
 from underactuated_env.task import OBS_DIM
 
-__all__ = ["PhaseRecord", "ThreePhaseController"]
+__all__ = ["PhaseRecord", "ThreePhaseController", "noise_settings"]
 
 _OBS_SHAPE = (OBS_DIM,)
 
@@ -100,6 +100,22 @@ class _Batch:
         self.cursor[j] = cursor
 
 
+def noise_settings(actuator_noise: float, observation_noise: float, dt: float) -> dict[str, float]:
+    """The config changes for the noise an env declares (its levels, not their realizations).
+
+    ``actuator_noise`` [rad/s^2] and ``observation_noise`` [rad, rad/s] are per-step standard
+    deviations. Their velocity scale ``s = observation_noise + actuator_noise dt`` [rad/s] is what one
+    step leaves unexplained: alignment counts as done below ``4 s`` (not 1e-6, which noise never
+    meets), and the practical band is ``4 s``, at least 1e-3 and at most 0.02. Without noise: ``{}``
+    (the exact end game).
+    """
+    s = observation_noise + actuator_noise * dt
+    if s <= 0.0:
+        return {}
+    band = min(0.02, max(1e-3, 4.0 * s))
+    return {"align_tolerance": max(1e-6, 4.0 * s), "practical_band": band}
+
+
 def _decode(obs: list[float]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """:func:`obs_to_state` of one observation's 10 values, on floats: ``(state (4,), goal (2,))``."""
     c1, s1, c2, s2, dq1, dq2, gc1, gs1, gc2, gs2 = obs
@@ -150,6 +166,9 @@ class ThreePhaseController:
             if not hasattr(base, name):
                 raise ValueError(f"env has no attribute {name!r}; expected an Underactuated2R env")
         vmax = getattr(base, "max_velocity", DEFAULT_MAX_VELOCITY)
+        declared = getattr(base, "disturbances", None)
+        if declared is not None:
+            config = {**noise_settings(declared.actuator_noise, declared.observation_noise, base.dt), **config}
         return cls(base.K, base.dt, base.u_max, ControllerConfig(**config), max_velocity=vmax)
 
     def with_config(self, **changes: Any) -> ThreePhaseController:

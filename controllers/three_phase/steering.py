@@ -7,10 +7,12 @@ where q2 is relative to the goal's contraction region (:func:`.geometry.region_d
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.alignment import bang_bang_alignment, paper_terminal_law
+from controllers.alignment import bang_bang_alignment, hold_input, paper_terminal_law
 from controllers.three_phase.contraction import Contraction
 from controllers.three_phase.geometry import approach_side, region_depth
 from controllers.three_phase.transition import EpisodeMemory, Plan
@@ -31,13 +33,47 @@ class Steering(Contraction):
         cfg = self.config
         e1 = dynamics.wrap_angle_scalar(float(state[0] - goal[0]))
         w = float(state[2])
+        q2, v = float(state[1]), float(state[3])
+        noisy = cfg.practical_band > 0.0
+        if noisy:
+            # the elbow as it will be once the base is back on its goal at rest: to first order in
+            # (e1, dq1), q2 + c q1 and the momentum p = c dq1 + dq2 (c = 1 + K cos q2) do not change
+            c = 1.0 + self.K * math.cos(q2)
+            q2, v = q2 + c * e1, v + c * w
+            held = self._practical_hold(e1, w, dynamics.wrap_angle_scalar(float(q2 - goal[1])), v)
+            if held is not None:
+                return held
         if abs(e1) > cfg.align_tolerance or abs(w) > cfg.align_tolerance:
             return "alignment", cfg.alignment, self._alignment(e1, w, float(state[1]), float(state[3]))
-        q2, v = float(state[1]), float(state[3])
         e2 = dynamics.wrap_angle_scalar(float(q2 - goal[1]))
         if abs(e2) < cfg.hold_angle:
-            return self._end_game(q2, v, e2)
+            phase, detail, inputs = self._end_game(q2, v, e2)
+            if noisy and phase == "hold":  # under noise the base is held by feedback, not left to drift
+                return phase, detail, np.array([hold_input(e1, w, cfg.hold_frequency, self.a_max)])
+            return phase, detail, inputs
         return self._phase_two(q2, v, float(goal[1]))
+
+    def _practical_hold(self, e1: float, w: float, e2: float, p: float) -> Plan | None:
+        """One PD step holding the base when the errors are inside the practical band (with hysteresis):
+        ``|e1|, |dq1|`` below the alignment tolerance, ``|e2|`` [rad] (of the elbow once the base is back)
+        below the band and, to enter, a momentum ``p`` [rad/s] that keeps it inside ``band_exit`` times the
+        band for ``hold_drift_time``."""
+        cfg = self.config
+        memory = self._episode
+        scale = cfg.band_exit if memory.holding else 1.0
+        base = cfg.band_exit * cfg.practical_band if memory.holding else cfg.align_tolerance
+        # entering needs the momentum to keep the elbow inside the wider band for hold_drift_time;
+        # leaving takes the errors themselves out of it
+        wide = cfg.band_exit * cfg.practical_band
+        room = wide - e2 if p > 0 else wide + e2  # [rad] left before the drift carries e2 out
+        memory.holding = (
+            max(abs(e1), abs(w)) < base
+            and abs(e2) < scale * cfg.practical_band
+            and (memory.holding or abs(p) * cfg.hold_drift_time < room)
+        )
+        if not memory.holding:
+            return None
+        return "hold", "practical band", np.array([hold_input(e1, w, cfg.hold_frequency, self.a_max)])
 
     def _alignment(self, e1: float, w: float, q2: float, v: float) -> NDArray[np.float64]:
         if self.config.alignment == "bang_bang":

@@ -32,6 +32,8 @@ class EpisodeMemory:
 
     entry_scale: float = 1.0
     """Shrinks after every approach that could not avoid overshooting the goal."""
+    holding: bool = False
+    """Inside the practical band (``ControllerConfig.practical_band``) at the last replan."""
 
 
 class Transition:
