@@ -61,7 +61,8 @@ def test_input_moves_the_elbow_momentum_only_at_second_order(q2: float) -> None:
 def test_noise_settings_follow_the_declared_levels() -> None:
     assert noise_settings(0.0, 0.0, DT) == {}
     assert noise_settings(0.1, 0.0, DT) == pytest.approx({"align_tolerance": 0.01, "practical_band": 0.01})
-    assert noise_settings(0.0, 1e-4, DT) == pytest.approx({"align_tolerance": 4e-4, "practical_band": 1e-3})
+    assert noise_settings(0.0, 1e-4, DT) == pytest.approx({"align_tolerance": 4e-4, "practical_band": 4e-4})
+    assert noise_settings(0.0, 1e-5, DT)["practical_band"] == 2.5e-4  # floor
     assert noise_settings(1.0, 0.0, DT)["practical_band"] == 0.02  # capped
 
 

@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from controllers import ThreePhaseController
+from controllers.estimation import estimate
 from controllers.latency import compensate
 from controllers.paper_case import PAPER_CONFIG
 from underactuated_env.wrappers import load_wrapper
@@ -248,12 +249,14 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         ValueError: unknown spec, or a model file that is missing, corrupt, of another
             algorithm or made for another env.
     """
-    # the model-based policies are told the env's declared delays (controllers.latency)
+    # the model-based policies are told the env's declared delays (controllers.latency); the three-phase
+    # controllers also its declared measurement noise (controllers.estimation)
     if spec == "reference":
-        return compensate(ThreePhaseController.from_env(env), env)
+        return estimate(compensate(ThreePhaseController.from_env(env), env), env)
     if spec == "paper":
         base = env.unwrapped
-        return compensate(ThreePhaseController(base.K, base.dt, base.u_max, PAPER_CONFIG), env)  # type: ignore[attr-defined]
+        paper = ThreePhaseController(base.K, base.dt, base.u_max, PAPER_CONFIG)  # type: ignore[attr-defined]
+        return estimate(compensate(paper, env), env)
     if spec == "optimal":
         try:
             from controllers.optimal import OptimalController
