@@ -18,6 +18,7 @@ from controllers.paper_case import PAPER_CONFIG, PAPER_START
 from controllers.paper_case import run as run_paper_case
 from controllers.three_phase import PhaseRecord
 from underactuated_env.evaluation import goal_errors, rollout, settling_time
+from underactuated_env.task import state_to_obs
 
 DT = underactuated_env.DEFAULT_DT
 
@@ -371,3 +372,17 @@ def test_cycle_simulation_segment_by_segment_equals_the_step_by_step_inputs() ->
         rows = np.stack([model.inputs(T2, a, b) for a, b in zip(a8.tolist(), a4.tolist(), strict=True)])
         assert rows.shape == (40, round(T2 / 0.025))
         assert np.array_equal(direct, model.simulate(0.7, -0.3, rows))
+
+
+def test_end_game_cycle_has_a_step_per_segment_at_coarse_dt() -> None:
+    """dt = 0.1 s: a settle cycle of T2_min = 0.4 s would have zero steps per segment (it raised: issue
+    15's empty contraction plan); the cycle is lengthened to one step per segment instead."""
+    ctrl = ThreePhaseController(0.5, 0.1, 10.0)
+    goal = np.array([0.3, 1.0])
+    # inside the hold band, moving away from the goal on the side where a cycle brakes (sin 2 q2 dq2 < 0)
+    obs = state_to_obs(np.array([0.3, 1.0 - 1e-4, 0.0, -1e-5]), goal)
+    action, _ = ctrl.predict(obs)
+    assert ctrl.phase == "contraction"
+    assert "T2=0.800s" in ctrl.history[-1].detail
+    assert ctrl.history[-1].duration == pytest.approx(0.8)
+    assert np.isfinite(action).all() and abs(float(action[0])) <= 1.0

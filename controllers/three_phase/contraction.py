@@ -91,8 +91,8 @@ class Contraction(Transition):
                 inputs, label, _ = self.planner.cycle_for_velocity(
                     q2, v, T2, cfg.settle_eta * v, False, q2 - e2, 1 if v > 0 else -1
                 )
-            else:
-                T2 = cfg.T2_min
+            else:  # at least one control period per segment (dt = 0.1 s: 0.8 s, not T2_min = 0.4 s)
+                T2 = max(cycle, cfg.T2_min)
                 inputs, label, _ = self.planner.cycle_for_velocity(q2, v, T2, cfg.settle_eta * v, False)
             return "contraction", f"settle T2={T2:.3f}s {label}", inputs
         drift = (cfg.hold_angle + abs(e2) if toward else cfg.hold_angle - abs(e2)) / abs(v)
