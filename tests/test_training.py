@@ -115,25 +115,32 @@ def test_goal_variant_reward_and_episodes() -> None:
 
 
 def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
-    from training.leaderboard import SUITES, suite_policies
+    """Configurations with at least three seeds are on the leaderboard, on the env each was trained on;
+    single runs and two-seed configurations are not (and are listed as such)."""
+    from training.leaderboard import SUITES, committed_agents, single_runs, suite_policies
 
-    for algo, env_id in (
-        ("ppo", "Underactuated2R-v0"),
-        ("sac", "Underactuated2RGoal-v0"),
-        ("td3", "Underactuated2RPaper-v0"),
-    ):
-        (tmp_path / algo / env_id).mkdir(parents=True)
-        (tmp_path / algo / env_id / "model.zip").write_bytes(b"")
-    (tmp_path / "ppo" / "curriculum").mkdir()  # a second run of one algorithm: env id from its config
-    (tmp_path / "ppo" / "curriculum" / "model.zip").write_bytes(b"")
-    (tmp_path / "ppo" / "curriculum" / "config.yaml").write_text("env_id: Underactuated2R-v0\n")
+    def run(folder: Path, env_id: str | None) -> None:
+        folder.mkdir(parents=True)
+        (folder / "model.zip").write_bytes(b"")
+        if env_id is not None:
+            (folder / "config.yaml").write_text(f"env_id: {env_id}\n")
+
+    for k in range(3):
+        run(tmp_path / "ppo" / "random" / f"seed-{k}", "Underactuated2R-v0")
+        run(tmp_path / "sac" / "her" / f"seed-{k}", "Underactuated2RGoal-v0")
+        run(tmp_path / "td3" / "Underactuated2RPaper-v0" / f"seed-{k}", None)  # env id from the run's name
+    run(tmp_path / "ppo" / "curriculum", "Underactuated2R-v0")  # one run
+    for k in range(2):
+        run(tmp_path / "ppo" / "pair" / f"seed-{k}", "Underactuated2R-v0")  # two seeds
+    assert len(committed_agents(tmp_path)) == 9
+    assert single_runs(tmp_path) == [tmp_path / "ppo" / "curriculum", tmp_path / "ppo" / "pair"]
     by_suite = {suite.name: suite_policies(suite, tmp_path) for suite in SUITES}
     random_goals = dict(by_suite["random goals"])
     assert list(random_goals)[:5] == ["reference", "optimal", "paper", "zero", "random"]
-    assert random_goals[f"ppo:{tmp_path}/ppo/Underactuated2R-v0/model.zip"] == "Underactuated2R-v0"
-    assert random_goals[f"ppo:{tmp_path}/ppo/curriculum/model.zip"] == "Underactuated2R-v0"
-    assert random_goals[f"sac:{tmp_path}/sac/Underactuated2RGoal-v0/model.zip"] == "Underactuated2RGoal-v0"
-    assert f"td3:{tmp_path}/td3/Underactuated2RPaper-v0/model.zip" in dict(by_suite["paper goal"])
+    assert random_goals[f"ppo:{tmp_path}/ppo/random/seed-2/model.zip"] == "Underactuated2R-v0"
+    assert random_goals[f"sac:{tmp_path}/sac/her/seed-0/model.zip"] == "Underactuated2RGoal-v0"
+    assert not any("curriculum" in spec or "pair" in spec for spec in random_goals)
+    assert f"td3:{tmp_path}/td3/Underactuated2RPaper-v0/seed-1/model.zip" in dict(by_suite["paper goal"])
     assert len(by_suite["near goals"]) == len(by_suite["random goals"])
 
 
@@ -192,16 +199,18 @@ def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_p
     assert main([*args, "--seeds", "4", "7", "--hyperparams", "n_steps=64", "batch_size=32", "n_epochs=1"]) == 0
     for k in (4, 7):
         assert yaml.safe_load((out / f"seed-{k}" / "config.yaml").read_text())["seed"] == k
-    found = committed_agents(tmp_path / "agents")
+    found = committed_agents(tmp_path / "agents", min_seeds=2)
+    assert committed_agents(tmp_path / "agents") == []  # two seeds are not enough for the leaderboard
     assert [(algo, path.parent.name) for algo, _, path in found] == [("ppo", "seed-4"), ("ppo", "seed-7")]
     names = [policy_name(f"{algo}:{path}") for algo, _, path in found]
     assert names == ["ppo-tiny-seed-4", "ppo-tiny-seed-7"]
     assert seed_groups([*names, "ppo-other", "reference"]) == {"ppo-tiny": names}
-    # three seeds with known success rates: at n = 3 the IQM trims nothing (the mean, 0.5), and the bootstrap
-    # interval over seeds spans the runs' range
-    summaries = [{"success_rate": r, "success_rate_coarse": 1.0} for r in (0.2, 0.4, 0.9)]
+    # three seeds with known success rates: at n = 3 the IQM trims nothing (the mean), and the bootstrap
+    # interval over seeds spans the runs' range; one column per tolerance, coarsest first
+    rates = [(1.0, 0.9, 0.4, 0.2), (1.0, 0.5, 0.4, 0.4), (0.7, 0.7, 0.7, 0.9)]
+    summaries = [{"success_rate_at": dict(zip(("0.1", "0.05", "0.01", "0.001"), r, strict=True))} for r in rates]
     stored: list[Any] = [(SUITES[0], f"ppo-tiny-seed-{k}", {}, s) for k, s in enumerate(summaries)]
     (row,) = grouped_rows(stored)
     assert row.startswith(f"| {SUITES[0].name} | `ppo-tiny` | 3 | ")
-    assert row.endswith("| 50% [20%, 90%] | 100% [100%, 100%] |")
+    assert row.endswith("| 90% [70%, 100%] | 70% [50%, 90%] | 50% [40%, 70%] | 50% [20%, 90%] |")
     assert main([*args, "--seeds", "1", "1"]) == 2  # repeated seeds are refused

@@ -5,7 +5,9 @@
 
 Runs the reference controller (improved and paper designs), the minimum-time controller
 (``optimal``, when CasADi is installed), the trivial baselines and every committed agent
-(``agents/<algo>/<run>/model.zip``) through ``training.evaluate`` on the suites of :data:`SUITES`
+configuration trained with at least :data:`MIN_SEEDS` seeds (``agents/<algo>/<run>/seed-<k>/model.zip``;
+a single run, ``agents/<algo>/<run>/model.zip``, can still be evaluated but is not on the
+leaderboard) through ``training.evaluate`` on the suites of :data:`SUITES`
 (random goals, the paper's goal, near goals) and writes into ``--out``:
 ``<suite>/<policy>.json`` (the evaluation: config, summary, one record per episode), one tidy
 ``leaderboard.csv`` (a row per suite and policy) and ``leaderboard.md`` (the same table). A policy
@@ -36,7 +38,10 @@ from training.evaluate import LADDER, EvalConfig, evaluate, write_json
 from training.intervals import iqm_interval, wilson
 from underactuated_env.io import atomic_path, atomic_write_text
 
-__all__ = ["SUITES", "Suite", "committed_agents", "main", "policy_name", "suite_policies"]
+__all__ = ["MIN_SEEDS", "SUITES", "Suite", "committed_agents", "main", "policy_name", "single_runs", "suite_policies"]
+
+MIN_SEEDS = 3
+"""Training seeds a configuration needs to be on the leaderboard (its IQM and interval are over seeds)."""
 
 BASELINES = ("reference", "optimal", "paper", "zero", "random")
 GOAL_ENV_ID = "Underactuated2RGoal-v0"
@@ -65,8 +70,8 @@ SUITES = (
 of a start at rest), the easy end of the curriculum, where learned agents can show what they learned."""
 
 
-def committed_agents(root: Path) -> list[tuple[str, str, Path]]:
-    """``(algo, env_id, model path)`` of every ``agents/<algo>/<run>/model.zip``.
+def _runs(root: Path) -> list[tuple[str, str, Path]]:
+    """``(algo, env_id, model path)`` of every ``<algo>/<run>/model.zip`` and ``<algo>/<run>/seed-<k>/model.zip``.
 
     The algorithm is the top folder's name; the env id comes from the run's ``config.yaml``
     (``training.train`` writes it), else from the run folder's name.
@@ -82,6 +87,23 @@ def committed_agents(root: Path) -> list[tuple[str, str, Path]]:
             env_id = str((yaml.safe_load(config.read_text()) or {}).get("env_id", env_id))
         found.append((run.parent.name, env_id, path))
     return sorted(found)
+
+
+def committed_agents(root: Path, min_seeds: int = MIN_SEEDS) -> list[tuple[str, str, Path]]:
+    """``(algo, env_id, model path)`` of every seed of every configuration ``root/<algo>/<run>/`` trained
+    with at least ``min_seeds`` seeds (``seed-<k>/model.zip``): the leaderboard's agents."""
+    seeded = [r for r in _runs(root) if r[2].parent.name.startswith("seed-")]
+    count: dict[Path, int] = {}
+    for _, _, path in seeded:
+        count[path.parent.parent] = count.get(path.parent.parent, 0) + 1
+    return [r for r in seeded if count[r[2].parent.parent] >= min_seeds]
+
+
+def single_runs(root: Path, min_seeds: int = MIN_SEEDS) -> list[Path]:
+    """Run folders under ``root`` with a model but fewer than ``min_seeds`` seeds (not on the leaderboard)."""
+    on_board = {path.parent.parent for _, _, path in committed_agents(root, min_seeds)}
+    runs = {path.parent.parent if path.parent.name.startswith("seed-") else path.parent for _, _, path in _runs(root)}
+    return sorted(runs - on_board)
 
 
 def suite_policies(suite: Suite, agents: Path) -> list[tuple[str, str]]:
@@ -129,17 +151,18 @@ def seed_groups(names: list[str]) -> dict[str, list[str]]:
 
 
 def grouped_rows(stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]]) -> list[str]:
-    """Markdown rows, per suite and multi-seed configuration: the IQM over seeds of the success rate at
-    1e-3 and at 0.05 with its 95% bootstrap interval over seeds (``training.intervals``)."""
+    """Markdown rows, per suite and multi-seed configuration: at each tolerance of the ladder
+    (``summary["success_rate_at"]``), the IQM over seeds of the success rate with its 95% bootstrap
+    interval over seeds (``training.intervals``)."""
     rows = []
     for suite in SUITES:
         here = {name: summary for s, name, _, summary in stored if s == suite}
         for base, runs in sorted(seed_groups(list(here)).items()):
             cells = []
-            for key in ("success_rate", "success_rate_coarse"):
-                point, low, high = iqm_interval([[here[r][key] for r in runs]])
+            for rung in sorted(LADDER, key=float, reverse=True):
+                point, low, high = iqm_interval([[here[r]["success_rate_at"][rung] for r in runs]])
                 cells.append(f"{point:.0%} [{low:.0%}, {high:.0%}]")
-            rows.append(f"| {suite.name} | `{base}` | {len(runs)} | {cells[0]} | {cells[1]} |")
+            rows.append(f"| {suite.name} | `{base}` | {len(runs)} | " + " | ".join(cells) + " |")
     return rows
 
 
@@ -334,11 +357,12 @@ def main(argv: list[str] | None = None) -> int:
             "",
             *(
                 [
-                    "Configurations trained with several seeds (`agents/<algo>/<run>/seed-<k>/`): the IQM over "
-                    "seeds of the success rate, with its 95% bootstrap interval over seeds.",
+                    "Learned agents by configuration (`agents/<algo>/<run>/seed-<k>/`, at least "
+                    f"{MIN_SEEDS} training seeds): the IQM over seeds of the success rate at each tolerance, "
+                    "with its 95% stratified-bootstrap interval over seeds.",
                     "",
-                    "| suite | configuration | seeds | success (1e-3), IQM [95% CI] | success (0.05), IQM [95% CI] |",
-                    "|-----|--------|---:|---:|---:|",
+                    "| suite | configuration | seeds | IQM at 0.1 [95% CI] | at 0.05 | at 0.01 | at 0.001 |",
+                    "|-----|--------|---:|---:|---:|---:|---:|",
                     *groups,
                     "",
                 ]
@@ -347,6 +371,12 @@ def main(argv: list[str] | None = None) -> int:
             ),
         ]
     )
+    off_board = single_runs(args.agents) if args.agents.is_dir() else []
+    if off_board:
+        table += (
+            f"\nNot on the leaderboard (fewer than {MIN_SEEDS} training seeds; `python -m training.evaluate "
+            "--policy ALGO:PATH` still evaluates them): " + ", ".join(f"`{p.as_posix()}`" for p in off_board) + ".\n"
+        )
     figures = tolerance_figures(stored, args.out)
     if figures:
         table += (

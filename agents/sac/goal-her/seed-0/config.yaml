@@ -1,8 +1,9 @@
+# Trained into agents/sac/goal-her/ (the command below) and moved to seed-0/ when seeds 1 and 2 were added.
 algo: sac
 env_id: Underactuated2RGoal-v0
 total_timesteps: 40000
 seed: 0
-out: agents/sac/goal-her
+out: agents/sac/goal-her/seed-0
 n_envs: 1
 policy: MultiInputPolicy
 normalize: false

@@ -1,8 +1,9 @@
+# Trained into agents/td3/random-goals/ (the command below) and moved to seed-0/ when seeds 1 and 2 were added.
 algo: td3
 env_id: Underactuated2R-v0
 total_timesteps: 40000
 seed: 0
-out: agents/td3/random-goals
+out: agents/td3/random-goals/seed-0
 n_envs: 1
 policy: MlpPolicy
 normalize: false
