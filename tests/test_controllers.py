@@ -292,6 +292,17 @@ def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> 
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("seed", [3037, 3049])
+def test_stalled_approaches_do_not_repeat_forever(seed: int) -> None:
+    """Two livelocks of the fresh-seed leaderboard: each approach's contraction stalled short of the goal,
+    went out to reverse and came back exactly alike, every 5.5-7 s to the end of 200 s. Now a stalled
+    approach makes the next one enter faster (``undershoot_boost``), and both settle."""
+    states, goal, _ = run_episode(seed, 200.0)
+    t = settle(states, goal)
+    assert t is not None and t <= 180.0
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("q2_goal", [0.0, math.pi / 2])
 def test_goal_exactly_on_singular_line_stays_bounded(q2_goal: float) -> None:
     """Exactly on q2 = k pi/2 eq. (9)'s braking vanishes at the goal (on +-pi/2 no contraction

@@ -77,7 +77,8 @@ def test_from_env_reads_the_declared_noise_and_explicit_settings_win() -> None:
 
 
 @pytest.mark.parametrize(
-    ("name", "value"), [("practical_band", -0.1), ("practical_band", math.nan), ("band_exit", 0.5)]
+    ("name", "value"),
+    [("practical_band", -0.1), ("practical_band", math.nan), ("band_exit", 0.5), ("undershoot_boost", 0.9)],
 )
 def test_config_rejects_bad_band_settings(name: str, value: float) -> None:
     with pytest.raises(ValueError, match=name):

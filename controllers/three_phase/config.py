@@ -52,6 +52,9 @@ class ControllerConfig:
     speed at which the arm enters it [-]."""
     entry_backoff: float = 0.6
     """After an approach that overshoots, the entry speed of later approaches is scaled by this [-]."""
+    undershoot_boost: float = 1.3
+    """After an approach that stalled short of the goal, the entry speed of later approaches is scaled
+    by this [-] (with ``entry_backoff`` after overshoots, so two approaches never start alike)."""
     max_coast: float = 4.0
     """Longest coasting segment before re-planning [s]."""
     max_slow_coast: float = 25.0
@@ -115,6 +118,10 @@ class ControllerConfig:
             value = getattr(self, name)
             if not 0 < value < 1 and not (name == "amplitude_fraction" and value == 1):
                 raise ValueError(f"ControllerConfig.{name} must lie in (0, 1), got {value!r}")
+        if not math.isfinite(self.undershoot_boost) or self.undershoot_boost < 1:
+            raise ValueError(
+                f"ControllerConfig.undershoot_boost must be finite and >= 1, got {self.undershoot_boost!r}"
+            )
         if not math.isfinite(self.practical_band) or self.practical_band < 0:
             raise ValueError(f"ControllerConfig.practical_band must be finite and >= 0, got {self.practical_band!r}")
         if not math.isfinite(self.band_exit) or self.band_exit < 1:

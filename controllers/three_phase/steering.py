@@ -95,7 +95,9 @@ class Steering(Contraction):
                 nudge = self._nudge(q2, v, p, d, q2_goal)
                 if nudge is not None:
                     return nudge
-                # far too slow, and nothing speeds this motion up here: go out to Qa and back
+                # far too slow, and nothing speeds this motion up here: go out to Qa and back, and come in
+                # faster than this time (the same entry would stall in the same place again: a livelock)
+                self._episode.entry_scale *= self.config.undershoot_boost
                 v_back = self._back_speed(self._entry_speed(q2_goal, d, gap))
                 return self._shaping_cycle(q2, v, -d * v_back, "reverse (too slow to coast in)")
             if p > depth + 0.01 * gap:
