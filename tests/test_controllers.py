@@ -303,6 +303,16 @@ def test_stalled_approaches_do_not_repeat_forever(seed: int) -> None:
 
 
 @pytest.mark.slow
+def test_issue_livelock_case_settles() -> None:
+    """The livelock the robustness issue reports (start (0.962, 0.392, -0.051, 0.379), goal (0.199, 1.7037):
+    stall at e2 = -0.015, reverse, again every ~7 s from 170 s on) settles with the undershoot boost."""
+    options = {"state": [0.962, 0.392, -0.051, 0.379], "goal": [0.199, 1.7037]}
+    states, goal, _ = run_episode(0, 200.0, options=options)
+    t = settle(states, goal)
+    assert t is not None and t <= 100.0  # 43.9 s; without the boost it never stays settled
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("q2_goal", [0.0, math.pi / 2])
 def test_goal_exactly_on_singular_line_stays_bounded(q2_goal: float) -> None:
     """Exactly on q2 = k pi/2 eq. (9)'s braking vanishes at the goal (on +-pi/2 no contraction
