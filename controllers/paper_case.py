@@ -40,9 +40,16 @@ from underactuated_env.io import atomic_path, atomic_write_text
 PAPER_START = (0.0, math.pi / 8, 0.0, 0.23)
 """State after alignment in the paper's Sect. 4.3: q1, q2 [rad], dq1, dq2 [rad/s]."""
 PAPER_CONFIG = ControllerConfig(
-    planner="nilpotent", T2_min=1.0, T2_max=1.0, use_four_segment=False, shape_speed=False, alignment="paper"
+    planner="nilpotent",
+    T2_min=1.0,
+    T2_max=1.0,
+    use_four_segment=False,
+    shape_speed=False,
+    alignment="paper",
+    undershoot_boost=1.0,
 )
-"""The paper's design: eqs. (7) and (9) in closed form with a constant T2 = 1 s."""
+"""The paper's design: eqs. (7) and (9) in closed form with a constant T2 = 1 s (and none of the later
+rules that change how an approach is retried)."""
 HORIZON = 90.0
 """Simulated time [s]."""
 

@@ -1,5 +1,6 @@
-"""MkDocs hooks: the environment page is the env's docstring, and the RL page's leaderboard table is the
-committed ``results/leaderboard/leaderboard.md`` (so the docs cannot drift from the code or the results)."""
+"""MkDocs hooks: the environment page is the env's docstring, the RL page's leaderboard tables are the
+committed ``results/leaderboard/leaderboard.md`` and the robustness page's score table is the committed
+``results/robustness_benchmark/table.md`` (so the docs cannot drift from the code or the results)."""
 
 from __future__ import annotations
 
@@ -9,18 +10,32 @@ from typing import Any
 
 PLACEHOLDER = "<!-- env-docstring -->"
 LEADERBOARD = "<!-- leaderboard-table -->"
-LEADERBOARD_FILE = Path(__file__).resolve().parent.parent / "results" / "leaderboard" / "leaderboard.md"
+RESULTS = Path(__file__).resolve().parent.parent / "results"
+LEADERBOARD_FILE = RESULTS / "leaderboard" / "leaderboard.md"
+ROBUSTNESS = "<!-- robustness-table -->"
+ROBUSTNESS_FILE = RESULTS / "robustness_benchmark" / "table.md"
 
 
 def leaderboard_table() -> str:
-    """The table rows of the committed leaderboard (its heading, preamble and figure links left out)."""
+    """The committed leaderboard's tables and their captions (its heading, preamble and figure links left out)."""
     lines = LEADERBOARD_FILE.read_text().splitlines()
-    return "\n".join(line for line in lines if line.startswith("|") or not line.strip())
+    skip = ("# ", "Made by", "Success against tolerance")
+    return "\n".join(line for line in lines if not line.startswith(skip))
+
+
+def robustness_table() -> str:
+    """The score table of the committed robustness benchmark (its first table)."""
+    lines = ROBUSTNESS_FILE.read_text().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith("| policy |"))
+    end = next((i for i in range(start, len(lines)) if not lines[i].startswith("|")), len(lines))
+    return "\n".join(lines[start:end])
 
 
 def on_page_markdown(markdown: str, page: Any, **kwargs: Any) -> str:
     if LEADERBOARD in markdown:
         markdown = markdown.replace(LEADERBOARD, leaderboard_table().strip())
+    if ROBUSTNESS in markdown:
+        markdown = markdown.replace(ROBUSTNESS, robustness_table())
     if PLACEHOLDER not in markdown:
         return markdown
     from underactuated_env import Underactuated2REnv
