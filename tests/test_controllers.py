@@ -293,21 +293,22 @@ def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", [3037, 3049])
-def test_stalled_approaches_do_not_repeat_forever(seed: int) -> None:
+def test_undershoot_boost_ends_repeated_stalled_approaches(seed: int) -> None:
     """Two livelocks of the fresh-seed leaderboard: each approach's contraction stalled short of the goal,
-    went out to reverse and came back exactly alike, every 5.5-7 s to the end of 200 s. Now a stalled
-    approach makes the next one enter faster (``undershoot_boost``), and both settle."""
-    states, goal, _ = run_episode(seed, 200.0)
+    went out to reverse and came back exactly alike, every 5.5-7 s to the end of 200 s. With
+    ``undershoot_boost`` a stalled approach makes the next one enter faster, and both settle (it is off by
+    default: it starts a livelock on another episode, seed 1029 of the leaderboard)."""
+    states, goal, _ = run_episode(seed, 200.0, undershoot_boost=1.3)
     t = settle(states, goal)
     assert t is not None and t <= 180.0
 
 
 @pytest.mark.slow
-def test_issue_livelock_case_settles() -> None:
+def test_issue_livelock_case_settles_with_the_undershoot_boost() -> None:
     """The livelock the robustness issue reports (start (0.962, 0.392, -0.051, 0.379), goal (0.199, 1.7037):
     stall at e2 = -0.015, reverse, again every ~7 s from 170 s on) settles with the undershoot boost."""
     options = {"state": [0.962, 0.392, -0.051, 0.379], "goal": [0.199, 1.7037]}
-    states, goal, _ = run_episode(0, 200.0, options=options)
+    states, goal, _ = run_episode(0, 200.0, options=options, undershoot_boost=1.3)
     t = settle(states, goal)
     assert t is not None and t <= 100.0  # 43.9 s; without the boost it never stays settled
 

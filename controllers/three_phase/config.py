@@ -52,9 +52,11 @@ class ControllerConfig:
     speed at which the arm enters it [-]."""
     entry_backoff: float = 0.6
     """After an approach that overshoots, the entry speed of later approaches is scaled by this [-]."""
-    undershoot_boost: float = 1.3
+    undershoot_boost: float = 1.0
     """After an approach that stalled short of the goal, the entry speed of later approaches is scaled
-    by this [-] (with ``entry_backoff`` after overshoots, so two approaches never start alike)."""
+    by this [-] (with ``entry_backoff`` after overshoots, so two approaches never start alike). 1 (off)
+    by default: 1.3 ends the livelocks of the regression tests but starts one elsewhere (see the
+    reference controller's docs)."""
     max_coast: float = 4.0
     """Longest coasting segment before re-planning [s]."""
     max_slow_coast: float = 25.0
