@@ -1,9 +1,8 @@
-# Trained into agents/ppo/random-goals/ (the command below) and moved to seed-0/ when seeds 1 and 2 were added.
 algo: ppo
 env_id: Underactuated2R-v0
 total_timesteps: 1500000
 seed: 0
-out: agents/ppo/random-goals/seed-0
+out: agents/ppo/random-goals
 n_envs: 8
 policy: MlpPolicy
 normalize: true
