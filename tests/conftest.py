@@ -1,6 +1,36 @@
 """Shared fixtures. Rendering runs headless."""
 
 import os
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+import pytest
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+
+
+@pytest.fixture
+def reference_worst_error() -> Callable[[dict[str, Any], int], tuple[Any, float]]:
+    """``run(env_kwargs, seed) -> (policy, worst)``: the reference (as ``training.policies`` loads it) for
+    120 s of ``Underactuated2R-v0`` with ``env_kwargs``; ``worst`` is the largest of the four errors
+    [rad, rad/s] over the last 10 s. Fails if the episode terminates (velocity limit)."""
+    from training.evaluate import episode_env
+    from training.policies import load_policy
+
+    def run(env_kwargs: dict[str, Any], seed: int) -> tuple[Any, float]:
+        env = episode_env("Underactuated2R-v0", 120.0, env_kwargs)
+        policy = load_policy("reference", env)
+        obs, _ = env.reset(seed=seed)
+        base: Any = env.unwrapped
+        worst = 0.0
+        for k in range(4800):
+            action, _ = policy.predict(obs, deterministic=True)
+            obs, _, terminated, _, _ = env.step(action)
+            assert not terminated
+            if k >= 4400:
+                worst = max(worst, float(np.abs(base.errors()).max()))
+        return policy, worst
+
+    return run

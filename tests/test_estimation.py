@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -11,8 +12,6 @@ import scipy.linalg
 from numpy.typing import NDArray
 
 from controllers.estimation import KalmanFiltered, estimate
-from training.evaluate import episode_env
-from training.policies import load_policy
 from underactuated_env import Underactuated2REnv
 from underactuated_env.task import obs_to_state
 
@@ -121,19 +120,11 @@ def test_estimate_wraps_only_when_noise_is_declared_and_bad_levels_are_refused()
 
 
 @pytest.mark.slow
-def test_reference_settles_and_holds_the_coarse_band_under_measurement_noise() -> None:
+def test_reference_settles_and_holds_the_coarse_band_under_measurement_noise(
+    reference_worst_error: Callable[[dict[str, Any], int], tuple[Any, float]],
+) -> None:
     """Closed loop behind the filter with measurement noise 1e-3: inside 0.05 over the last 10 s of 120 s
     (without the filter and the practical band the reference never settles here)."""
-    env = episode_env("Underactuated2R-v0", 120.0, {"observation_noise": 1e-3})
-    policy = load_policy("reference", env)
+    policy, worst = reference_worst_error({"observation_noise": 1e-3}, 4102)
     assert isinstance(policy, KalmanFiltered)
-    obs, _ = env.reset(seed=4102)
-    base: Any = env.unwrapped
-    worst = 0.0
-    for k in range(4800):
-        action, _ = policy.predict(obs, deterministic=True)
-        obs, _, terminated, _, _ = env.step(action)
-        assert not terminated
-        if k >= 4400:
-            worst = max(worst, float(np.abs(base.errors()).max()))
     assert worst < 0.05

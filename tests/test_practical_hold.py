@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import gymnasium as gym
@@ -14,8 +15,6 @@ from controllers import ThreePhaseController
 from controllers.alignment import hold_input
 from controllers.three_phase.config import ControllerConfig
 from controllers.three_phase.policy import noise_settings
-from training.evaluate import episode_env
-from training.policies import load_policy
 from underactuated_env import integrator
 from underactuated_env.task import state_to_obs
 
@@ -114,18 +113,10 @@ def test_band_is_entered_with_a_small_momentum_and_left_only_outside_the_wider_b
 
 @pytest.mark.slow
 @pytest.mark.parametrize(("noise", "seed"), [(0.1, 4100), (0.3, 4101)])
-def test_reference_settles_and_holds_the_coarse_band_under_actuator_noise(noise: float, seed: int) -> None:
+def test_reference_settles_and_holds_the_coarse_band_under_actuator_noise(
+    noise: float, seed: int, reference_worst_error: Callable[[dict[str, Any], int], tuple[Any, float]]
+) -> None:
     """Closed loop with persistent actuator noise: every error inside 0.05 (rad, rad/s) over the last 10 s
     of 120 s. Before the practical band the reference never left its alignment phase here."""
-    env = episode_env("Underactuated2R-v0", 120.0, {"actuator_noise": noise})
-    policy = load_policy("reference", env)
-    obs, _ = env.reset(seed=seed)
-    base: Any = env.unwrapped
-    worst = 0.0
-    for k in range(4800):
-        action, _ = policy.predict(obs, deterministic=True)
-        obs, _, terminated, _, _ = env.step(action)
-        assert not terminated
-        if k >= 4400:
-            worst = max(worst, float(np.abs(base.errors()).max()))
+    _, worst = reference_worst_error({"actuator_noise": noise}, seed)
     assert worst < 0.05
