@@ -180,7 +180,18 @@ def test_predict_rejects_bad_observations() -> None:
         ctrl.predict(np.full(10, np.nan))
 
 
-@pytest.mark.parametrize("bad", [{"eta": 1.0}, {"T2_min": 3.0}, {"planner": "lqr"}, {"cruise_speed": -1.0}])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        {"eta": 1.0},
+        {"T2_min": 3.0},
+        {"planner": "lqr"},
+        {"cruise_speed": -1.0},
+        {"speed_margin": 0.0},
+        {"patient_after": -1},
+        {"patient_coast": 0.0},
+    ],
+)
 def test_config_validation(bad: dict[str, object]) -> None:
     with pytest.raises(ValueError, match=next(iter(bad))):
         ControllerConfig(**bad)  # type: ignore[arg-type]

@@ -57,6 +57,11 @@ class ControllerConfig:
     by this [-] (with ``entry_backoff`` after overshoots, so two approaches never start alike). 1 (off)
     by default: 1.3 ends the livelocks of the regression tests but starts one elsewhere (see the
     reference controller's docs)."""
+    patient_coast: float = 120.0
+    """After ``patient_after`` stalled approaches have gone out and back in, a later stall inside the region
+    coasts on if that takes at most this long [s], instead of going round again (which can repeat for ever)."""
+    patient_after: int = 2
+    """Stalled approaches that go out and back in before the controller coasts in patiently [-]."""
     max_coast: float = 4.0
     """Longest coasting segment before re-planning [s]."""
     max_slow_coast: float = 25.0
@@ -94,6 +99,9 @@ class ControllerConfig:
     it out of ``band_exit`` times the band."""
     hold_frequency: float = 8.0
     """Natural frequency [rad/s] of the critically damped PD that holds the base in the band."""
+    speed_margin: float = 0.8
+    """Plans keep both joint speeds below this fraction of the env's ``max_velocity`` [-]: alignments
+    are checked on the true model, cycles against the bound ``|dq2| + (1 + K) max |dq1|``."""
 
     def __post_init__(self) -> None:
         if self.T2_min > self.T2_max:
@@ -104,6 +112,7 @@ class ControllerConfig:
             "braking_T2",
             "transit_T2",
             "max_slow_coast",
+            "patient_coast",
             "cruise_speed",
             "min_speed",
             "max_coast",
@@ -116,9 +125,9 @@ class ControllerConfig:
                 raise ValueError(f"ControllerConfig.{name} must be finite and > 0, got {value!r}")
         if not math.isfinite(self.entry_safety) or self.entry_safety <= 0:
             raise ValueError(f"ControllerConfig.entry_safety must be finite and > 0, got {self.entry_safety!r}")
-        for name in ("eta", "eta1_min", "eta2_min", "eta2_max", "amplitude_fraction", "entry_backoff"):
+        for name in ("eta", "eta1_min", "eta2_min", "eta2_max", "amplitude_fraction", "entry_backoff", "speed_margin"):
             value = getattr(self, name)
-            if not 0 < value < 1 and not (name == "amplitude_fraction" and value == 1):
+            if not 0 < value < 1 and not (name in ("amplitude_fraction", "speed_margin") and value == 1):
                 raise ValueError(f"ControllerConfig.{name} must lie in (0, 1), got {value!r}")
         if not math.isfinite(self.undershoot_boost) or self.undershoot_boost < 1:
             raise ValueError(
@@ -126,6 +135,8 @@ class ControllerConfig:
             )
         if not math.isfinite(self.practical_band) or self.practical_band < 0:
             raise ValueError(f"ControllerConfig.practical_band must be finite and >= 0, got {self.practical_band!r}")
+        if isinstance(self.patient_after, bool) or not isinstance(self.patient_after, int) or self.patient_after < 0:
+            raise ValueError(f"ControllerConfig.patient_after must be an int >= 0, got {self.patient_after!r}")
         if not math.isfinite(self.band_exit) or self.band_exit < 1:
             raise ValueError(f"ControllerConfig.band_exit must be finite and >= 1, got {self.band_exit!r}")
         if self.planner not in ("nilpotent", "model"):

@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 from controllers.nilpotent import EIGHT_SEGMENT_SIGNS, FOUR_SEGMENT_SIGNS
 from underactuated_env import integrator
 
-__all__ = ["PLAN_PHASE_STEP", "CycleModel", "constant_runs", "segment_runs"]
+__all__ = ["PLAN_PHASE_STEP", "CycleModel", "constant_runs", "segment_runs", "segment_values"]
 
 FloatArray = NDArray[np.float64]
 Runs = list[tuple[int, int]]
@@ -38,15 +38,18 @@ def constant_runs(inputs: FloatArray) -> Runs:
     return list(itertools.pairwise(bounds))
 
 
-def segment_runs(a8: ArrayLike, a4: ArrayLike = 0.0) -> tuple[FloatArray, Runs]:
-    """Cycles of amplitudes ``a8``, ``a4`` ``(M,)`` as constant runs: ``(run_values (M, R), runs)``.
-
-    The input on segment j of a cycle is ``a8 E[j] + a4 F[j]`` (the eight- and four-segment
-    signs); consecutive segments where every candidate's input is the same make one run.
-    """
+def segment_values(a8: ArrayLike, a4: ArrayLike = 0.0) -> FloatArray:
+    """The input [rad/s^2] on each of the eight segments ``(M, 8)`` of cycles with amplitudes ``a8``, ``a4``
+    ``(M,)``: ``a8 E[j] + a4 F[j]`` (the eight- and four-segment signs)."""
     a8_col = np.asarray(a8, dtype=np.float64).reshape(-1, 1)
     a4_col = np.broadcast_to(np.asarray(a4, dtype=np.float64), a8_col.shape[:1]).reshape(-1, 1)
-    values = a8_col * EIGHT + a4_col * FOUR_BY_SEGMENT  # (M, 8): the input on each segment
+    return a8_col * EIGHT + a4_col * FOUR_BY_SEGMENT
+
+
+def segment_runs(a8: ArrayLike, a4: ArrayLike = 0.0) -> tuple[FloatArray, Runs]:
+    """Cycles of amplitudes ``a8``, ``a4`` ``(M,)`` as constant runs: ``(run_values (M, R), runs)``;
+    consecutive segments where every candidate's input is the same make one run."""
+    values = segment_values(a8, a4)
     runs = constant_runs(values)
     return values[:, [start for start, _ in runs]], runs
 
@@ -106,6 +109,15 @@ class CycleModel:
         runs = constant_runs(inputs)
         durations = [(stop - start) * self.dt for start, stop in runs]
         return self.run(q2, v, inputs[:, [start for start, _ in runs]], durations)
+
+    def peak_speeds(self, state: FloatArray, inputs: FloatArray) -> FloatArray:
+        """Largest ``max(|dq1|, |dq2|)`` [rad/s] at the period ends of inputs ``(M, n)`` from ``state (4,)``."""
+        s = np.repeat(np.asarray(state, dtype=np.float64).reshape(1, 4), len(inputs), axis=0)
+        peak = np.full(len(inputs), float(np.max(np.abs(s[0, 2:]))))
+        for k in range(inputs.shape[1]):
+            s = integrator.step(s, inputs[:, k], self.K, self.dt)
+            peak = np.maximum(peak, np.max(np.abs(s[:, 2:]), axis=1))
+        return peak
 
     def simulate_from_many(self, q2s: FloatArray, v: float, inputs: FloatArray) -> FloatArray:
         """End states ``(S, M, 4)`` of input sequences ``(S, n)`` from each ``(0, q2s[i], 0, v)``."""

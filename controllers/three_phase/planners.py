@@ -40,12 +40,21 @@ class Planner:
     simulates: ClassVar[bool] = False
     """True: the phases may rely on simulating cycles (nudges, braking across Qa, fast shaping cycles)."""
 
-    def __init__(self, config: ControllerConfig, model: CycleModel, a_max: float) -> None:
+    def __init__(
+        self, config: ControllerConfig, model: CycleModel, a_max: float, speed_limit: float = math.inf
+    ) -> None:
         self.config = config
         self.model = model
         self.a_max = a_max
+        self.speed_limit = speed_limit
+        """Joint speed [rad/s] plans must stay below (``speed_margin`` times the env's ``max_velocity``)."""
         self.K = model.K
         self.dt = model.dt
+
+    def amplitude_cap(self, v: float, T2: float) -> float:
+        """Largest eight-segment amplitude [rad/s^2] of a cycle of duration T2 [s] from ``dq2 = v`` [rad/s]
+        whose speed bound ``|dq2| + (1 + K) max |dq1|`` stays below :attr:`speed_limit`."""
+        return max(0.0, self.speed_limit - abs(v)) * 8.0 / ((1.0 + abs(self.K)) * T2)
 
     def cycle_for_velocity(
         self,
@@ -97,8 +106,9 @@ class NilpotentPlanner(Planner):
         amplitude = amplitude_eq9(self.K, q2, v_target - v, T2)
         if amplitude is None:
             return np.zeros(round(T2 / self.dt)), "A=0 (eq. 9 has the wrong sign here)", False
-        reached = amplitude <= self.a_max
-        amplitude = min(amplitude, self.a_max)
+        bound = min(self.a_max, self.amplitude_cap(v, T2))
+        reached = amplitude <= bound
+        amplitude = min(amplitude, bound)
         return self.model.inputs(T2, amplitude), f"A={amplitude:.4g} (eq. 9)", reached
 
     def contraction_cycle(
@@ -123,9 +133,11 @@ class ModelPlanner(Planner):
 
     simulates = True
 
-    def __init__(self, config: ControllerConfig, model: CycleModel, a_max: float) -> None:
-        super().__init__(config, model, a_max)
-        self.search = CycleSearch(model, a_max)
+    def __init__(
+        self, config: ControllerConfig, model: CycleModel, a_max: float, speed_limit: float = math.inf
+    ) -> None:
+        super().__init__(config, model, a_max, speed_limit)
+        self.search = CycleSearch(model, a_max, speed_limit)
 
     def best_cycle(
         self, q2: float, v: float, T2: float, cost: VelocityCost | ContractionCost
@@ -177,13 +189,39 @@ class ModelPlanner(Planner):
             return bang_bang_alignment(e1, w, self.a_max, self.dt)
         # A fast alignment can throw the elbow (the centrifugal term grows as dq1^2): among
         # time-optimal alignments at a few input bounds, take the one leaving the smallest
-        # |dq2| on the true model, time counted at 0.1 rad/s per second.
-        plans = [bang_bang_alignment(e1, w, f * self.a_max, self.dt) for f in (1.0, 0.6, 0.35, 0.2)]
+        # |dq2| on the true model, time counted at 0.1 rad/s per second, among those whose joint
+        # speeds (simulated from the actual start) stay below the speed limit.
+        plan, fast = self._alignment_among(e1, w, q2, v, [1.0, 0.6, 0.35, 0.2])
+        if fast and math.isfinite(self.speed_limit):
+            # every one of them is too fast: slower ones; a rest-to-rest bang-bang over |e1| at bound a
+            # peaks near sqrt(a |e1| + w^2 / 2), and the elbow follows at up to (1 + K) times that
+            base_limit = self.speed_limit / (1.0 + abs(self.K))
+            cap = (base_limit**2 - 0.5 * w * w) / (self.a_max * max(abs(e1), 1e-9))
+            slower = [f for f in (0.1, 0.05, 0.025, 0.0125, cap, 0.5 * cap) if 0.0 < f < 0.2]
+            plan, _ = self._alignment_among(e1, w, q2, v, slower)
+        return plan
+
+    def _alignment_among(
+        self, e1: float, w: float, q2: float, v: float, fractions: list[float]
+    ) -> tuple[FloatArray, bool]:
+        """The best alignment at these fractions of ``a_max``, and True if all of them exceed the speed limit
+        (then the one with the lowest peak speed)."""
+        plans = [bang_bang_alignment(e1, w, f * self.a_max, self.dt) for f in fractions]
         costs = []
         for plan in plans:
             end = self.model.simulate(q2, v, plan[None, :])[0] if len(plan) else np.array([0.0, q2, 0.0, v])
             costs.append(abs(end[3]) + 0.1 * len(plan) * self.dt)
-        return plans[int(np.argmin(costs))]
+        order = np.argsort(costs, kind="stable")
+        if not math.isfinite(self.speed_limit):
+            return plans[int(order[0])], False
+        padded = np.zeros((len(plans), max(len(p) for p in plans)))
+        for i, plan in enumerate(plans):
+            padded[i, : len(plan)] = plan
+        peaks = self.model.peak_speeds(np.array([e1, q2, w, v]), padded)
+        fast = peaks > self.speed_limit
+        if np.all(fast):
+            return plans[int(np.argmin(peaks))], True
+        return plans[next(int(i) for i in order if not fast[i])], False
 
     def braking(self, qs: FloatArray, d: int, duration: float) -> FloatArray:
         # near singular lines the true model brakes less than eq. 9 says
@@ -193,6 +231,6 @@ class ModelPlanner(Planner):
         return np.maximum(0.0, np.maximum(*(-d * (end[:, 3] - probe) for end in ends)))
 
 
-def make_planner(config: ControllerConfig, model: CycleModel, a_max: float) -> Planner:
-    """The planner ``config.planner`` names."""
-    return (ModelPlanner if config.planner == "model" else NilpotentPlanner)(config, model, a_max)
+def make_planner(config: ControllerConfig, model: CycleModel, a_max: float, speed_limit: float = math.inf) -> Planner:
+    """The planner ``config.planner`` names, keeping joint speeds below ``speed_limit`` [rad/s]."""
+    return (ModelPlanner if config.planner == "model" else NilpotentPlanner)(config, model, a_max, speed_limit)

@@ -155,7 +155,9 @@ class ThreePhaseController:
         self._episodes: list[_Episode] = []
         self._batch: _Batch | None = None
         """Batched mode: the episodes' plans, cursors and step counts as arrays (see :class:`_Batch`)."""
-        self.steering = Steering(self.K, self.dt, self.a_max, self.config)
+        self.steering = Steering(
+            self.K, self.dt, self.a_max, self.config, speed_limit=self.config.speed_margin * self.max_velocity
+        )
         """The planning (phases, planner, cycle model); the rest of this class is the policy interface."""
 
     @classmethod

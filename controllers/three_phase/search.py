@@ -12,12 +12,12 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from controllers.three_phase.cycles import CycleModel, Runs, segment_runs
+from controllers.three_phase.cycles import CycleModel, Runs, segment_runs, segment_values
 from underactuated_env import dynamics
 
-__all__ = ["ContractionCost", "CycleCost", "CycleSearch", "VelocityCost"]
+__all__ = ["ContractionCost", "CycleCost", "CycleSearch", "VelocityCost", "peak_base_speed"]
 
 FloatArray = NDArray[np.float64]
 
@@ -85,16 +85,35 @@ class Choice:
     refined: bool
 
 
-class CycleSearch:
-    """Candidate cycles with amplitudes up to ``a_max`` [rad/s^2], searched on a :class:`CycleModel`."""
+def peak_base_speed(a8: ArrayLike, a4: ArrayLike = 0.0) -> FloatArray:
+    """Largest ``|dq1|`` [rad/s] over a cycle of duration 1 s from dq1 = 0, per candidate ``(M,)``.
 
-    def __init__(self, model: CycleModel, a_max: float) -> None:
+    ``dq1`` is piecewise linear over the eight segments, so its extremes lie at segment ends; a cycle
+    of duration ``T2`` reaches ``T2`` times this.
+    """
+    return np.max(np.abs(np.cumsum(segment_values(a8, a4), axis=1)), axis=1) / 8.0
+
+
+class CycleSearch:
+    """Candidate cycles with amplitudes up to ``a_max`` [rad/s^2], searched on a :class:`CycleModel`.
+
+    With a ``speed_limit`` [rad/s] a candidate is inadmissible when ``|dq2| + (1 + K) max |dq1|`` over it
+    could exceed the limit (the elbow follows the base as ``dq2 = p - (1 + K cos q2) dq1``, with the
+    momentum ``p`` changing only at second order).
+    """
+
+    def __init__(self, model: CycleModel, a_max: float, speed_limit: float = math.inf) -> None:
         self.model = model
         self.a_max = a_max
-        self._candidate_cache: dict[bool, tuple[FloatArray, FloatArray, Runs]] = {}
+        self.speed_limit = speed_limit
+        self._candidate_cache: dict[bool, tuple[FloatArray, FloatArray, Runs, FloatArray]] = {}
 
-    def candidates(self, four_segment: bool) -> tuple[FloatArray, FloatArray, Runs]:
-        """Amplitudes ``(M, 2)`` (eight-segment, four-segment) and their constant runs (cached)."""
+    def _too_fast(self, v: float, T2: float, peak_per_second: FloatArray) -> NDArray[np.bool_]:
+        return abs(v) + (1.0 + abs(self.model.K)) * T2 * peak_per_second > self.speed_limit
+
+    def candidates(self, four_segment: bool) -> tuple[FloatArray, FloatArray, Runs, FloatArray]:
+        """Amplitudes ``(M, 2)`` (eight-segment, four-segment), their constant runs and
+        :func:`peak_base_speed` (cached)."""
         cached = self._candidate_cache.get(four_segment)
         if cached is None:
             a_max = self.a_max
@@ -107,13 +126,15 @@ class CycleSearch:
                         cands.extend((a, a4) for a in np.linspace(-(a_max - abs(a4)), a_max - abs(a4), 7))
             amps = np.array(cands)
             run_values, runs = segment_runs(amps[:, 0], amps[:, 1])
-            cached = self._candidate_cache[four_segment] = (amps, np.ascontiguousarray(run_values), runs)
+            peaks = peak_base_speed(amps[:, 0], amps[:, 1])
+            cached = self._candidate_cache[four_segment] = (amps, np.ascontiguousarray(run_values), runs, peaks)
         return cached
 
     def best(self, q2: float, v: float, T2: float, cost: CycleCost, four_segment: bool) -> Choice:
         """The candidate cycle of duration T2 [s] from ``(0, q2, 0, v)`` whose end state costs least."""
-        amps, run_values, runs = self.candidates(four_segment)
+        amps, run_values, runs, peaks = self.candidates(four_segment)
         values = cost.values(self.model.simulate_runs(q2, v, T2, run_values, runs))
+        values = np.where(self._too_fast(v, T2, peaks), np.inf, values)
         best = int(np.argmin(values))
         a, b = amps[best].tolist()
         value = float(values[best])
@@ -123,6 +144,7 @@ class CycleSearch:
         for _ in range(2):
             grid = np.linspace(lo, hi, 17)
             refined = cost.values(self.model.simulate_cycles(q2, v, T2, sign * grid))
+            refined = np.where(self._too_fast(v, T2, grid / 8.0), np.inf, refined)
             k = int(np.argmin(refined))
             if refined[k] <= value:
                 a, value = sign * float(grid[k]), float(refined[k])

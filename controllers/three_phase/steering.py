@@ -95,8 +95,16 @@ class Steering(Contraction):
                 nudge = self._nudge(q2, v, p, d, q2_goal)
                 if nudge is not None:
                     return nudge
+                cfg = self.config
+                if self._episode.slow_reversals >= cfg.patient_after and p / abs(v) <= cfg.patient_coast:
+                    # stalls like this one were met before: going round again could repeat them for ever
+                    # (a livelock), so coast in, however slowly
+                    return self._coast(
+                        p / abs(v), f"slow coast of {p / abs(v):.0f}s (stalled before: no more reversing)"
+                    )
                 # far too slow, and nothing speeds this motion up here: go out to Qa and back, and come in
                 # faster than this time (the same entry would stall in the same place again: a livelock)
+                self._episode.slow_reversals += 1
                 self._episode.entry_scale *= self.config.undershoot_boost
                 v_back = self._back_speed(self._entry_speed(q2_goal, d, gap))
                 return self._shaping_cycle(q2, v, -d * v_back, "reverse (too slow to coast in)")

@@ -34,6 +34,8 @@ class EpisodeMemory:
     """Shrinks after every approach that could not avoid overshooting the goal."""
     holding: bool = False
     """Inside the practical band (``ControllerConfig.practical_band``) at the last replan."""
+    slow_reversals: int = 0
+    """Approaches that stalled inside the contraction region and went out and back in."""
 
 
 class Transition:
@@ -44,12 +46,15 @@ class Transition:
         dt: control period [s].
         a_max: largest cycle amplitude [rad/s^2].
         config: tuning.
+        speed_limit: joint speed [rad/s] the plans stay below (inf: no limit).
     """
 
-    def __init__(self, K: float, dt: float, a_max: float, config: ControllerConfig) -> None:
+    def __init__(
+        self, K: float, dt: float, a_max: float, config: ControllerConfig, speed_limit: float = math.inf
+    ) -> None:
         self.K, self.dt, self.a_max, self.config = K, dt, a_max, config
         self.model = CycleModel(K, dt)
-        self.planner = make_planner(config, self.model, a_max)
+        self.planner = make_planner(config, self.model, a_max, speed_limit)
         self._episode = EpisodeMemory()
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
 
