@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import math
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -57,7 +57,7 @@ def test_unlimited_planner_keeps_the_fastest_alignment() -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize(("kwargs", "seed"), [({"K": 5.0}, 7001), ({"K": 5.0}, 7004), ({"u_max": 30.0}, 7001)])
-def test_reference_never_reaches_the_velocity_limit_on_strong_arms(kwargs: dict[str, float], seed: int) -> None:
+def test_reference_never_reaches_the_velocity_limit_on_strong_arms(kwargs: dict[str, Any], seed: int) -> None:
     """Episodes that ended on the velocity limit before the limit was planned for (alignment at K = 5, a
     30 rad/s^2 input): the speeds stay below 0.8 max_velocity and the arm settles."""
     env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=8000, **kwargs)
@@ -65,11 +65,8 @@ def test_reference_never_reaches_the_velocity_limit_on_strong_arms(kwargs: dict[
     traj = rollout(env, ctrl, seed=seed)
     assert not traj.velocity_limit_exceeded
     assert float(np.max(np.abs(traj.states[:, 2:]))) <= ctrl.config.speed_margin * ctrl.max_velocity
-    final = traj.states[-1]
-    errors = np.array(
-        [math.remainder(final[0] - traj.goal[0], 2 * math.pi), math.remainder(final[1] - traj.goal[1], 2 * math.pi)]
-    )
-    assert np.all(np.abs(errors) < 1e-3) and np.all(np.abs(final[2:]) < 1e-3)
+    final = goal_errors(traj.states[-1], traj.goal)
+    assert np.all(np.abs(final) < 1e-3)
 
 
 @pytest.mark.slow
