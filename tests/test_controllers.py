@@ -190,6 +190,8 @@ def test_predict_rejects_bad_observations() -> None:
         {"speed_margin": 0.0},
         {"patient_after": -1},
         {"patient_coast": 0.0},
+        {"slide_depth": -1.0},
+        {"slide_input": 0.0},
     ],
 )
 def test_config_validation(bad: dict[str, object]) -> None:

@@ -62,6 +62,17 @@ class ControllerConfig:
     coasts on if that takes at most this long [s], instead of going round again (which can repeat for ever)."""
     patient_after: int = 2
     """Stalled approaches that go out and back in before the controller coasts in patiently [-]."""
+    slide_depth: float = 0.01
+    """A goal whose contraction region is narrower than this [rad] (next to ``q2 = +-pi/2``) is reached
+    through a substitute goal and a slow slide of the base (:mod:`.slide`); 0 turns it off."""
+    slide_offset: float = 0.05
+    """How much farther from the line the substitute goal lies [rad]."""
+    slide_input: float = 0.002
+    """Input bound of the slide [rad/s^2] (what it leaves in dq2 grows as its square root)."""
+    slide_speed: float = 1e-5
+    """The slide starts once the arm holds on the substitute goal with |dq2| below this [rad/s] ..."""
+    slide_hold: float = 5e-4
+    """... and after it the arm holds while |e2| stays below this [rad]; beyond, it steers back."""
     max_coast: float = 4.0
     """Longest coasting segment before re-planning [s]."""
     max_slow_coast: float = 25.0
@@ -113,6 +124,10 @@ class ControllerConfig:
             "transit_T2",
             "max_slow_coast",
             "patient_coast",
+            "slide_offset",
+            "slide_input",
+            "slide_speed",
+            "slide_hold",
             "cruise_speed",
             "min_speed",
             "max_coast",
@@ -137,6 +152,8 @@ class ControllerConfig:
             raise ValueError(f"ControllerConfig.practical_band must be finite and >= 0, got {self.practical_band!r}")
         if isinstance(self.patient_after, bool) or not isinstance(self.patient_after, int) or self.patient_after < 0:
             raise ValueError(f"ControllerConfig.patient_after must be an int >= 0, got {self.patient_after!r}")
+        if not math.isfinite(self.slide_depth) or self.slide_depth < 0:
+            raise ValueError(f"ControllerConfig.slide_depth must be finite and >= 0, got {self.slide_depth!r}")
         if not math.isfinite(self.band_exit) or self.band_exit < 1:
             raise ValueError(f"ControllerConfig.band_exit must be finite and >= 1, got {self.band_exit!r}")
         if self.planner not in ("nilpotent", "model"):

@@ -88,8 +88,9 @@ class Contraction(Transition):
         if math.sin(2.0 * q2) * v < 0:
             if toward:  # never carry q2 past the goal
                 T2 = max(cycle, math.floor(min(cfg.T2_max, 0.5 * abs(e2) / abs(v)) / cycle + 1e-9) * cycle)
+                # nor out of the band: near a singular line a cycle's q1 excursion can carry q2 away
                 inputs, label, _ = self.planner.cycle_for_velocity(
-                    q2, v, T2, cfg.settle_eta * v, False, q2 - e2, 1 if v > 0 else -1
+                    q2, v, T2, cfg.settle_eta * v, False, q2 - e2, 1 if v > 0 else -1, cfg.hold_angle
                 )
             else:  # at least one control period per segment (dt = 0.1 s: 0.8 s, not T2_min = 0.4 s)
                 T2 = max(cycle, cfg.T2_min)

@@ -65,10 +65,12 @@ class Planner:
         allow_reversal: bool,
         q2_goal: float | None = None,
         d: int = 0,
+        max_distance: float = math.inf,
     ) -> tuple[FloatArray, str, bool]:
         """One cycle of duration T2 [s] bringing dq2 from ``v`` as close as possible to ``v_target`` [rad/s].
 
-        With ``q2_goal`` cycles that would carry q2 past it along d are rejected (model planner).
+        With ``q2_goal`` cycles that would carry q2 past it along d, or leave it farther than
+        ``max_distance`` [rad] from it, are rejected (model planner).
         Returns the inputs, a label, and whether the target is met (to within 10% of the change
         asked for, by the planner's own prediction).
         """
@@ -102,6 +104,7 @@ class NilpotentPlanner(Planner):
         allow_reversal: bool,
         q2_goal: float | None = None,
         d: int = 0,
+        max_distance: float = math.inf,
     ) -> tuple[FloatArray, str, bool]:
         amplitude = amplitude_eq9(self.K, q2, v_target - v, T2)
         if amplitude is None:
@@ -158,8 +161,9 @@ class ModelPlanner(Planner):
         allow_reversal: bool,
         q2_goal: float | None = None,
         d: int = 0,
+        max_distance: float = math.inf,
     ) -> tuple[FloatArray, str, bool]:
-        cost = VelocityCost(v, v_target, allow_reversal, q2_goal, d)
+        cost = VelocityCost(v, v_target, allow_reversal, q2_goal, d, max_distance)
         inputs, label, value = self.best_cycle(q2, v, T2, cost)
         if not math.isfinite(value):
             return np.zeros(round(T2 / self.dt)), "A=0 (no admissible cycle)", False

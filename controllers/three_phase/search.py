@@ -32,8 +32,8 @@ class CycleCost(Protocol):
 class VelocityCost:
     """Reach a velocity: the cost is ``|dq2' - v_target|`` [rad/s].
 
-    Inadmissible: dq2 reversed from ``v`` (unless ``allow_reversal``), or q2 carried past
-    ``q2_goal`` [rad] along ``d`` (when a goal is given).
+    Inadmissible: dq2 reversed from ``v`` (unless ``allow_reversal``), q2 carried past ``q2_goal`` [rad]
+    along ``d`` (when a goal is given), or left farther than ``max_distance`` [rad] from it.
     """
 
     v: float
@@ -41,13 +41,15 @@ class VelocityCost:
     allow_reversal: bool
     q2_goal: float | None = None
     d: int = 0
+    max_distance: float = math.inf
 
     def values(self, end: FloatArray) -> FloatArray:
         c = np.abs(end[:, 3] - self.v_target)
         if not self.allow_reversal:
             c = np.where(end[:, 3] * self.v > 0, c, np.inf)
         if self.q2_goal is not None:
-            c = np.where(-self.d * dynamics.wrap_angle(end[:, 1] - self.q2_goal) > 0, c, np.inf)
+            gap = dynamics.wrap_angle(end[:, 1] - self.q2_goal)
+            c = np.where((-self.d * gap > 0) & (np.abs(gap) <= self.max_distance), c, np.inf)
         return c
 
 

@@ -15,6 +15,7 @@ from numpy.typing import NDArray
 from controllers.alignment import bang_bang_alignment, hold_input, paper_terminal_law
 from controllers.three_phase.contraction import Contraction
 from controllers.three_phase.geometry import approach_side, region_depth
+from controllers.three_phase.slide import substitute_goal
 from controllers.three_phase.transition import EpisodeMemory, Plan
 from underactuated_env import dynamics
 
@@ -27,7 +28,33 @@ class Steering(Contraction):
     def plan(self, state: NDArray[np.float64], goal: NDArray[np.float64], episode: EpisodeMemory) -> Plan:
         """The next segment from ``state (4,)`` toward ``goal (2,)``, for the episode ``episode``."""
         self._episode = episode
+        if self.config.slide_depth > 0.0 and self.config.practical_band == 0.0:
+            return self._through_substitute(state, goal)
         return self._plan(state, goal)
+
+    def _through_substitute(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> Plan:
+        """Goals next to ``q2 = +-pi/2``: steer to the substitute goal, slide the base to the goal, hold."""
+        memory = self._episode
+        key = (float(goal[0]), float(goal[1]))
+        if memory.slide_for != key:
+            memory.slide_for, memory.slid = key, False
+            memory.substitute = substitute_goal(goal, self.config, self.model)
+        if memory.substitute is None:
+            return self._plan(state, goal)
+        e1 = dynamics.wrap_angle_scalar(float(state[0] - goal[0]))
+        w, v = float(state[2]), float(state[3])
+        if memory.slid:
+            e2 = dynamics.wrap_angle_scalar(float(state[1] - goal[1]))
+            tolerance = self.config.align_tolerance
+            if abs(e1) < tolerance and abs(w) < tolerance and abs(e2) < self.config.slide_hold:
+                return "hold", "after the slide", np.zeros(8)
+            memory.slid = False  # drifted away: to the substitute again
+        phase, detail, inputs = self._plan(state, memory.substitute)
+        if phase == "hold" and abs(v) < self.config.slide_speed:
+            memory.slid = True
+            slide = bang_bang_alignment(e1, w, self.config.slide_input, self.dt)
+            return "alignment", "slide to the goal next to the singular line", slide
+        return phase, f"{detail} (to the substitute goal)", inputs
 
     def _plan(self, state: NDArray[np.float64], goal: NDArray[np.float64]) -> Plan:
         cfg = self.config

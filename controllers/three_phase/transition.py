@@ -36,6 +36,12 @@ class EpisodeMemory:
     """Inside the practical band (``ControllerConfig.practical_band``) at the last replan."""
     slow_reversals: int = 0
     """Approaches that stalled inside the contraction region and went out and back in."""
+    slide_for: tuple[float, float] | None = None
+    """The goal :attr:`substitute` was made for."""
+    substitute: NDArray[np.float64] | None = None
+    """The substitute goal of a goal next to ``q2 = +-pi/2`` (:mod:`.slide`), or None."""
+    slid: bool = False
+    """The slide from the substitute to the goal has been planned."""
 
 
 class Transition:
