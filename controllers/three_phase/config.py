@@ -67,7 +67,7 @@ class ControllerConfig:
     through a substitute goal and a slow slide of the base (:mod:`.slide`); 0 turns it off."""
     slide_offset: float = 0.05
     """How much farther from the line the substitute goal lies [rad]."""
-    slide_input: float = 0.002
+    slide_input: float = 0.0005
     """Input bound of the slide [rad/s^2] (what it leaves in dq2 grows as its square root)."""
     slide_speed: float = 1e-5
     """The slide starts once the arm holds on the substitute goal with |dq2| below this [rad/s] ..."""
