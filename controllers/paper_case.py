@@ -47,9 +47,11 @@ PAPER_CONFIG = ControllerConfig(
     shape_speed=False,
     alignment="paper",
     undershoot_boost=1.0,
+    patient_after=None,
+    slide_depth=0.0,
 )
 """The paper's design: eqs. (7) and (9) in closed form with a constant T2 = 1 s (and none of the later
-rules that change how an approach is retried)."""
+rules that change how an approach is retried or a goal next to a singular line is reached)."""
 HORIZON = 90.0
 """Simulated time [s]."""
 

@@ -60,8 +60,8 @@ class ControllerConfig:
     patient_coast: float = 120.0
     """After ``patient_after`` stalled approaches have gone out and back in, a later stall inside the region
     coasts on if that takes at most this long [s], instead of going round again (which can repeat for ever)."""
-    patient_after: int = 2
-    """Stalled approaches that go out and back in before the controller coasts in patiently [-]."""
+    patient_after: int | None = 2
+    """Stalled approaches that go out and back in before the controller coasts in patiently [-]; None: never."""
     slide_depth: float = 0.01
     """A goal whose contraction region is narrower than this [rad] (next to ``q2 = +-pi/2``) is reached
     through a substitute goal and a slow slide of the base (:mod:`.slide`); 0 turns it off."""
@@ -150,8 +150,10 @@ class ControllerConfig:
             )
         if not math.isfinite(self.practical_band) or self.practical_band < 0:
             raise ValueError(f"ControllerConfig.practical_band must be finite and >= 0, got {self.practical_band!r}")
-        if isinstance(self.patient_after, bool) or not isinstance(self.patient_after, int) or self.patient_after < 0:
-            raise ValueError(f"ControllerConfig.patient_after must be an int >= 0, got {self.patient_after!r}")
+        if self.patient_after is not None and (
+            isinstance(self.patient_after, bool) or not isinstance(self.patient_after, int) or self.patient_after < 0
+        ):
+            raise ValueError(f"ControllerConfig.patient_after must be an int >= 0 or None, got {self.patient_after!r}")
         if not math.isfinite(self.slide_depth) or self.slide_depth < 0:
             raise ValueError(f"ControllerConfig.slide_depth must be finite and >= 0, got {self.slide_depth!r}")
         if not math.isfinite(self.band_exit) or self.band_exit < 1:

@@ -123,7 +123,8 @@ class Steering(Contraction):
                 if nudge is not None:
                     return nudge
                 cfg = self.config
-                if self._episode.slow_reversals >= cfg.patient_after and p / abs(v) <= cfg.patient_coast:
+                patient = cfg.patient_after is not None and self._episode.slow_reversals >= cfg.patient_after
+                if patient and p / abs(v) <= cfg.patient_coast:
                     # stalls like this one were met before: going round again could repeat them for ever
                     # (a livelock), so coast in, however slowly
                     return self._coast(
