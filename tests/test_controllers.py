@@ -317,6 +317,15 @@ def test_undershoot_boost_ends_repeated_stalled_approaches(seed: int) -> None:
 
 
 @pytest.mark.slow
+def test_undershoot_boost_no_longer_livelocks_leaderboard_seed_1029() -> None:
+    """Seed 1029 (goal 0.06 rad from q2 = 0) settles without the boost; with it, before the patient coast,
+    the faster entries stalled again and again to the end of 200 s. Now it settles with it too."""
+    states, goal, _ = run_episode(1029, 200.0, undershoot_boost=1.3)
+    t = settle(states, goal)
+    assert t is not None and t <= 180.0
+
+
+@pytest.mark.slow
 def test_issue_livelock_case_settles_with_the_undershoot_boost() -> None:
     """The livelock the robustness issue reports (start (0.962, 0.392, -0.051, 0.379), goal (0.199, 1.7037):
     stall at e2 = -0.015, reverse, again every ~7 s from 170 s on) settles with the undershoot boost."""
