@@ -10,7 +10,7 @@ So the controller steers to a **substitute goal** ``slide_offset`` farther from 
 with a wide enough region) and shifted in q1 so that sliding the base back to its goal at rest, at the small
 input ``slide_input``, carries the elbow onto the true goal (the offset is solved on the true model). What
 the slide leaves in ``dq2`` is second order (``K^2 sin q2 cos q2`` times the integral of ``dq1^2``), a few
-1e-6 rad/s at the defaults.
+1e-6 rad/s at the defaults (tests/test_slide.py holds it below 1e-5).
 """
 
 from __future__ import annotations
