@@ -47,6 +47,7 @@ PAPER_CONFIG = ControllerConfig(
     shape_speed=False,
     alignment="paper",
     undershoot_boost=1.0,
+    entry_floor=False,
     patient_after=None,
     slide_depth=0.0,
 )

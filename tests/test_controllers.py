@@ -308,31 +308,59 @@ def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> 
 @pytest.mark.parametrize("seed", [3037, 3049])
 def test_undershoot_boost_ends_repeated_stalled_approaches(seed: int) -> None:
     """Two livelocks of the fresh-seed leaderboard: each approach's contraction stalled short of the goal,
-    went out to reverse and came back exactly alike, every 5.5-7 s to the end of 200 s. With
-    ``undershoot_boost`` a stalled approach makes the next one enter faster, and both settle (it is off by
-    default: it starts a livelock on another episode, seed 1029 of the leaderboard)."""
-    states, goal, _ = run_episode(seed, 200.0, undershoot_boost=1.3)
+    went out to reverse and came back exactly alike, every 5.5-7 s to the end of 200 s. With the
+    undershoot boost (the default, 1.3) a stalled approach makes the next one enter faster, and both
+    settle; without it (1.0) they still do not."""
+    states, goal, _ = run_episode(seed, 200.0)
+    t = settle(states, goal)
+    assert t is not None and t <= 180.0
+    states, goal, _ = run_episode(seed, 200.0, undershoot_boost=1.0)
+    assert settle(states, goal) is None
+
+
+@pytest.mark.slow
+def test_undershoot_boost_does_not_livelock_leaderboard_seed_1029() -> None:
+    """Seed 1029 (goal 0.06 rad from q2 = 0): before the patient coast, the boost's faster entries stalled
+    again and again to the end of 200 s here. With both (the defaults) it settles."""
+    states, goal, _ = run_episode(1029, 200.0)
     t = settle(states, goal)
     assert t is not None and t <= 180.0
 
 
 @pytest.mark.slow
-def test_undershoot_boost_no_longer_livelocks_leaderboard_seed_1029() -> None:
-    """Seed 1029 (goal 0.06 rad from q2 = 0) settles without the boost; with it, before the patient coast,
-    the faster entries stalled again and again to the end of 200 s. Now it settles with it too."""
-    states, goal, _ = run_episode(1029, 200.0, undershoot_boost=1.3)
-    t = settle(states, goal)
-    assert t is not None and t <= 180.0
-
-
-@pytest.mark.slow
-def test_issue_livelock_case_settles_with_the_undershoot_boost() -> None:
+def test_issue_livelock_case_settles() -> None:
     """The livelock the robustness issue reports (start (0.962, 0.392, -0.051, 0.379), goal (0.199, 1.7037):
-    stall at e2 = -0.015, reverse, again every ~7 s from 170 s on) settles with the undershoot boost."""
+    stall at e2 = -0.015, reverse, again every ~7 s from 170 s on) settles with the default undershoot boost."""
     options = {"state": [0.962, 0.392, -0.051, 0.379], "goal": [0.199, 1.7037]}
-    states, goal, _ = run_episode(0, 200.0, options=options, undershoot_boost=1.3)
+    states, goal, _ = run_episode(0, 200.0, options=options)
     t = settle(states, goal)
     assert t is not None and t <= 100.0  # 43.9 s; without the boost it never stays settled
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [7201, 7206, 7209])
+def test_issue_slow_coast_goal_next_to_minus_pi_2_settles_in_budget(seed: int) -> None:
+    """The issue's goal q2 = -1.5736 (0.0028 rad from -pi/2) coasted at 0.0024 rad/s for 100 s and settled
+    at 388 s. Now (the near-line slide) it settles within the 200 s budget from these starts."""
+    env = gym.make("Underactuated2R-v0")
+    env.reset(seed=seed)
+    g1 = float(env.unwrapped.goal[0])  # type: ignore[attr-defined]
+    states, goal, _ = run_episode(seed, 200.0, options={"goal": [g1, -1.5736]})
+    t = settle(states, goal)
+    assert t is not None and t <= 180.0
+
+
+@pytest.mark.slow
+def test_weak_arm_backoffs_keep_a_speed_that_crosses_the_region() -> None:
+    """K = 0.1, seed 7045 (goal q2 = -0.79, region 0.78 rad wide): every overshoot scaled the entry speed
+    by 0.6 until the arm crawled at the floor (1e-3 rad/s) and reversed at the region's edge for 600 s.
+    With the entry floor (no slower than crossing the region in ``max_slow_coast``) it settles; without
+    it, it does not."""
+    states, goal, _ = run_episode(7045, 600.0, env_kwargs={"K": 0.1})
+    t = settle(states, goal)
+    assert t is not None and t <= 500.0
+    states, goal, _ = run_episode(7045, 600.0, env_kwargs={"K": 0.1}, entry_floor=False)
+    assert settle(states, goal) is None
 
 
 @pytest.mark.slow
@@ -343,7 +371,9 @@ def test_goal_exactly_on_singular_line_stays_bounded(q2_goal: float) -> None:
     bounded and never run into the velocity limit (documented in the README)."""
     states, _, _ = run_episode(11, 100.0, options={"goal": [0.5, q2_goal], "state": [0.0, -2.0, 0.0, 0.1]})
     assert len(states) == round(100.0 / DT) + 1  # no early termination
-    assert np.max(np.abs(states[:, 2:])) < 4.0  # 2.5-3.1 rad/s here, against the limit of 10
+    # the plans keep speeds below speed_margin x max_velocity = 8 rad/s; 2.5-4.1 rad/s here (4.1 with the
+    # undershoot boost, whose faster re-entries find no region to brake in on these lines)
+    assert np.max(np.abs(states[:, 2:])) < ControllerConfig().speed_margin * 10.0
 
 
 # --------------------------------------------------------------------------- robustness (Sect. 2.3)

@@ -63,6 +63,9 @@ def test_noise_settings_follow_the_declared_levels() -> None:
     assert noise_settings(0.0, 1e-4, DT) == pytest.approx({"align_tolerance": 4e-4, "practical_band": 4e-4})
     assert noise_settings(0.0, 1e-5, DT)["practical_band"] == 2.5e-4  # floor
     assert noise_settings(1.0, 0.0, DT)["practical_band"] == 0.02  # capped
+    # mostly measurement noise: the elbow's momentum is known only roughly, so the band is narrower
+    assert noise_settings(0.0, 1e-2, DT)["practical_band"] == 0.01
+    assert noise_settings(0.1, 1e-2, DT)["practical_band"] == 0.01
 
 
 def test_from_env_reads_the_declared_noise_and_explicit_settings_win() -> None:
@@ -77,7 +80,14 @@ def test_from_env_reads_the_declared_noise_and_explicit_settings_win() -> None:
 
 @pytest.mark.parametrize(
     ("name", "value"),
-    [("practical_band", -0.1), ("practical_band", math.nan), ("band_exit", 0.5), ("undershoot_boost", 0.9)],
+    [
+        ("practical_band", -0.1),
+        ("practical_band", math.nan),
+        ("band_exit", 0.5),
+        ("undershoot_boost", 0.9),
+        ("entry_floor", "yes"),
+        ("shape_speed", 1),
+    ],
 )
 def test_config_rejects_bad_band_settings(name: str, value: float) -> None:
     with pytest.raises(ValueError, match=name):

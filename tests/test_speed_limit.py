@@ -74,7 +74,8 @@ def test_weak_coupling_stalls_end_in_a_patient_coast_not_a_livelock() -> None:
     """K = 0.1 (eq. 9's braking is 25x weaker than at K = 0.5), seed 7004: approaches stalled inside the
     contraction region and went out and back in for the whole of 600 s. After ``patient_after`` such
     reversals a later stall coasts in (about 30 s) and the arm settles (146 s); with the patience off it
-    has not settled at 200 s (nor at 600 s)."""
+    has not settled at 200 s (nor at 600 s). The undershoot boost and the entry floor, the defaults that
+    came later, are off here so that the patient coast alone is tested; with them it settles too."""
 
     def run(**config: float) -> tuple[np.ndarray, np.ndarray, ThreePhaseController]:
         env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=8000, K=0.1)
@@ -83,9 +84,13 @@ def test_weak_coupling_stalls_end_in_a_patient_coast_not_a_livelock() -> None:
         errors = np.abs(goal_errors(traj.states, traj.goal))
         return errors, traj.times, ctrl
 
-    errors, times, patient = run()
+    alone = {"undershoot_boost": 1.0, "entry_floor": False}
+    errors, times, patient = run(**alone)
     assert any("slow coast" in r.detail for r in patient.history)
     t = settling_time(times, errors)
     assert t is not None and t < 190.0
-    errors, times, _ = run(patient_coast=1e-6)
+    errors, times, _ = run(patient_coast=1e-6, **alone)
     assert settling_time(times, errors) is None
+    errors, times, _ = run()
+    t = settling_time(times, errors)
+    assert t is not None and t < 190.0

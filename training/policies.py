@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from controllers import ThreePhaseController
+from controllers.adaptation import adapt
 from controllers.estimation import estimate
 from controllers.latency import compensate
 from controllers.paper_case import PAPER_CONFIG
@@ -251,12 +252,16 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
     """
     # the model-based policies are told the env's declared delays (controllers.latency); the three-phase
     # controllers also its declared measurement noise (controllers.estimation)
-    if spec == "reference":
-        return estimate(compensate(ThreePhaseController.from_env(env), env), env)
-    if spec == "paper":
-        base = env.unwrapped
-        paper = ThreePhaseController(base.K, base.dt, base.u_max, PAPER_CONFIG)  # type: ignore[attr-defined]
-        return estimate(compensate(paper, env), env)
+    if spec in ("reference", "paper"):
+        base: Any = env.unwrapped
+        built = ThreePhaseController.from_env(env) if spec == "reference" else None
+        config = built.config if built is not None else PAPER_CONFIG
+        vmax = built.max_velocity if built is not None else base.max_velocity
+
+        def three_phase(K: float) -> ThreePhaseController:
+            return ThreePhaseController(K, base.dt, base.u_max, config, max_velocity=vmax)
+
+        return estimate(compensate(adapt(three_phase, env), env), env)
     if spec == "optimal":
         try:
             from controllers.optimal import OptimalController

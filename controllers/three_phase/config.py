@@ -52,11 +52,13 @@ class ControllerConfig:
     speed at which the arm enters it [-]."""
     entry_backoff: float = 0.6
     """After an approach that overshoots, the entry speed of later approaches is scaled by this [-]."""
-    undershoot_boost: float = 1.0
+    entry_floor: bool = True
+    """Backoffs never make the entry speed slower than what crosses the contraction region in
+    ``max_slow_coast``, unless braking capacity asks for it (False: they may go down to 2% of ``min_speed``)."""
+    undershoot_boost: float = 1.3
     """After an approach that stalled short of the goal, the entry speed of later approaches is scaled
-    by this [-] (with ``entry_backoff`` after overshoots, so two approaches never start alike). 1 (off)
-    by default: 1.3 ends the livelocks of the regression tests but starts one elsewhere (see the
-    reference controller's docs)."""
+    by this [-] (with ``entry_backoff`` after overshoots, so two approaches never start alike); 1 turns
+    it off."""
     patient_coast: float = 120.0
     """After ``patient_after`` stalled approaches have gone out and back in, a later stall inside the region
     coasts on if that takes at most this long [s], instead of going round again (which can repeat for ever)."""
@@ -158,6 +160,9 @@ class ControllerConfig:
             raise ValueError(f"ControllerConfig.slide_depth must be finite and >= 0, got {self.slide_depth!r}")
         if not math.isfinite(self.band_exit) or self.band_exit < 1:
             raise ValueError(f"ControllerConfig.band_exit must be finite and >= 1, got {self.band_exit!r}")
+        for name in ("use_four_segment", "shape_speed", "entry_floor"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"ControllerConfig.{name} must be True or False, got {getattr(self, name)!r}")
         if self.planner not in ("nilpotent", "model"):
             raise ValueError(f"ControllerConfig.planner must be 'nilpotent' or 'model', got {self.planner!r}")
         if self.alignment not in ("bang_bang", "paper"):

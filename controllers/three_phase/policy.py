@@ -106,13 +106,15 @@ def noise_settings(actuator_noise: float, observation_noise: float, dt: float) -
     ``actuator_noise`` [rad/s^2] and ``observation_noise`` [rad, rad/s] are per-step standard
     deviations. Their velocity scale ``s = observation_noise + actuator_noise dt`` [rad/s] is what one
     step leaves unexplained: alignment counts as done below ``4 s`` (not 1e-6, which noise never
-    meets), and the practical band is ``4 s``, at least 2.5e-4 and at most 0.02 [rad]. Without noise: ``{}``
-    (the exact end game).
+    meets), and the practical band is ``4 s``, at least 2.5e-4 and at most 0.02 [rad], or 0.01 where the
+    measurement noise is the larger part of ``s`` (the filter then knows the elbow's momentum only
+    roughly, and a hold in a wide band drifted out of it unseen). Without noise: ``{}`` (the exact end game).
     """
     s = observation_noise + actuator_noise * dt
     if s <= 0.0:
         return {}
-    band = min(0.02, max(2.5e-4, 4.0 * s))
+    cap = 0.01 if observation_noise >= actuator_noise * dt else 0.02
+    band = min(cap, max(2.5e-4, 4.0 * s))
     return {"align_tolerance": max(1e-6, 4.0 * s), "practical_band": band}
 
 

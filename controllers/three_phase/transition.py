@@ -211,8 +211,13 @@ class Transition:
     def _entry_speed(self, q2_goal: float, d: int, gap: float) -> float:
         """Speed [rad/s] at which the arm may enter the contraction region at its edge."""
         cfg = self.config
-        v_cap = self._braking_profile(q2_goal, d, gap)[1]
-        return float(np.clip(self._episode.entry_scale * v_cap[-1], 0.02 * cfg.min_speed, cfg.cruise_speed))
+        v_cap = self._braking_profile(q2_goal, d, gap)[1][-1]
+        # backoffs after overshoots never aim slower than what crosses the region in max_slow_coast (slower
+        # stalls for good: on a weak arm, K = 0.1, repeated backoffs crawled at the floor for 500 s), unless
+        # braking itself asks for it
+        floor = min(v_cap, gap / cfg.max_slow_coast) if cfg.entry_floor else 0.0
+        speed = max(self._episode.entry_scale * v_cap, floor)
+        return float(np.clip(speed, 0.02 * cfg.min_speed, cfg.cruise_speed))
 
     def _entry_depth(self, q2_goal: float, d: int, gap: float, speed: float) -> float:
         """Distance p [rad] from the goal at which to start contracting when arriving at ``speed``.

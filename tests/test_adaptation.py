@@ -1,0 +1,97 @@
+"""Online identification of K (model mismatch): the estimator against the integrator, the wrapper's rebuilds."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from numpy.typing import NDArray
+
+import underactuated_env  # noqa: F401 (registers the env ids)
+from controllers import ThreePhaseController
+from controllers.adaptation import AdaptiveCoupling, CouplingEstimator, adapt
+from training.policies import load_policy
+from underactuated_env import integrator
+from underactuated_env.evaluation import goal_errors, rollout, settling_time
+
+DT = 0.025
+
+
+def _transitions(K: float, steps: int, seed: int) -> list[tuple[NDArray[np.float64], float, NDArray[np.float64]]]:
+    """A random-input trajectory on the env's integrator: (state, u, next state) per period."""
+    rng = np.random.default_rng(seed)
+    x = np.array([0.0, 0.7, 0.0, 0.0])
+    out = []
+    for _ in range(steps):
+        u = float(rng.uniform(-5.0, 5.0)) - 2.0 * x[2]  # a little damping keeps the speeds moderate
+        nxt = integrator.step(x, u, K, DT)
+        out.append((x, u, nxt))
+        x = nxt
+    return out
+
+
+@pytest.mark.parametrize("K", [0.1, 0.35, 0.7, 2.0])
+def test_estimator_recovers_the_plants_K_from_its_transitions(K: float) -> None:
+    est = CouplingEstimator(DT, (0.01, 10.0))
+    for before, u, after in _transitions(K, 400, seed=1):
+        est.add(before, u, after)
+    K_hat = est.estimate()
+    assert K_hat is not None
+    assert K_hat == pytest.approx(K, rel=2e-3)  # the trapezoidal rule's error, O(dt^2) relative
+
+
+def test_estimator_clips_into_the_declared_range_and_waits_for_motion() -> None:
+    est = CouplingEstimator(DT, (0.4, 0.6))
+    assert est.estimate() is None  # no data
+    rest = np.array([0.0, 0.5, 0.0, 0.0])
+    est.add(rest, 0.0, rest)  # at rest with u = 0 nothing depends on K
+    assert est.estimate() is None and est.excitation == 0.0
+    for before, u, after in _transitions(0.2, 200, seed=2):
+        est.add(before, u, after)
+    assert est.estimate() == 0.4
+
+
+@pytest.mark.parametrize("K_range", [(0.6, 0.4), (0.0, 0.5), (0.3, float("nan"))])
+def test_bad_K_range_is_refused(K_range: tuple[float, float]) -> None:
+    with pytest.raises(ValueError, match="K_range"):
+        CouplingEstimator(DT, K_range)
+    with pytest.raises(ValueError, match="K_range"):
+        AdaptiveCoupling(lambda K: None, 0.5, DT, 10.0, 10.0, K_range)
+
+
+def test_wrapper_rebuilds_the_policy_on_the_plants_K() -> None:
+    env = gym.make("Underactuated2R-v0", plant_K_range=[0.3, 0.7], terminate_on_success=False)
+    built: list[float] = []
+
+    def make(K: float) -> Any:
+        built.append(K)
+        return ThreePhaseController(K, DT, 10.0)
+
+    policy = AdaptiveCoupling(make, 0.5, DT, 10.0, 10.0, (0.3, 0.7))
+    obs, _ = env.reset(seed=7102)
+    plant_K = env.unwrapped.plant_K  # type: ignore[attr-defined]
+    assert abs(plant_K - 0.5) > 0.05  # a real mismatch
+    for _ in range(200):
+        action, _ = policy.predict(obs)
+        obs, *_ = env.step(action)
+    assert built[0] == 0.5 and len(built) >= 2  # started on the nominal K, then rebuilt
+    assert policy.planning_K() == pytest.approx(plant_K, rel=0.02)
+
+
+def test_adapt_wraps_only_when_the_env_declares_a_K_range() -> None:
+    plain = adapt(lambda K: ("policy", K), gym.make("Underactuated2R-v0"))
+    assert plain == ("policy", 0.5)
+    wrapped = adapt(lambda K: ("policy", K), gym.make("Underactuated2R-v0", plant_K_range=[0.4, 0.6]))
+    assert isinstance(wrapped, AdaptiveCoupling) and wrapped.K_range == (0.4, 0.6)
+
+
+@pytest.mark.slow
+def test_mismatched_episode_settles_with_adaptation() -> None:
+    """Seed 7102 with the plant's K drawn from [0.3, 0.7]: without identification the reference did not
+    settle within 0.05 in 120 s; with it, it settles at 1e-3 and stays."""
+    env = gym.make("Underactuated2R-v0", plant_K_range=[0.3, 0.7], terminate_on_success=False, max_episode_steps=4800)
+    traj = rollout(env, load_policy("reference", env), seed=7102)
+    t = settling_time(np.arange(len(traj.states), dtype=np.float64) * DT, goal_errors(traj.states, traj.goal))
+    assert t is not None and t < 100.0
