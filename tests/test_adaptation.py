@@ -95,3 +95,16 @@ def test_mismatched_episode_settles_with_adaptation() -> None:
     traj = rollout(env, load_policy("reference", env), seed=7102)
     t = settling_time(np.arange(len(traj.states), dtype=np.float64) * DT, goal_errors(traj.states, traj.goal))
     assert t is not None and t < 100.0
+
+
+def test_every_model_based_policy_is_loaded_behind_the_identification() -> None:
+    """reference, paper and optimal are rebuilt on the identified K; the optimal controllers of one K share
+    one planner (its transcriptions are costly to build), those of another K get their own."""
+    env = gym.make("Underactuated2R-v0", plant_K_range=[0.3, 0.7])
+    for spec in ("reference", "paper", "optimal"):
+        policy = load_policy(spec, env)
+        assert isinstance(policy, AdaptiveCoupling), spec
+        a, b, c = policy.make_policy(0.5), policy.make_policy(0.5), policy.make_policy(0.4)
+        assert a is not b and (a.K, b.K, c.K) == (0.5, 0.5, 0.4)
+        if spec == "optimal":
+            assert a.solver is b.solver and c.solver is not a.solver and c.solver.K == 0.4

@@ -250,8 +250,8 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         ValueError: unknown spec, or a model file that is missing, corrupt, of another
             algorithm or made for another env.
     """
-    # the model-based policies are told the env's declared delays (controllers.latency); the three-phase
-    # controllers also its declared measurement noise (controllers.estimation)
+    # the model-based policies are told the env's declared delays (controllers.latency), measurement noise
+    # (controllers.estimation) and uncertainty about K (controllers.adaptation)
     if spec in ("reference", "paper"):
         base: Any = env.unwrapped
         built = ThreePhaseController.from_env(env) if spec == "reference" else None
@@ -269,7 +269,15 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
             raise ValueError(
                 f"policy 'optimal' needs CasADi: pip install 'underactuated-env[optimal]' ({err})"
             ) from None
-        return compensate(OptimalController.from_env(env), env)
+        nominal = OptimalController.from_env(env)
+        solvers = {nominal.K: nominal.solver}  # one planner per K, shared by the envs' controllers
+
+        def optimal(K: float) -> OptimalController:
+            if K not in solvers:
+                solvers[K] = OptimalController(K, nominal.dt, nominal.u_max, nominal.max_velocity).solver
+            return OptimalController(K, nominal.dt, nominal.u_max, nominal.max_velocity, solver=solvers[K])
+
+        return estimate(compensate(adapt(optimal, env), env), env)
     if spec == "zero":
         return ConstantPolicy(0.0)
     if spec == "random":
