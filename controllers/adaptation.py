@@ -19,13 +19,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_arm, checked_observation, episode_starts
+from controllers.observations import checked_arm, observation_rows
 from underactuated_env.task import obs_to_state
 from underactuated_env.validation import positive_finite
 
@@ -69,6 +70,16 @@ class CouplingEstimator:
         return float(np.clip(-self.phi_y / self.phi_phi, *self.K_range))
 
 
+@dataclass
+class _Env:
+    """One env's identification: its estimator, its policy, the K that policy plans with, the last (state, u)."""
+
+    estimator: CouplingEstimator
+    policy: Any
+    K: float
+    last: tuple[NDArray[np.float64], float] | None = None
+
+
 class AdaptiveCoupling:
     """A model-based policy rebuilt on the identified K: ``make_policy(K)`` returns an SB3-``predict`` policy.
 
@@ -90,28 +101,21 @@ class AdaptiveCoupling:
     ) -> None:
         self.make_policy = make_policy
         self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
-        CouplingEstimator(dt, K_range)  # validates the range before anything is kept
-        self.K_range = (float(K_range[0]), float(K_range[1]))
+        self.K_range = CouplingEstimator(dt, K_range).K_range  # validated before anything is kept
         self.excitation = positive_finite("excitation", excitation)
         self.tolerance = positive_finite("tolerance", tolerance)
-        self._envs: list[dict[str, Any]] = []
+        self._envs: list[_Env] = []
 
     def reset(self) -> None:
         """Forget every env's data and policy (start of new episodes)."""
         self._envs = []
 
-    def _fresh(self) -> dict[str, Any]:
-        return {
-            "estimator": CouplingEstimator(self.dt, self.K_range),
-            "policy": self.make_policy(self.K),
-            "K": self.K,
-            "last": None,
-            "rebuilds": 0,
-        }
+    def _fresh(self) -> _Env:
+        return _Env(CouplingEstimator(self.dt, self.K_range), self.make_policy(self.K), self.K)
 
     def planning_K(self, j: int = 0) -> float:
         """The K env ``j``'s policy plans with now."""
-        return float(self._envs[j]["K"])
+        return self._envs[j].K
 
     def predict(
         self,
@@ -121,10 +125,8 @@ class AdaptiveCoupling:
         deterministic: bool = False,
     ) -> tuple[NDArray[np.float32], Any]:
         """Actions ``(1,)`` or ``(n_envs, 1)`` in [-1, 1], one env at a time through its own policy."""
-        obs = checked_observation(observation, self.max_velocity)
-        rows = obs.reshape(-1, obs.shape[-1])
+        obs, rows, starts = observation_rows(observation, self.max_velocity, episode_start)
         n = len(rows)
-        starts = episode_starts(episode_start, n) if episode_start is not None else []
         if len(self._envs) != n:
             self._envs = [self._fresh() for _ in range(n)]
         for j in starts:
@@ -133,20 +135,18 @@ class AdaptiveCoupling:
         actions = np.empty((n, 1), dtype=np.float32)
         for j in range(n):
             env = self._envs[j]
-            if env["last"] is not None:
-                before, u = env["last"]
-                env["estimator"].add(before, u, measured[j])
-                K_hat = env["estimator"].estimate()
+            if env.last is not None:
+                env.estimator.add(*env.last, measured[j])
+                K_hat = env.estimator.estimate()
                 if (
                     K_hat is not None
-                    and env["estimator"].excitation >= self.excitation
-                    and abs(K_hat - env["K"]) > self.tolerance * env["K"]
+                    and env.estimator.excitation >= self.excitation
+                    and abs(K_hat - env.K) > self.tolerance * env.K
                 ):
-                    env["policy"], env["K"] = self.make_policy(K_hat), K_hat
-                    env["rebuilds"] += 1
-            action, _ = env["policy"].predict(rows[j], deterministic=deterministic)
+                    env.policy, env.K = self.make_policy(K_hat), K_hat
+            action, _ = env.policy.predict(rows[j], deterministic=deterministic)
             actions[j] = np.clip(np.asarray(action, dtype=np.float32).reshape(1), -1.0, 1.0)
-            env["last"] = (measured[j].copy(), float(actions[j, 0]) * self.u_max)
+            env.last = (measured[j].copy(), float(actions[j, 0]) * self.u_max)
         return (actions[0] if obs.ndim == 1 else actions), state
 
 

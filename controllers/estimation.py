@@ -28,7 +28,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_arm, checked_observation, episode_starts
+from controllers.observations import checked_arm, observation_rows
 from underactuated_env import integrator
 from underactuated_env.dynamics import wrap_angle_scalar
 from underactuated_env.task import obs_to_state, state_to_obs
@@ -135,10 +135,8 @@ class KalmanFiltered:
         deterministic: bool = False,
     ) -> tuple[NDArray[np.float32], Any]:
         """The wrapped policy's actions from the filtered states; same shapes and ``episode_start`` rule."""
-        obs = checked_observation(observation, self.max_velocity)
-        rows = obs.reshape(-1, obs.shape[-1])
+        obs, rows, starts = observation_rows(observation, self.max_velocity, episode_start)
         n = len(rows)
-        starts = episode_starts(episode_start, n) if episode_start is not None else []
         if len(self._x) != n:
             self._x, self._P = [None] * n, [self._R.copy() for _ in range(n)]
             self._issued, self._steps = [[] for _ in range(n)], [0] * n

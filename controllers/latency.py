@@ -20,7 +20,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_arm, checked_observation, episode_starts
+from controllers.observations import checked_arm, observation_rows
 from underactuated_env import integrator
 from underactuated_env.task import obs_to_state, state_to_obs
 from underactuated_env.validation import nonnegative_int
@@ -75,10 +75,8 @@ class LatencyCompensated:
         deterministic: bool = False,
     ) -> tuple[NDArray[np.float32], Any]:
         """The wrapped policy's actions from the predicted states; same shapes and ``episode_start`` rule."""
-        obs = checked_observation(observation, self.max_velocity)
-        rows = obs.reshape(-1, obs.shape[-1])
+        obs, rows, starts = observation_rows(observation, self.max_velocity, episode_start)
         n = len(rows)
-        starts = episode_starts(episode_start, n) if episode_start is not None else []
         if len(self._steps) != n:
             self._issued, self._steps = [[] for _ in range(n)], [0] * n
         for j in starts:

@@ -14,7 +14,7 @@ from underactuated_env.params import MAX_K
 from underactuated_env.task import OBS_DIM
 from underactuated_env.validation import positive_finite
 
-__all__ = ["checked_arm", "checked_observation", "episode_starts", "observation_limit"]
+__all__ = ["checked_arm", "checked_observation", "episode_starts", "observation_limit", "observation_rows"]
 
 
 def checked_arm(K: Any, dt: Any, u_max: Any, max_velocity: Any) -> tuple[float, float, float, float]:
@@ -64,3 +64,17 @@ def episode_starts(episode_start: Any, n: int) -> list[int]:
     if flags.dtype.kind not in "biu" or (flags.dtype.kind != "b" and not np.isin(flags, (0, 1)).all()):
         raise ValueError(f"episode_start must be booleans (or 0/1), got {episode_start!r}")
     return np.flatnonzero(flags.reshape(-1)).tolist()
+
+
+def observation_rows(
+    observation: Any, max_velocity: float, episode_start: Any
+) -> tuple[NDArray[np.float64], NDArray[np.float64], list[int]]:
+    """The checks and reshaping every batched ``predict`` starts with.
+
+    Returns ``(obs, rows, starts)``: the checked observation as given (``(10,)`` or ``(n, 10)``), the same as
+    ``rows (n, 10)``, and the indices of the envs whose episode starts (none when ``episode_start`` is None).
+    """
+    obs = checked_observation(observation, max_velocity)
+    rows = obs.reshape(-1, obs.shape[-1])
+    starts = episode_starts(episode_start, len(rows)) if episode_start is not None else []
+    return obs, rows, starts

@@ -32,7 +32,7 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_arm, checked_observation, episode_starts
+from controllers.observations import checked_arm, observation_rows
 from controllers.optimal.min_time import Maneuver, MinTimeConfig, MinTimeSolver
 from controllers.optimal.tracking import linearize, tvlqr
 from underactuated_env.dynamics import wrap_angle
@@ -162,10 +162,8 @@ class OptimalController:
         ``episode_start`` ``(n_envs,)`` clears the plan of each env where it is True; ``state`` is
         passed through and ``deterministic`` ignored.
         """
-        obs = checked_observation(observation, self.max_velocity)
-        rows = obs.reshape(-1, obs.shape[-1])
+        obs, rows, starts = observation_rows(observation, self.max_velocity, episode_start)
         n = len(rows)
-        starts = episode_starts(episode_start, n) if episode_start is not None else []
         if len(self._tracks) != n:
             self._tracks = [None] * n
         for j in starts:
