@@ -9,10 +9,11 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import yaml
-from stable_baselines3 import PPO, SAC, TD3
+from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 import underactuated_env
+from training.algorithms import algorithm_class, saved_algorithm
 from training.evaluate import EvalConfig, evaluate
 from training.policies import load_policy
 from training.train import ALGOS, load_defaults, main
@@ -23,7 +24,7 @@ def test_tiny_training_run_writes_everything_and_reloads(algo: str, tmp_path: Pa
     out = tmp_path / algo
     extra = (
         ["--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
-        if algo == "ppo"
+        if algo in ("ppo", "recurrentppo")
         else ["--hyperparams", "learning_starts=50", "batch_size=32"]
     )
     args = [
@@ -36,7 +37,7 @@ def test_tiny_training_run_writes_everything_and_reloads(algo: str, tmp_path: Pa
         "--out",
         str(out),
         "--n-envs",
-        "2" if algo == "ppo" else "1",
+        "2" if algo in ("ppo", "recurrentppo") else "1",
     ]
     args += ["--eval-freq", "128", "--eval-episodes", "1", "--checkpoint-freq", "128", "--no-progress-bar"]
     args += ["--env-kwargs", "max_episode_steps=40", *extra]
@@ -45,14 +46,14 @@ def test_tiny_training_run_writes_everything_and_reloads(algo: str, tmp_path: Pa
     assert (out / "eval" / "evaluations.npz").is_file() and list((out / "checkpoints").glob("*.zip"))
     assert list((out / "tb").iterdir())
     config = yaml.safe_load((out / "config.yaml").read_text())
+    assert saved_algorithm(out / "model.zip") == algo
     assert config["algo"] == algo and config["seed"] == 3 and config["total_timesteps"] == 256
     assert (out / "vecnormalize.pkl").is_file() == bool(config["normalize"])
     # round trip: the harness's loader gives what SB3's own load (and the saved normalization) gives
     env = gym.make("Underactuated2R-v0")
     policy = load_policy(f"{algo}:{out / 'model.zip'}", env)
     obs = np.stack([env.reset(seed=s)[0] for s in range(5)])
-    algorithm: Any = {"ppo": PPO, "sac": SAC, "td3": TD3}[algo]
-    model = algorithm.load(out / "model.zip", device="cpu")
+    model = algorithm_class(algo).load(out / "model.zip", device="cpu")
     x: Any = obs
     if config["normalize"]:
         x = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: env])).normalize_obs(obs)

@@ -4,7 +4,7 @@ Spec strings: ``reference`` (the three-phase controller, improved planner), ``pa
 paper's design: eqs. 7 and 9, constant T2 = 1 s), ``optimal`` (minimum-time maneuvers tracked by
 TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` extra), ``zero``
 (u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
-``a2c``, ``ddpg``).
+``a2c``, ``ddpg``) or sb3-contrib one (``tqc``, ``crossq``, ``recurrentppo``).
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from controllers.adaptation import adapt
 from controllers.estimation import estimate
 from controllers.latency import compensate
 from controllers.paper_case import PAPER_CONFIG
+from training.algorithms import ALGORITHMS, algorithm_class, saved_algorithm
 from underactuated_env.wrappers import load_wrapper
 
 __all__ = [
@@ -35,7 +36,8 @@ __all__ = [
     "load_policy",
 ]
 
-SB3_ALGOS = ("ppo", "sac", "td3", "a2c", "ddpg")
+SB3_ALGOS = tuple(ALGORITHMS)
+"""Algorithm names of ``ALGO:PATH`` specs (:data:`training.algorithms.ALGORITHMS`)."""
 
 
 class ConstantPolicy:
@@ -66,32 +68,6 @@ class RandomPolicy:
         return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32), state
 
 
-def saved_algorithm(path: Path) -> str | None:
-    """The algorithm a stable-baselines3 zip was saved by, from the hyperparameters only it keeps; None if unsure.
-
-    PPO keeps ``clip_range``; SAC ``target_entropy``; TD3 and DDPG ``policy_delay`` (DDPG is TD3 with
-    ``policy_delay=1`` and ``target_noise_clip=0``); A2C ``vf_coef`` without a replay buffer.
-    """
-    import json
-
-    try:
-        with zipfile.ZipFile(path) as archive:
-            data = json.loads(archive.read("data"))
-    except (KeyError, ValueError, OSError) as err:
-        raise ValueError(f"model file {path} has no readable stable-baselines3 data: {err}") from err
-    if not isinstance(data, dict):
-        return None
-    if "clip_range" in data:
-        return "ppo"
-    if "target_entropy" in data:
-        return "sac"
-    if "policy_delay" in data:
-        return "ddpg" if data.get("policy_delay") == 1 and data.get("target_noise_clip") == 0.0 else "td3"
-    if "vf_coef" in data and "buffer_size" not in data:
-        return "a2c"
-    return None
-
-
 def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
     """Load a stable-baselines3 model, checking file, algorithm and spaces before any rollout."""
     if not path.is_file():
@@ -106,9 +82,7 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
         raise ValueError(
             f"model {path} is a {saved.upper()} model (its saved hyperparameters say so), not {algo.upper()}"
         )
-    import stable_baselines3 as sb3
-
-    cls = getattr(sb3, algo.upper())
+    cls = algorithm_class(algo)
     try:
         model = cls.load(str(path), device="cpu")
     except AssertionError as err:
@@ -124,6 +98,8 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
     except Exception as err:  # SB3 raises many kinds on a wrong algorithm or a damaged archive
         raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
     config = _trained_config(path)
+    if config.get("residual"):
+        return _residual(model, config["residual"], path, env)
     wrapper = _trained_wrapper(config, path)
     seen: gym.Env[Any, Any] = env if wrapper is None else wrapper(env)
     if model.observation_space.shape != seen.observation_space.shape:
@@ -159,6 +135,21 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
             )
         model = ActionScaledPolicy(model, float(trained_u_max) / env_u_max)
     return model
+
+
+def _residual(model: Any, residual: Any, path: Path, env: gym.Env[Any, Any]) -> Any:
+    """A residual agent (``config.yaml`` names its expert and scale) with its expert, built for ``env``."""
+    from training.residual import RESIDUAL_OBS_DIM, ResidualPolicy
+
+    if not (isinstance(residual, dict) and residual.get("expert") in ("reference", "paper", "optimal")):
+        raise ValueError(f"{path.with_name('config.yaml')} has a residual entry without a known expert: {residual!r}")
+    if model.observation_space.shape != (RESIDUAL_OBS_DIM,):
+        raise ValueError(
+            f"model {path} is a residual agent but sees observations of shape {model.observation_space.shape}, "
+            f"not ({RESIDUAL_OBS_DIM},)"
+        )
+    expert = load_policy(str(residual["expert"]), env)
+    return ResidualPolicy(expert, model, float(residual["scale"]), float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
 
 
 def _trained_config(path: Path) -> dict[str, Any]:

@@ -31,13 +31,15 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 import underactuated_env  # noqa: F401  (registers the envs)
 from training import cli
+from training.algorithms import TRAINABLE, algorithm_class
 from training.evaluate import parse_key_values
+from training.residual import ResidualVecEnv, parse_residual, robustness_mix
 from underactuated_env.io import atomic_path, atomic_write_text
 from underactuated_env.wrappers import load_wrapper
 
 __all__ = ["ALGOS", "TrainConfig", "load_defaults", "main", "train"]
 
-ALGOS = ("ppo", "sac", "td3")
+ALGOS = TRAINABLE
 MAX_TIMESTEPS = 10**10
 """Most env steps (and largest step interval) a run takes."""
 EVAL_SEED_OFFSET = 10_000
@@ -78,6 +80,10 @@ class TrainConfig:
     eval_episodes: int = 10
     checkpoint_freq: int = 100000
     vec_env: str = "dummy"
+    residual: dict[str, Any] | None = None
+    """``{"expert": spec, "scale": s}``: the agent corrects the expert (:mod:`training.residual`)."""
+    disturbance_mix: str | None = None
+    """``"robustness"``: the training envs get :func:`training.residual.robustness_mix`'s disturbances."""
     torch_threads: int = 1
     command: str = ""
 
@@ -116,6 +122,9 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         load_wrapper(wrapper)  # fails early on a bad path
     curriculum = args.goal_curriculum if args.goal_curriculum is not None else defaults.get("goal_curriculum")
     curriculum = None if curriculum in (None, "", "none") else parse_curriculum(curriculum)
+    residual = None if args.residual is None else parse_residual(args.residual)
+    if residual is not None and (wrapper is not None or args.vec_env != "dummy"):
+        raise ValueError("--residual shows the agent its own features: no --env-wrapper, and --vec-env dummy")
     return TrainConfig(
         algo=args.algo,
         env_id=args.env_id,
@@ -124,7 +133,8 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         out=str(args.out),
         n_envs=n_envs,
         policy=str(defaults.get("policy", "MlpPolicy")),
-        normalize=bool(defaults.get("normalize", False)),
+        # the residual features are already scaled to [-1, 1]
+        normalize=bool(defaults.get("normalize", False)) and residual is None,
         env_kwargs=env_kwargs,
         env_wrapper=wrapper,
         goal_curriculum=curriculum,
@@ -135,6 +145,8 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         eval_episodes=int(args.eval_episodes),
         checkpoint_freq=int(args.checkpoint_freq),
         vec_env=args.vec_env,
+        residual=residual,
+        disturbance_mix=args.disturbance_mix,
         torch_threads=int(args.torch_threads),
         command=" ".join(shlex.quote(a) for a in ["python", "-m", "training.train", *sys.argv[1:]]),
     )
@@ -164,18 +176,13 @@ def check_buildable(cfg: TrainConfig) -> None:
     Raises:
         ValueError: naming what SB3 or the env refused.
     """
-    import stable_baselines3 as sb3
-    from stable_baselines3.common.env_util import make_vec_env
-
-    wrapper = None if cfg.env_wrapper is None else load_wrapper(cfg.env_wrapper)
+    cls = algorithm_class(cfg.algo)
     try:
-        venv = make_vec_env(
-            f"underactuated_env:{cfg.env_id}", n_envs=1, env_kwargs=cfg.env_kwargs, wrapper_class=wrapper
-        )
+        venv = training_envs(cfg, n_envs=1, seed=cfg.seed, mix=False)
     except (TypeError, ValueError) as err:
         raise ValueError(f"--env-kwargs {cfg.env_kwargs}: {err}") from None
     try:
-        getattr(sb3, cfg.algo.upper())(
+        cls(
             cfg.policy,
             venv,
             device="cpu",
@@ -186,6 +193,38 @@ def check_buildable(cfg: TrainConfig) -> None:
         raise ValueError(f"--hyperparams {cfg.hyperparams}: {type(err).__name__}: {err}") from None
     finally:
         venv.close()
+
+
+def training_envs(cfg: TrainConfig, n_envs: int, seed: int, mix: bool, vec_cls: Any = None) -> Any:
+    """The run's vector env: ``n_envs`` monitored envs (:func:`~training.residual.robustness_mix`'s
+    disturbances cycled over them when ``mix``), behind the wrapper or the expert of ``cfg``."""
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.monitor import Monitor
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    env_id = f"underactuated_env:{cfg.env_id}"  # subprocesses import the package, which registers the ids
+    wrapper = None if cfg.env_wrapper is None else load_wrapper(cfg.env_wrapper)
+    if not mix:
+        venv = make_vec_env(
+            env_id, n_envs=n_envs, seed=seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls, wrapper_class=wrapper
+        )
+    else:
+        extras = robustness_mix()
+
+        def maker(i: int) -> Any:
+            kwargs = {**cfg.env_kwargs, **extras[i % len(extras)]}
+
+            def make() -> Any:
+                env = gym.make(env_id, **kwargs)
+                return Monitor(env if wrapper is None else wrapper(env))
+
+            return make
+
+        venv = (vec_cls or DummyVecEnv)([maker(i) for i in range(n_envs)])
+        venv.seed(seed)
+    if cfg.residual is not None:
+        venv = ResidualVecEnv(venv, cfg.residual["expert"], cfg.residual["scale"])
+    return venv
 
 
 def parse_curriculum(value: Any) -> dict[str, Any]:
@@ -307,9 +346,7 @@ class GoalCurriculum(BaseCallback):
 
 def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseCallback] = ()) -> Path:
     """Train and save; returns the model path. ``callbacks`` run after the run's own (e.g. a tuner's pruning)."""
-    import stable_baselines3 as sb3
     from stable_baselines3.common.callbacks import CallbackList, CheckpointCallback, EvalCallback
-    from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
 
     out = Path(cfg.out)
@@ -318,20 +355,14 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
 
     torch.set_num_threads(cfg.torch_threads)
     vec_cls = SubprocVecEnv if cfg.vec_env == "subproc" and cfg.n_envs > 1 else DummyVecEnv
-    env_id = f"underactuated_env:{cfg.env_id}"  # subprocesses import the package, which registers the ids
-    wrapper = None if cfg.env_wrapper is None else load_wrapper(cfg.env_wrapper)
-    venv = make_vec_env(
-        env_id, n_envs=cfg.n_envs, seed=cfg.seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls, wrapper_class=wrapper
-    )
-    # the evaluations use the benchmark's goal distribution, whatever the curriculum
-    eval_env = make_vec_env(
-        env_id, n_envs=1, seed=cfg.seed + EVAL_SEED_OFFSET, env_kwargs=cfg.env_kwargs, wrapper_class=wrapper
-    )
+    venv = training_envs(cfg, cfg.n_envs, cfg.seed, mix=cfg.disturbance_mix is not None, vec_cls=vec_cls)
+    # the evaluations use the benchmark's goal distribution, whatever the curriculum, undisturbed
+    eval_env = training_envs(cfg, 1, cfg.seed + EVAL_SEED_OFFSET, mix=False)
     if cfg.normalize:
         gamma = float(cfg.hyperparams.get("gamma", 0.99))
         venv = VecNormalize(venv, gamma=gamma)
         eval_env = VecNormalize(eval_env, training=False, norm_reward=False, gamma=gamma)
-    model = getattr(sb3, cfg.algo.upper())(
+    model = algorithm_class(cfg.algo)(
         cfg.policy,
         venv,
         seed=cfg.seed,
@@ -388,7 +419,7 @@ def main(argv: list[str] | None = None) -> int:
         formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog="example:\n  python -m training.train --algo ppo --total-timesteps 200000 --seed 0 --out runs/ppo-try",
     )
-    parser.add_argument("--algo", required=True, choices=ALGOS, help="stable-baselines3 algorithm")
+    parser.add_argument("--algo", required=True, choices=ALGOS, help="stable-baselines3 or sb3-contrib algorithm")
     parser.add_argument(
         "--env-id", default="Underactuated2R-v0", help="the env to train on (its YAML entry gives the defaults)"
     )
@@ -432,6 +463,19 @@ def main(argv: list[str] | None = None) -> int:
         default="dummy",
         help="subproc runs the envs in subprocesses (SubprocVecEnv); the env steps in ~12 us, so "
         "in-process (DummyVecEnv) is usually faster",
+    )
+    parser.add_argument(
+        "--residual",
+        default=None,
+        metavar="EXPERT[:SCALE]",
+        help="residual RL: the agent adds SCALE (default 0.1) times its action to the expert's "
+        "(reference, paper or optimal), which runs with it (training.residual)",
+    )
+    parser.add_argument(
+        "--disturbance-mix",
+        choices=("robustness",),
+        default=None,
+        help="train under the robustness benchmark's disturbances, one category per sub-env at its middle level",
     )
     parser.add_argument("--torch-threads", type=int, default=1, help="torch CPU threads")
     parser.add_argument("--no-progress-bar", action="store_true", help="no tqdm progress bar")

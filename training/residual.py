@@ -1,0 +1,154 @@
+"""Residual RL: an agent that corrects an expert at run time, ``a = clip(a_expert + scale a_agent, -1, 1)``.
+
+    python -m training.train --algo ppo --residual reference:0.1 --disturbance-mix robustness \\
+        --total-timesteps 1000000 --seed 0 --out agents/ppo/residual-reference/seed-0
+
+The expert (any model-based spec of :func:`training.policies.load_policy`, built per env from that
+env's declared settings, as the harness builds it) acts first; the agent sees
+:func:`residual_features` -- the goal-relative observation and the expert's action -- and adds
+``scale`` times its own action in [-1, 1]. An agent whose output is 0 is the expert, so training
+starts from the expert's score and the question is whether RL improves on it. This is its own
+leaderboard track ("expert at run time"): the expert runs with the agent.
+
+``--disturbance-mix robustness`` gives the training envs the robustness benchmark's disturbances, one
+category per sub-env at its middle level (:data:`robustness_mix`), so the agent learns where the
+expert is weak. ``config.yaml`` records the expert and the scale; ``training.evaluate --policy
+ppo:PATH`` rebuilds :class:`ResidualPolicy` from it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import ArrayLike, NDArray
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
+
+from underactuated_env.wrappers import RELATIVE_OBS_DIM, goal_relative
+
+__all__ = [
+    "RESIDUAL_OBS_DIM",
+    "ResidualPolicy",
+    "ResidualVecEnv",
+    "parse_residual",
+    "residual_features",
+    "residual_space",
+    "robustness_mix",
+]
+
+RESIDUAL_OBS_DIM = RELATIVE_OBS_DIM + 1
+"""The agent's observation: :func:`~underactuated_env.wrappers.goal_relative` (9) and the expert's action."""
+
+
+def residual_features(observations: ArrayLike, expert_actions: ArrayLike, max_velocity: float) -> NDArray[np.float32]:
+    """``(n, 10)`` env observations and ``(n, 1)`` expert actions -> ``(n, 10)`` float32 agent observations."""
+    obs = np.asarray(observations, dtype=np.float32).reshape(-1, 10)
+    a = np.asarray(expert_actions, dtype=np.float32).reshape(-1, 1)
+    return np.concatenate([goal_relative(obs, max_velocity), a], axis=1)
+
+
+def residual_space() -> spaces.Box:
+    """The observation space of :func:`residual_features`."""
+    high = np.ones(RESIDUAL_OBS_DIM, dtype=np.float32)
+    high[RELATIVE_OBS_DIM - 1] = np.sqrt(2.0)
+    low = -high
+    low[RELATIVE_OBS_DIM - 1] = 0.0
+    return spaces.Box(low, high, dtype=np.float32)
+
+
+def parse_residual(value: str) -> dict[str, Any]:
+    """``EXPERT[:SCALE]`` (e.g. ``reference:0.1``) -> ``{"expert": ..., "scale": ...}``, scale in (0, 1] (0.1)."""
+    expert, _, scale_text = value.partition(":")
+    if expert not in ("reference", "paper", "optimal"):
+        raise ValueError(f"--residual expert must be reference, paper or optimal, got {expert!r}")
+    try:
+        scale = float(scale_text) if scale_text else 0.1
+    except ValueError:
+        raise ValueError(f"--residual scale must be a number, got {scale_text!r}") from None
+    if not 0 < scale <= 1:
+        raise ValueError(f"--residual scale must be in (0, 1], got {scale}")
+    return {"expert": expert, "scale": scale}
+
+
+def robustness_mix() -> list[dict[str, Any]]:
+    """Env kwargs per training sub-env: no disturbance, then each robustness category at its middle level."""
+    from training.robustness import CATEGORIES
+
+    return [{}, *(cat.kwargs(cat.levels[len(cat.levels) // 2]) for cat in CATEGORIES)]
+
+
+def _combine(expert: NDArray[np.float32], agent: ArrayLike, scale: float) -> NDArray[np.float32]:
+    correction = np.clip(np.asarray(agent, dtype=np.float32).reshape(expert.shape), -1.0, 1.0)
+    return np.clip(expert + np.float32(scale) * correction, -1.0, 1.0).astype(np.float32)
+
+
+class ResidualPolicy:
+    """The expert plus a trained agent's correction, behind SB3's ``predict`` (the state is the expert's)."""
+
+    def __init__(self, expert: Any, agent: Any, scale: float, max_velocity: float) -> None:
+        self.expert = expert
+        self.agent = agent
+        self.scale = float(scale)
+        self.max_velocity = float(max_velocity)
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        action, state = self.expert.predict(observation, state=state, episode_start=episode_start, deterministic=True)
+        expert = np.asarray(action, dtype=np.float32)
+        features = residual_features(observation, expert, self.max_velocity)
+        correction, _ = self.agent.predict(features, deterministic=deterministic)
+        out = _combine(expert.reshape(-1, 1), correction, self.scale)
+        return out.reshape(expert.shape), state
+
+
+class ResidualVecEnv(VecEnvWrapper):
+    """A ``DummyVecEnv`` of plain envs seen through an expert: the agent acts with corrections.
+
+    Each sub-env has its own expert, built from that env by :func:`training.policies.load_policy`
+    (so it is told that env's declared noise, delays and uncertainty, never their realizations). The
+    expert's action for the observation the agent is shown is computed when that observation arrives
+    and applied with the agent's correction at the next ``step``. A terminal observation (in
+    ``infos``) gets an expert action of 0: the episode is over and its expert must not see it.
+    """
+
+    def __init__(self, venv: Any, expert: str, scale: float) -> None:
+        if not isinstance(venv, DummyVecEnv):
+            raise TypeError(f"ResidualVecEnv needs a DummyVecEnv (its experts live in this process), got {type(venv)}")
+        super().__init__(venv, observation_space=residual_space())
+        from training.policies import load_policy
+
+        self.experts = [load_policy(expert, env) for env in venv.envs]
+        self.scale = float(scale)
+        self.max_velocity = float(venv.envs[0].unwrapped.max_velocity)  # type: ignore[attr-defined]
+        self._states: list[Any] = [None] * self.num_envs
+        self._expert_actions = np.zeros((self.num_envs, 1), dtype=np.float32)
+        self._actions: NDArray[np.float32] | None = None
+
+    def _expert(self, obs: NDArray[np.float32], starts: Sequence[bool] | NDArray[np.bool_]) -> NDArray[np.float32]:
+        for i, expert in enumerate(self.experts):
+            start = np.array([bool(starts[i])])
+            action, self._states[i] = expert.predict(
+                obs[i], state=self._states[i], episode_start=start, deterministic=True
+            )
+            self._expert_actions[i] = np.asarray(action, dtype=np.float32).reshape(1)
+        return residual_features(obs, self._expert_actions, self.max_velocity)
+
+    def reset(self) -> VecEnvObs:
+        obs = np.asarray(self.venv.reset(), dtype=np.float32)
+        return self._expert(obs, [True] * self.num_envs)
+
+    def step_async(self, actions: NDArray[Any]) -> None:
+        self._actions = _combine(self._expert_actions, actions, self.scale)
+        self.venv.step_async(self._actions)
+
+    def step_wait(self) -> VecEnvStepReturn:
+        obs, rewards, dones, infos = self.venv.step_wait()
+        for i, done in enumerate(dones):
+            if done and "terminal_observation" in infos[i]:
+                last = np.asarray(infos[i]["terminal_observation"], dtype=np.float32)
+                infos[i]["terminal_observation"] = residual_features(last, np.zeros(1), self.max_velocity)[0]
+        return self._expert(np.asarray(obs, dtype=np.float32), dones), rewards, dones, infos
