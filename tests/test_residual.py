@@ -76,11 +76,12 @@ def test_vec_env_applies_expert_plus_scaled_correction() -> None:
 
     venv = ResidualVecEnv(DummyVecEnv([lambda: gym.make("Underactuated2R-v0")] * 2), "reference", scale=0.2)
     venv.seed(5)
-    obs = venv.reset()
+    obs = np.asarray(venv.reset())
     assert obs.shape == (2, RESIDUAL_OBS_DIM) and venv.observation_space.contains(obs[0])
     for correction in (0.5, -1.0, 3.0):
         expert = obs[:, -1].copy()  # the expert's action for the observation shown
-        obs, _, _, infos = venv.step(np.full((2, 1), correction, dtype=np.float32))
+        step_obs, _, _, infos = venv.step(np.full((2, 1), correction, dtype=np.float32))
+        obs = np.asarray(step_obs)
         applied = np.array([info["u"] for info in infos]) / 10.0
         np.testing.assert_allclose(applied, np.clip(expert + 0.2 * np.clip(correction, -1, 1), -1, 1), atol=1e-6)
 
