@@ -7,6 +7,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import pytest
+import yaml
 
 import underactuated_env
 from training import collect, imitation
@@ -132,3 +133,32 @@ def test_cloned_model_is_an_sb3_model_the_harness_loads(reference_demos: tuple, 
     seen = underactuated_env.wrappers.goal_relative(obs, 10.0)
     np.testing.assert_array_equal(policy.predict(obs, deterministic=True)[0], raw.predict(seen, deterministic=True)[0])
     assert imitation.main(["--dataset", str(tmp_path), "--out", str(tmp_path / "x")]) == 2  # not a dataset
+
+
+def test_stateless_expert_answers_from_the_observation_alone() -> None:
+    env = gym.make("Underactuated2R-v0")
+    obs = np.stack([env.reset(seed=s)[0] for s in range(5)])
+    label = imitation.stateless_expert("reference", env)
+    first = label(obs)
+    assert first.shape == (5, 1) and first.dtype == np.float32
+    # each row is what a fresh controller does first from that state ...
+    fresh = [load_policy("reference", env).predict(o, episode_start=np.ones(1, dtype=bool))[0] for o in obs]
+    np.testing.assert_array_equal(first, np.array(fresh, dtype=np.float32).reshape(5, 1))
+    # ... whatever was asked before and in whatever order (no plan survives a call)
+    np.testing.assert_array_equal(label(obs[::-1])[::-1], first)
+    np.testing.assert_array_equal(label(obs[2:3]), first[2:3])
+
+
+def test_dagger_from_the_command_line(reference_demos: tuple, tmp_path: Path) -> None:
+    _, path, _ = reference_demos
+    out = tmp_path / "dagger"
+    args = ["--dataset", str(path), "--out", str(out), "--epochs", "1", "--net", "16", "--dagger-rounds", "2"]
+    args += ["--expert", "reference", "--dagger-episodes", "1", "--dagger-horizon", "0.5"]
+    assert imitation.main(args) == 0
+    config = yaml.safe_load((out / "config.yaml").read_text())
+    assert config["method"] == "DAgger" and config["expert"] == "reference"
+    # each round adds the 20 states (0.5 s) of one learner episode to the cloned transitions
+    assert config["dagger_sizes"] == [config["transitions"] + 20, config["transitions"] + 40]
+    bad = ["--dataset", str(path), "--out", str(tmp_path / "x"), "--dagger-rounds", "1"]
+    assert imitation.main(bad) == 2  # no expert to label with
+    assert not (tmp_path / "x").exists()

@@ -35,7 +35,7 @@ import underactuated_env
 from training import cli
 from underactuated_env.io import atomic_path, atomic_write_text
 
-__all__ = ["WRAPPERS", "BCConfig", "behaviour_clone", "dagger", "main", "make_learner"]
+__all__ = ["WRAPPERS", "BCConfig", "behaviour_clone", "dagger", "main", "make_learner", "stateless_expert"]
 
 WRAPPERS = {"none": None, "goal-relative": "underactuated_env.wrappers.GoalRelativeObservation"}
 """What the learner sees: the env's observation, or :class:`~underactuated_env.wrappers.GoalRelativeObservation`."""
@@ -58,6 +58,13 @@ class BCConfig:
     validation_fraction: float = 0.1
     """Episodes held out (by episode, not by step) to report the validation loss."""
     env_kwargs: dict[str, Any] = field(default_factory=dict)
+    expert: str | None = None
+    """DAgger's labeller (a spec of :func:`stateless_expert`); None: behaviour cloning only."""
+    dagger_rounds: int = 0
+    dagger_episodes: int = 10
+    """Learner episodes rolled out (and labelled) per DAgger round."""
+    dagger_horizon: float = 30.0
+    """Length of those episodes [s]."""
 
 
 def _wrapper_class(name: str) -> Any:
@@ -194,6 +201,27 @@ def dagger(
     return obs_all, act_all, sizes
 
 
+def stateless_expert(spec: str, env: gym.Env[Any, Any]) -> Callable[[NDArray[np.float32]], NDArray[np.float32]]:
+    """``label(observations (n, 10)) -> actions (n, 1)``: what expert ``spec`` does first from each state.
+
+    Every call starts the expert afresh on every row (``episode_start`` all True: no plan or filter
+    state from an earlier call survives), so the label is a function of the observation alone -- what
+    DAgger needs. The stateful policy differs: it keeps flying the cycle or maneuver it planned from
+    where the episode began, and a state met mid-cycle gets that plan's action, not a new plan's first
+    one. For ``optimal`` each label is a minimum-time solve (seconds); for ``reference`` a plan (~ms).
+    """
+    from training.policies import load_policy
+
+    policy = load_policy(spec, env)
+
+    def label(observations: NDArray[np.float32]) -> NDArray[np.float32]:
+        obs = np.asarray(observations, dtype=np.float32).reshape(-1, 10)
+        actions, _ = policy.predict(obs, episode_start=np.ones(len(obs), dtype=bool), deterministic=True)
+        return np.asarray(actions, dtype=np.float32).reshape(-1, 1)
+
+    return label
+
+
 def split_episodes(episode: NDArray[np.int64], fraction: float, seed: int) -> NDArray[np.bool_]:
     """A mask of the transitions whose episode is held out (``fraction`` of the episodes, at least one
     when there are two or more; none with one episode)."""
@@ -201,6 +229,15 @@ def split_episodes(episode: NDArray[np.int64], fraction: float, seed: int) -> ND
     n_val = 0 if len(ids) < 2 else max(1, round(fraction * len(ids)))
     held = np.random.default_rng(seed).choice(ids, size=n_val, replace=False)
     return np.isin(episode, held)
+
+
+DAGGER_SEED_OFFSET = 500_000
+"""DAgger's learner episodes reset with seeds from ``seed + DAGGER_SEED_OFFSET`` (not the leaderboard's)."""
+
+
+def _steps(cfg: BCConfig) -> int:
+    dt = float(cfg.env_kwargs.get("dt", 0.025))
+    return max(1, round(cfg.dagger_horizon / dt))
 
 
 def run(cfg: BCConfig, command: str = "", log: Callable[[str], None] | None = print) -> Path:
@@ -223,13 +260,34 @@ def run(cfg: BCConfig, command: str = "", log: Callable[[str], None] | None = pr
         validation=validation,
         log=log,
     )
+    sizes: list[int] = []
+    if cfg.dagger_rounds:
+        assert cfg.expert is not None
+        env = gym.make(cfg.env_id, max_episode_steps=_steps(cfg), **cfg.env_kwargs)
+        _, _, sizes = dagger(
+            model,
+            env,
+            stateless_expert(cfg.expert, env),
+            demos.observations[~held],
+            demos.actions[~held],
+            rounds=cfg.dagger_rounds,
+            episodes_per_round=cfg.dagger_episodes,
+            seed=cfg.seed + DAGGER_SEED_OFFSET,
+            transform=lambda o: learner_observations(cfg, o),
+            epochs=cfg.epochs,
+            batch_size=cfg.batch_size,
+            learning_rate=cfg.learning_rate,
+        )
+        if log is not None:
+            log(f"DAgger: {sizes} transitions after each round")
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     with atomic_path(out / "model.zip") as tmp:
         model.save(str(tmp))
     config = asdict(cfg) | {
         "algo": "ppo",
-        "method": "behaviour cloning",
+        "method": "DAgger" if cfg.dagger_rounds else "behaviour cloning",
+        "dagger_sizes": sizes,
         "normalize": False,
         "env_wrapper": WRAPPERS[cfg.wrapper],
         "net": list(cfg.net),
@@ -259,6 +317,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--net", type=int, nargs="+", default=[256, 256], help="hidden layer widths")
     parser.add_argument("--wrapper", choices=sorted(WRAPPERS), default="goal-relative", help="what the learner sees")
     parser.add_argument("--log-std-init", type=float, default=-2.0, help="initial log-std of the Gaussian policy")
+    parser.add_argument(
+        "--dagger-rounds", type=int, default=0, help="DAgger rounds after cloning (needs --expert); 0: none"
+    )
+    parser.add_argument(
+        "--expert", default=None, help="DAgger's labeller: reference, paper or optimal, asked afresh at every state"
+    )
+    parser.add_argument("--dagger-episodes", type=int, default=10, help="learner episodes labelled per round")
+    parser.add_argument("--dagger-horizon", type=float, default=30.0, help="their length [s]")
     args = parser.parse_args(argv)
     try:
         cli.seed("--seed", args.seed)
@@ -272,6 +338,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not (args.dataset / "data").is_dir():
             raise ValueError(f"--dataset {args.dataset} is not a Minari dataset folder (no data/ inside)")
         cli.writable_folder("--out", args.out)
+        if args.dagger_rounds < 0 or args.dagger_rounds > 1000:
+            raise ValueError(f"--dagger-rounds must be an int in [0, 1000], got {args.dagger_rounds}")
+        if args.dagger_rounds and args.expert not in ("reference", "paper", "optimal"):
+            raise ValueError(f"--dagger-rounds needs --expert reference, paper or optimal, got {args.expert!r}")
+        cli.count("--dagger-episodes", args.dagger_episodes, 100_000)
+        cli.positive("--dagger-horizon", args.dagger_horizon)
         cfg = BCConfig(
             dataset=str(args.dataset),
             out=str(args.out),
@@ -283,6 +355,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             net=tuple(args.net),
             wrapper=args.wrapper,
             log_std_init=args.log_std_init,
+            expert=args.expert,
+            dagger_rounds=args.dagger_rounds,
+            dagger_episodes=args.dagger_episodes,
+            dagger_horizon=args.dagger_horizon,
         )
         t0 = time.perf_counter()
         path = run(cfg, command="python -m training.imitation " + shlex.join(sys.argv[1:] if argv is None else argv))
