@@ -74,16 +74,24 @@ def test_zero_correction_is_the_expert_and_a_correction_is_scaled_and_clipped() 
 def test_vec_env_applies_expert_plus_scaled_correction() -> None:
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    venv = ResidualVecEnv(DummyVecEnv([lambda: gym.make("Underactuated2R-v0")] * 2), "reference", scale=0.2)
+    make = [lambda: gym.make("Underactuated2R-v0")] * 2
+    venv = ResidualVecEnv(DummyVecEnv(make), "reference", scale=0.2, penalty=3.0)
+    plain = DummyVecEnv(make)  # the same episodes without the agent, for the rewards
     venv.seed(5)
+    plain.seed(5)
     obs = np.asarray(venv.reset())
+    plain.reset()
     assert obs.shape == (2, RESIDUAL_OBS_DIM) and venv.observation_space.contains(obs[0])
     for correction in (0.5, -1.0, 3.0):
         expert = obs[:, -1].copy()  # the expert's action for the observation shown
-        step_obs, _, _, infos = venv.step(np.full((2, 1), correction, dtype=np.float32))
+        step_obs, rewards, _, infos = venv.step(np.full((2, 1), correction, dtype=np.float32))
         obs = np.asarray(step_obs)
         applied = np.array([info["u"] for info in infos]) / 10.0
-        np.testing.assert_allclose(applied, np.clip(expert + 0.2 * np.clip(correction, -1, 1), -1, 1), atol=1e-6)
+        total = np.clip(expert + 0.2 * np.clip(correction, -1, 1), -1, 1)
+        np.testing.assert_allclose(applied, total, atol=1e-6)
+        # the agent's reward is the env's for the same action, less 3 x its squared (clipped) correction
+        _, env_rewards, _, _ = plain.step(total.reshape(2, 1).astype(np.float32))
+        np.testing.assert_allclose(rewards, env_rewards - 3.0 * min(1.0, correction**2), rtol=1e-6)
 
 
 def test_robustness_mix_is_each_category_at_its_middle_level() -> None:
@@ -98,9 +106,16 @@ def test_features_shape_and_bad_residual_specs() -> None:
     f = residual_features(obs, np.array([[0.1], [0.2], [0.3]]), 10.0)
     assert f.shape == (3, RESIDUAL_OBS_DIM) and f.dtype == np.float32
     np.testing.assert_allclose(f[:, -1], [0.1, 0.2, 0.3], rtol=1e-6)
-    assert parse_residual("reference") == {"expert": "reference", "scale": 0.1}
-    assert parse_residual("paper:0.5") == {"expert": "paper", "scale": 0.5}
-    for bad, words in (("ppo:0.1", "expert"), ("reference:0", "(0, 1]"), ("reference:x", "number")):
+    assert parse_residual("reference") == {"expert": "reference", "scale": 0.1, "penalty": 1.0}
+    assert parse_residual("paper:0.5") == {"expert": "paper", "scale": 0.5, "penalty": 1.0}
+    assert parse_residual("paper:0.5:0") == {"expert": "paper", "scale": 0.5, "penalty": 0.0}
+    bad_specs = (
+        ("ppo:0.1", "expert"),
+        ("reference:0", "(0, 1]"),
+        ("reference:x", "number"),
+        ("reference:1:-1", ">= 0"),
+    )
+    for bad, words in (*bad_specs, ("reference:1:1:1", "EXPERT")):
         with pytest.raises(ValueError, match=words.replace("(", r"\(").replace("]", r"\]")):
             parse_residual(bad)
 
@@ -115,7 +130,8 @@ def test_residual_training_run_loads_as_the_expert_plus_the_agent(tmp_path: Path
     args += ["--env-kwargs", "max_episode_steps=40", "--hyperparams", "n_steps=16", "batch_size=64", "n_epochs=1"]
     assert main(args) == 0
     config = yaml.safe_load((out / "config.yaml").read_text())
-    assert config["residual"] == {"expert": "reference", "scale": 0.1} and config["normalize"] is False
+    assert config["residual"] == {"expert": "reference", "scale": 0.1, "penalty": 1.0}
+    assert config["normalize"] is False
     env = gym.make("Underactuated2R-v0")
     policy = load_policy(f"ppo:{out / 'model.zip'}", env)
     assert isinstance(policy, ResidualPolicy)
@@ -129,6 +145,23 @@ def test_residual_training_run_loads_as_the_expert_plus_the_agent(tmp_path: Path
     np.testing.assert_allclose(action, expected, atol=1e-6)
     cfg = EvalConfig(policy=f"ppo:{out / 'model.zip'}", episodes=2, seed=0, horizon=5.0, hold=1.0)
     assert evaluate(cfg) == evaluate(cfg)
+
+
+def test_an_untrained_residual_agent_corrects_nothing() -> None:
+    from stable_baselines3 import PPO, SAC
+
+    from training.residual import start_as_expert
+
+    obs = np.stack([gym.make("Underactuated2R-v0").reset(seed=s)[0] for s in range(4)])
+    features = residual_features(obs, np.full((4, 1), 0.3), 10.0)
+    env = gym.make("Underactuated2R-v0")
+    assert (features.shape[1],) == env.observation_space.shape  # so a model built on env takes them
+    for model in (PPO("MlpPolicy", env, device="cpu"), SAC("MlpPolicy", env, device="cpu")):
+        before, _ = model.predict(features, deterministic=True)
+        assert np.abs(before).max() > 1e-4  # a fresh network's mean is not 0 ...
+        start_as_expert(model)
+        after, _ = model.predict(features, deterministic=True)
+        np.testing.assert_array_equal(after, np.zeros_like(after))  # ... after start_as_expert it is
 
 
 def test_residual_refuses_a_wrapper(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]

@@ -12,7 +12,7 @@ leaderboard track ("expert at run time"): the expert runs with the agent.
 
 ``--disturbance-mix robustness`` gives the training envs the robustness benchmark's disturbances, one
 category per sub-env at its middle level (:data:`robustness_mix`), so the agent learns where the
-expert is weak. ``config.yaml`` records the expert and the scale; ``training.evaluate --policy
+expert is weak. ``config.yaml`` records the expert, the scale and the penalty; ``training.evaluate --policy
 ppo:PATH`` rebuilds :class:`ResidualPolicy` from it.
 """
 
@@ -37,6 +37,7 @@ __all__ = [
     "residual_features",
     "residual_space",
     "robustness_mix",
+    "start_as_expert",
 ]
 
 RESIDUAL_OBS_DIM = RELATIVE_OBS_DIM + 1
@@ -60,17 +61,48 @@ def residual_space() -> spaces.Box:
 
 
 def parse_residual(value: str) -> dict[str, Any]:
-    """``EXPERT[:SCALE]`` (e.g. ``reference:0.1``) -> ``{"expert": ..., "scale": ...}``, scale in (0, 1] (0.1)."""
-    expert, _, scale_text = value.partition(":")
+    """``EXPERT[:SCALE[:PENALTY]]`` (e.g. ``reference:0.05:1``) -> ``{"expert", "scale", "penalty"}``.
+
+    ``scale`` in (0, 1] (default 0.1) bounds the correction; ``penalty`` >= 0 (default 1) is subtracted
+    from the agent's reward times its squared correction (in [-1, 1]) every step: the expert's plans
+    assume their own actions, so a correction with a mean acts on them as an unmodelled bias, and the
+    agent should pay for every one it makes.
+    """
+    expert, *numbers = value.split(":")
     if expert not in ("reference", "paper", "optimal"):
         raise ValueError(f"--residual expert must be reference, paper or optimal, got {expert!r}")
+    if len(numbers) > 2:
+        raise ValueError(f"--residual must be EXPERT[:SCALE[:PENALTY]], got {value!r}")
     try:
-        scale = float(scale_text) if scale_text else 0.1
+        given = [float(x) for x in numbers]
     except ValueError:
-        raise ValueError(f"--residual scale must be a number, got {scale_text!r}") from None
+        raise ValueError(f"--residual scale and penalty must be numbers, got {value!r}") from None
+    scale, penalty = given + [0.1, 1.0][len(given) :]
     if not 0 < scale <= 1:
         raise ValueError(f"--residual scale must be in (0, 1], got {scale}")
-    return {"expert": expert, "scale": scale}
+    if not 0 <= penalty < float("inf"):
+        raise ValueError(f"--residual penalty must be a finite number >= 0, got {penalty}")
+    return {"expert": expert, "scale": scale, "penalty": penalty}
+
+
+def start_as_expert(model: Any) -> None:
+    """Zero the last layer of ``model``'s action mean, so the untrained agent corrects nothing.
+
+    Raises:
+        TypeError: a model without a recognised actor (on-policy ``action_net``, off-policy ``actor.mu``).
+    """
+    import torch
+
+    head = getattr(model.policy, "action_net", None)
+    if head is None:
+        mu = getattr(getattr(model, "actor", None), "mu", None)
+        layers = [m for m in mu.modules() if isinstance(m, torch.nn.Linear)] if mu is not None else []
+        head = layers[-1] if layers else None
+    if not isinstance(head, torch.nn.Linear):
+        raise TypeError(f"cannot find the action layer of a {type(model).__name__}")
+    with torch.no_grad():
+        head.weight.zero_()
+        head.bias.zero_()
 
 
 def robustness_mix() -> list[dict[str, Any]]:
@@ -115,7 +147,7 @@ class ResidualVecEnv(VecEnvWrapper):
     ``infos``) gets an expert action of 0: the episode is over and its expert must not see it.
     """
 
-    def __init__(self, venv: Any, expert: str, scale: float) -> None:
+    def __init__(self, venv: Any, expert: str, scale: float, penalty: float = 0.0) -> None:
         if not isinstance(venv, DummyVecEnv):
             raise TypeError(f"ResidualVecEnv needs a DummyVecEnv (its experts live in this process), got {type(venv)}")
         super().__init__(venv, observation_space=residual_space())
@@ -123,10 +155,11 @@ class ResidualVecEnv(VecEnvWrapper):
 
         self.experts = [load_policy(expert, env) for env in venv.envs]
         self.scale = float(scale)
+        self.penalty = float(penalty)
         self.max_velocity = float(venv.envs[0].unwrapped.max_velocity)  # type: ignore[attr-defined]
         self._states: list[Any] = [None] * self.num_envs
         self._expert_actions = np.zeros((self.num_envs, 1), dtype=np.float32)
-        self._actions: NDArray[np.float32] | None = None
+        self._corrections = np.zeros((self.num_envs, 1), dtype=np.float32)
 
     def _expert(self, obs: NDArray[np.float32], starts: Sequence[bool] | NDArray[np.bool_]) -> NDArray[np.float32]:
         for i, expert in enumerate(self.experts):
@@ -142,11 +175,12 @@ class ResidualVecEnv(VecEnvWrapper):
         return self._expert(obs, [True] * self.num_envs)
 
     def step_async(self, actions: NDArray[Any]) -> None:
-        self._actions = _combine(self._expert_actions, actions, self.scale)
-        self.venv.step_async(self._actions)
+        self._corrections = np.clip(np.asarray(actions, dtype=np.float32).reshape(-1, 1), -1.0, 1.0)
+        self.venv.step_async(_combine(self._expert_actions, self._corrections, self.scale))
 
     def step_wait(self) -> VecEnvStepReturn:
         obs, rewards, dones, infos = self.venv.step_wait()
+        rewards = rewards - self.penalty * np.square(self._corrections[:, 0])
         for i, done in enumerate(dones):
             if done and "terminal_observation" in infos[i]:
                 last = np.asarray(infos[i]["terminal_observation"], dtype=np.float32)

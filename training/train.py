@@ -33,7 +33,7 @@ import underactuated_env  # noqa: F401  (registers the envs)
 from training import cli
 from training.algorithms import TRAINABLE, algorithm_class
 from training.evaluate import parse_key_values
-from training.residual import ResidualVecEnv, parse_residual, robustness_mix
+from training.residual import ResidualVecEnv, parse_residual, robustness_mix, start_as_expert
 from underactuated_env.io import atomic_path, atomic_write_text
 from underactuated_env.wrappers import load_wrapper
 
@@ -223,7 +223,7 @@ def training_envs(cfg: TrainConfig, n_envs: int, seed: int, mix: bool, vec_cls: 
         venv = (vec_cls or DummyVecEnv)([maker(i) for i in range(n_envs)])
         venv.seed(seed)
     if cfg.residual is not None:
-        venv = ResidualVecEnv(venv, cfg.residual["expert"], cfg.residual["scale"])
+        venv = ResidualVecEnv(venv, cfg.residual["expert"], cfg.residual["scale"], cfg.residual["penalty"])
     return venv
 
 
@@ -371,6 +371,8 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
         tensorboard_log=str(out / "tb"),
         **_constructor_kwargs(cfg, int(np.prod(venv.action_space.shape or (1,)))),
     )
+    if cfg.residual is not None:
+        start_as_expert(model)  # the untrained agent is the expert
     per_env = max(1, cfg.n_envs)
     extra = [] if cfg.goal_curriculum is None else [GoalCurriculum(cfg.goal_curriculum, cfg.total_timesteps)]
     everything = CallbackList(
@@ -467,9 +469,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--residual",
         default=None,
-        metavar="EXPERT[:SCALE]",
+        metavar="EXPERT[:SCALE[:PENALTY]]",
         help="residual RL: the agent adds SCALE (default 0.1) times its action to the expert's "
-        "(reference, paper or optimal), which runs with it (training.residual)",
+        "(reference, paper or optimal), which runs with it, paying PENALTY (default 1) times its squared "
+        "action per step (training.residual); EXPERT[:SCALE[:PENALTY]]",
     )
     parser.add_argument(
         "--disturbance-mix",
