@@ -162,3 +162,34 @@ def test_dagger_from_the_command_line(reference_demos: tuple, tmp_path: Path) ->
     bad = ["--dataset", str(path), "--out", str(tmp_path / "x"), "--dagger-rounds", "1"]
     assert imitation.main(bad) == 2  # no expert to label with
     assert not (tmp_path / "x").exists()
+
+
+def test_fine_tuning_starts_from_the_cloned_policy(reference_demos: tuple, tmp_path: Path) -> None:
+    from stable_baselines3 import PPO
+
+    from training import train
+
+    _, path, _ = reference_demos
+    bc = tmp_path / "bc" / "model.zip"
+    assert imitation.main(["--dataset", str(path), "--out", str(bc.parent), "--epochs", "1", "--net", "16"]) == 0
+    wrapper = "underactuated_env.wrappers.GoalRelativeObservation"
+    common = ["--algo", "ppo", "--total-timesteps", "64", "--n-envs", "1", "--no-progress-bar"]
+    common += ["--eval-freq", "64", "--eval-episodes", "1", "--checkpoint-freq", "64"]
+    net = "policy_kwargs=dict(net_arch=dict(pi=[16], vf=[16]))"
+    out = tmp_path / "tuned"
+    hyper = ["--hyperparams", net, "n_steps=64", "batch_size=64", "n_epochs=1", "learning_rate=1e-12"]
+    assert train.main([*common, "--init-from", str(bc), "--env-wrapper", wrapper, "--out", str(out), *hyper]) == 0
+    # a learning rate of 1e-12 leaves the start in place: the tuned policy acts as the cloned one
+    obs = underactuated_env.wrappers.goal_relative(_random_obs(16, 5), 10.0)
+    tuned = PPO.load(out / "model.zip", device="cpu").predict(obs, deterministic=True)[0]
+    cloned = PPO.load(bc, device="cpu").predict(obs, deterministic=True)[0]
+    np.testing.assert_allclose(tuned, cloned, atol=1e-6)
+    assert yaml.safe_load((out / "config.yaml").read_text())["init_from"] == str(bc)
+    # refused before anything is written: another wrapper, another network, a missing file
+    for extra in (
+        ["--init-from", str(bc), "--env-wrapper", "none", "--hyperparams", net],
+        ["--init-from", str(bc), "--env-wrapper", wrapper, "--hyperparams", "policy_kwargs=dict(net_arch=[8])"],
+        ["--init-from", str(tmp_path / "nope.zip"), "--env-wrapper", wrapper],
+    ):
+        assert train.main([*common, "--out", str(tmp_path / "bad"), *extra]) == 2
+        assert not (tmp_path / "bad").exists()

@@ -82,6 +82,8 @@ class TrainConfig:
     vec_env: str = "dummy"
     residual: dict[str, Any] | None = None
     """``{"expert": spec, "scale": s}``: the agent corrects the expert (:mod:`training.residual`)."""
+    init_from: str | None = None
+    """A saved model of the same algorithm whose parameters the run starts from (fine-tuning)."""
     disturbance_mix: str | None = None
     """``"robustness"``: the training envs get :func:`training.residual.robustness_mix`'s disturbances."""
     torch_threads: int = 1
@@ -123,6 +125,7 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
     curriculum = args.goal_curriculum if args.goal_curriculum is not None else defaults.get("goal_curriculum")
     curriculum = None if curriculum in (None, "", "none") else parse_curriculum(curriculum)
     residual = None if args.residual is None else parse_residual(args.residual)
+    init_from = None if args.init_from is None else _check_init_from(args.init_from, args.algo, wrapper)
     if residual is not None and (wrapper is not None or args.vec_env != "dummy"):
         raise ValueError("--residual shows the agent its own features: no --env-wrapper, and --vec-env dummy")
     return TrainConfig(
@@ -133,8 +136,8 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         out=str(args.out),
         n_envs=n_envs,
         policy=str(defaults.get("policy", "MlpPolicy")),
-        # the residual features are already scaled to [-1, 1]
-        normalize=bool(defaults.get("normalize", False)) and residual is None,
+        # the residual features are scaled already; a model to fine-tune saw raw observations
+        normalize=bool(defaults.get("normalize", False)) and residual is None and init_from is None,
         env_kwargs=env_kwargs,
         env_wrapper=wrapper,
         goal_curriculum=curriculum,
@@ -146,6 +149,7 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         checkpoint_freq=int(args.checkpoint_freq),
         vec_env=args.vec_env,
         residual=residual,
+        init_from=init_from,
         disturbance_mix=args.disturbance_mix,
         torch_threads=int(args.torch_threads),
         command=" ".join(shlex.quote(a) for a in ["python", "-m", "training.train", *sys.argv[1:]]),
@@ -169,6 +173,25 @@ def _check_hyperparams(hyper: dict[str, Any]) -> None:
             raise ValueError(f"--hyperparams {key} must be an int >= 1, got {value!r}")
 
 
+def _check_init_from(path: Path, algo: str, wrapper: str | None) -> str:
+    """``--init-from``: a saved model of ``algo`` trained without observation normalization, seen through
+    the same wrapper as this run (its ``config.yaml`` says which)."""
+    from training.algorithms import saved_algorithm
+
+    if not path.is_file():
+        raise ValueError(f"--init-from {path} is not a model file")
+    saved = saved_algorithm(path)
+    if saved != algo:
+        raise ValueError(f"--init-from {path} is a {saved} model, this run trains {algo}")
+    if path.with_name("vecnormalize.pkl").is_file():
+        raise ValueError(f"--init-from {path} was trained on normalized observations; fine-tuning needs raw ones")
+    config = path.with_name("config.yaml")
+    source = (yaml.safe_load(config.read_text()) or {}).get("env_wrapper") if config.is_file() else None
+    if (source or None) != wrapper:
+        raise ValueError(f"--init-from {path} saw observations through {source!r}, this run through {wrapper!r}")
+    return str(path)
+
+
 def check_buildable(cfg: TrainConfig) -> None:
     """Build the env and the model once (one env, nothing trained or written), so that an unknown env
     argument or hyperparameter fails before the run starts.
@@ -182,15 +205,21 @@ def check_buildable(cfg: TrainConfig) -> None:
     except (TypeError, ValueError) as err:
         raise ValueError(f"--env-kwargs {cfg.env_kwargs}: {err}") from None
     try:
-        cls(
-            cfg.policy,
-            venv,
-            device="cpu",
-            verbose=0,
-            **_constructor_kwargs(cfg, int(np.prod(venv.action_space.shape or (1,)))),
-        )
-    except Exception as err:  # SB3 raises TypeError, ValueError or AssertionError; a bad expression anything
-        raise ValueError(f"--hyperparams {cfg.hyperparams}: {type(err).__name__}: {err}") from None
+        try:
+            model = cls(
+                cfg.policy,
+                venv,
+                device="cpu",
+                verbose=0,
+                **_constructor_kwargs(cfg, int(np.prod(venv.action_space.shape or (1,)))),
+            )
+        except Exception as err:  # SB3 raises TypeError, ValueError or AssertionError; a bad expression anything
+            raise ValueError(f"--hyperparams {cfg.hyperparams}: {type(err).__name__}: {err}") from None
+        if cfg.init_from is not None:
+            try:
+                model.set_parameters(cfg.init_from, exact_match=True, device="cpu")
+            except Exception as err:  # a network of another shape: RuntimeError or ValueError from torch/SB3
+                raise ValueError(f"--init-from {cfg.init_from} does not fit this run's network: {err}") from None
     finally:
         venv.close()
 
@@ -373,6 +402,8 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
     )
     if cfg.residual is not None:
         start_as_expert(model)  # the untrained agent is the expert
+    if cfg.init_from is not None:
+        model.set_parameters(cfg.init_from, exact_match=True, device="cpu")  # fine-tuning: start from it
     per_env = max(1, cfg.n_envs)
     extra = [] if cfg.goal_curriculum is None else [GoalCurriculum(cfg.goal_curriculum, cfg.total_timesteps)]
     everything = CallbackList(
@@ -473,6 +504,13 @@ def main(argv: list[str] | None = None) -> int:
         help="residual RL: the agent adds SCALE (default 0.1) times its action to the expert's "
         "(reference, paper or optimal), which runs with it, paying PENALTY (default 1) times its squared "
         "action per step (training.residual); EXPERT[:SCALE[:PENALTY]]",
+    )
+    parser.add_argument(
+        "--init-from",
+        type=Path,
+        default=None,
+        help="start from this saved model's parameters (same algorithm, network and observation wrapper; "
+        "e.g. a behaviour-cloned policy from training.imitation): fine-tuning",
     )
     parser.add_argument(
         "--disturbance-mix",
