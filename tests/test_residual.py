@@ -170,3 +170,15 @@ def test_residual_refuses_a_wrapper(tmp_path: Path, capsys) -> None:  # type: ig
     assert main(args) == 2
     assert "--residual" in capsys.readouterr().err
     assert not (tmp_path / "r").exists()
+
+
+def test_bias_probe_scores_like_the_harness_and_refuses_bad_input(capsys) -> None:  # type: ignore[no-untyped-def]
+    from training.residual import bias_probe
+    from training.residual import main as probe_main
+
+    rates = bias_probe("reference", [0.0, 0.5], episodes=2, seed=10010, horizon=60.0)
+    summary, _ = evaluate(EvalConfig(policy="reference", episodes=2, seed=10010, horizon=60.0, hold=10.0))
+    assert rates[0.0] == summary["success_rate_coarse"]  # no bias: the harness's coarse success
+    assert rates[0.5] == 0.0  # +5 rad/s^2 on every action: the base runs away
+    assert probe_main(["--bias", "2"]) == 2 and "[-1, 1]" in capsys.readouterr().err
+    assert probe_main(["--horizon", "5"]) == 2

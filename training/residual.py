@@ -18,6 +18,7 @@ ppo:PATH`` rebuilds :class:`ResidualPolicy` from it.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Sequence
 from typing import Any
 
@@ -186,3 +187,75 @@ class ResidualVecEnv(VecEnvWrapper):
                 last = np.asarray(infos[i]["terminal_observation"], dtype=np.float32)
                 infos[i]["terminal_observation"] = residual_features(last, np.zeros(1), self.max_velocity)[0]
         return self._expert(np.asarray(obs, dtype=np.float32), dones), rewards, dones, infos
+
+
+class _Constant:
+    """An agent that always answers 1: at scale ``b`` the expert's actions get a bias of ``b``."""
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> Any:
+        return np.ones((len(np.atleast_2d(observation)), 1), dtype=np.float32), state
+
+
+def bias_probe(expert: str, biases: Sequence[float], episodes: int, seed: int, horizon: float) -> dict[float, float]:
+    """``{bias: success rate}``: the expert with a constant correction ``bias`` (normalized; u gains
+    ``bias * u_max``) on seeded random-goal episodes, success at 0.05 held for the last 10 s. What a
+    residual agent's mean correction does to the expert before any learning."""
+    from training.evaluate import episode_env
+    from training.policies import load_policy
+    from underactuated_env.evaluation import rollout, settling_time
+
+    rates = {}
+    for bias in biases:
+        wins = 0
+        for i in range(episodes):
+            env = episode_env("Underactuated2R-v0", horizon, {})
+            policy = load_policy(expert, env)
+            if bias:
+                policy = ResidualPolicy(policy, _Constant(), bias, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
+            traj = rollout(env, policy, seed=seed + i)
+            t = settling_time(traj.times, traj.errors, 0.05, 0.05)
+            wins += t is not None and t <= horizon - 10.0 and not traj.velocity_limit_exceeded
+        rates[float(bias)] = wins / episodes
+    return rates
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    import argparse
+
+    from training import cli
+
+    parser = argparse.ArgumentParser(
+        prog="python -m training.residual",
+        description="How an expert fares under a constant correction (a residual agent's bias)."
+        " Training a residual agent: python -m training.train --residual EXPERT[:SCALE[:PENALTY]] ...",
+    )
+    parser.add_argument("--expert", default="reference", choices=("reference", "paper", "optimal"))
+    parser.add_argument("--bias", type=float, nargs="+", default=[0.0, 0.001, 0.002, 0.005], help="normalized")
+    parser.add_argument("--episodes", type=int, default=10)
+    parser.add_argument("--seed", type=int, default=10010)
+    parser.add_argument("--horizon", type=float, default=120.0, help="[s]")
+    args = parser.parse_args(argv)
+    try:
+        cli.count("--episodes", args.episodes, 100_000)
+        cli.seed("--seed", args.seed, span=args.episodes)
+        cli.positive("--horizon", args.horizon)
+        if args.horizon <= 10.0:
+            raise ValueError(f"--horizon must exceed the 10 s hold, got {args.horizon}")
+        for b in args.bias:
+            if not -1 <= b <= 1:
+                raise ValueError(f"--bias values must lie in [-1, 1], got {b}")
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    rates = bias_probe(args.expert, args.bias, args.episodes, args.seed, args.horizon)
+    head = f"{args.expert}, {args.episodes} random-goal episodes from seed {args.seed}, {args.horizon:g} s"
+    print(f"{head}, success at 0.05:")
+    for bias, rate in rates.items():
+        print(f"  bias {bias:g} (u + {bias * 10:g} rad/s^2 at u_max = 10): {rate:.0%}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
