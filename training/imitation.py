@@ -201,6 +201,10 @@ def dagger(
     return obs_all, act_all, sizes
 
 
+LABEL_CHUNK = 256
+"""Rows a stateless expert labels per call (its per-row records grow with the batch)."""
+
+
 def stateless_expert(spec: str, env: gym.Env[Any, Any]) -> Callable[[NDArray[np.float32]], NDArray[np.float32]]:
     """``label(observations (n, 10)) -> actions (n, 1)``: what expert ``spec`` does first from each state.
 
@@ -216,8 +220,12 @@ def stateless_expert(spec: str, env: gym.Env[Any, Any]) -> Callable[[NDArray[np.
 
     def label(observations: NDArray[np.float32]) -> NDArray[np.float32]:
         obs = np.asarray(observations, dtype=np.float32).reshape(-1, 10)
-        actions, _ = policy.predict(obs, episode_start=np.ones(len(obs), dtype=bool), deterministic=True)
-        return np.asarray(actions, dtype=np.float32).reshape(-1, 1)
+        out = np.empty((len(obs), 1), dtype=np.float32)
+        for i in range(0, len(obs), LABEL_CHUNK):  # the batched policies keep a record per row
+            rows = obs[i : i + LABEL_CHUNK]
+            actions, _ = policy.predict(rows, episode_start=np.ones(len(rows), dtype=bool), deterministic=True)
+            out[i : i + len(rows)] = np.asarray(actions, dtype=np.float32).reshape(-1, 1)
+        return out
 
     return label
 
@@ -233,6 +241,14 @@ def split_episodes(episode: NDArray[np.int64], fraction: float, seed: int) -> ND
 
 DAGGER_SEED_OFFSET = 500_000
 """DAgger's learner episodes reset with seeds from ``seed + DAGGER_SEED_OFFSET`` (not the leaderboard's)."""
+
+
+def _transform(cfg: BCConfig, env: gym.Env[Any, Any]) -> Callable[[NDArray[np.float32]], NDArray[np.float32]]:
+    """What the learner sees of ``env``'s observations (its wrapper's transform, built once)."""
+    wrapper = _wrapper_class(cfg.wrapper)
+    if wrapper is None:
+        return lambda o: np.asarray(o, dtype=np.float32)
+    return lambda o: np.asarray(wrapper.transform(o, env), dtype=np.float32)
 
 
 def _steps(cfg: BCConfig) -> int:
@@ -273,7 +289,7 @@ def run(cfg: BCConfig, command: str = "", log: Callable[[str], None] | None = pr
             rounds=cfg.dagger_rounds,
             episodes_per_round=cfg.dagger_episodes,
             seed=cfg.seed + DAGGER_SEED_OFFSET,
-            transform=lambda o: learner_observations(cfg, o),
+            transform=_transform(cfg, env),
             epochs=cfg.epochs,
             batch_size=cfg.batch_size,
             learning_rate=cfg.learning_rate,
