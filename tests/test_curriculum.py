@@ -11,8 +11,9 @@ import pytest
 from stable_baselines3.common.env_util import make_vec_env
 
 import underactuated_env  # noqa: F401
+from training.curriculum import curriculum_goal_range, parse_curriculum
 from training.policies import ActionScaledPolicy, TransformedPolicy, load_policy
-from training.train import curriculum_goal_range, main, parse_curriculum
+from training.train import main
 from underactuated_env import Underactuated2REnv, dynamics, state_to_obs
 from underactuated_env.wrappers import GoalRelativeObservation, goal_relative, load_wrapper
 
@@ -88,7 +89,7 @@ def test_curriculum_schedule() -> None:
 
 
 def test_success_gated_curriculum_grows_only_on_success() -> None:
-    from training.train import GoalCurriculum
+    from training.curriculum import GoalCurriculum
 
     cb = GoalCurriculum(parse_curriculum("success:0.1:1.0:0.5"), 1000)
     from stable_baselines3.common.logger import Logger

@@ -62,7 +62,10 @@ SEARCH_SPACES: dict[str, dict[str, tuple[str, Any]]] = {
     },
     "sac": _OFF_POLICY,
     "td3": {**_OFF_POLICY, "policy_delay": ("choice", (1, 2))},
+    "tqc": _OFF_POLICY,
+    "crossq": {k: v for k, v in _OFF_POLICY.items() if k != "tau"},  # no target networks
 }
+SEARCH_SPACES["recurrentppo"] = SEARCH_SPACES["ppo"]
 """Per algorithm: hyperparameter -> (kind, range): ``log``/``float`` (low, high) or ``choice`` (values)."""
 
 
@@ -121,6 +124,9 @@ def objective(trial: Any, args: argparse.Namespace, fixed: dict[str, Any]) -> fl
                 eval_episodes=1,
                 checkpoint_freq=10**10,
                 vec_env="dummy",
+                residual=None,
+                init_from=None,
+                disturbance_mix=None,
                 torch_threads=1,
             )
         )
@@ -167,7 +173,7 @@ def main(argv: list[str] | None = None) -> int:
         epilog="example:\n  python -m training.tune --algo ppo --n-trials 10"
         " --trial-timesteps 100000 --storage runs/ppo.log --study-name ppo-try",
     )
-    parser.add_argument("--algo", required=True, choices=ALGOS, help="stable-baselines3 algorithm")
+    parser.add_argument("--algo", required=True, choices=ALGOS, help="stable-baselines3 or sb3-contrib algorithm")
     parser.add_argument("--env-id", default="Underactuated2R-v0", help="the env (its YAML entry gives the defaults)")
     parser.add_argument("--n-trials", type=int, required=True, help="finished trials after which the study stops")
     parser.add_argument("--trial-timesteps", type=int, required=True, help="env steps each trial trains for")
