@@ -12,7 +12,9 @@ leaderboard track ("expert at run time"): the expert runs with the agent.
 
 ``--disturbance-mix robustness`` gives the training envs the robustness benchmark's disturbances, one
 category per sub-env at its middle level (:data:`robustness_mix`), so the agent learns where the
-expert is weak. ``config.yaml`` records the expert, the scale and the penalty; ``training.evaluate --policy
+expert is weak. Choose an expert that tolerates an input it did not plan: ``python -m training.residual``
+(:func:`bias_probe`) measures that, and the reference, told of no disturbance, does not (see
+docs/rl-baselines.md). ``config.yaml`` records the expert, the scale and the penalty; ``training.evaluate --policy
 ppo:PATH`` rebuilds :class:`ResidualPolicy` from it.
 """
 
