@@ -33,6 +33,7 @@ from numpy.typing import NDArray
 
 import underactuated_env
 from training import cli
+from training.policies import MODEL_BASED
 from underactuated_env.io import atomic_path, atomic_write_text
 
 __all__ = ["WRAPPERS", "BCConfig", "behaviour_clone", "dagger", "main", "make_learner", "stateless_expert"]
@@ -356,7 +357,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         cli.writable_folder("--out", args.out)
         if args.dagger_rounds < 0 or args.dagger_rounds > 1000:
             raise ValueError(f"--dagger-rounds must be an int in [0, 1000], got {args.dagger_rounds}")
-        if args.dagger_rounds and args.expert not in ("reference", "paper", "optimal"):
+        if args.dagger_rounds and args.expert not in MODEL_BASED:
             raise ValueError(f"--dagger-rounds needs --expert reference, paper or optimal, got {args.expert!r}")
         cli.count("--dagger-episodes", args.dagger_episodes, 100_000)
         cli.positive("--dagger-horizon", args.dagger_horizon)

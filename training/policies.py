@@ -27,6 +27,7 @@ from training.algorithms import ALGORITHMS, algorithm_class, saved_algorithm
 from underactuated_env.wrappers import load_wrapper
 
 __all__ = [
+    "MODEL_BASED",
     "SB3_ALGOS",
     "ActionScaledPolicy",
     "ConstantPolicy",
@@ -34,8 +35,11 @@ __all__ = [
     "RandomPolicy",
     "TransformedPolicy",
     "load_policy",
+    "trained_config",
 ]
 
+MODEL_BASED = ("reference", "paper", "optimal")
+"""The experts: the policies built from the env's model (and loaded behind the estimation layers)."""
 SB3_ALGOS = tuple(ALGORITHMS)
 """Algorithm names of ``ALGO:PATH`` specs (:data:`training.algorithms.ALGORITHMS`)."""
 
@@ -97,7 +101,7 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
             raise ValueError(f"model {path} (HER) does not fit this env: {err2}") from err2
     except Exception as err:  # SB3 raises many kinds on a wrong algorithm or a damaged archive
         raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
-    config = _trained_config(path)
+    config = trained_config(path)
     if config.get("residual"):
         return _residual(model, config["residual"], path, env)
     wrapper = _trained_wrapper(config, path)
@@ -141,7 +145,7 @@ def _residual(model: Any, residual: Any, path: Path, env: gym.Env[Any, Any]) -> 
     """A residual agent (``config.yaml`` names its expert and scale) with its expert, built for ``env``."""
     from training.residual import RESIDUAL_OBS_DIM, ResidualPolicy
 
-    if not (isinstance(residual, dict) and residual.get("expert") in ("reference", "paper", "optimal")):
+    if not (isinstance(residual, dict) and residual.get("expert") in MODEL_BASED):
         raise ValueError(f"{path.with_name('config.yaml')} has a residual entry without a known expert: {residual!r}")
     if model.observation_space.shape != (RESIDUAL_OBS_DIM,):
         raise ValueError(
@@ -152,7 +156,7 @@ def _residual(model: Any, residual: Any, path: Path, env: gym.Env[Any, Any]) -> 
     return ResidualPolicy(expert, model, float(residual["scale"]), float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
 
 
-def _trained_config(path: Path) -> dict[str, Any]:
+def trained_config(path: Path) -> dict[str, Any]:
     """``config.yaml`` beside the model (written by ``training.train``), or {} without one."""
     config = path.with_name("config.yaml")
     if not config.is_file():

@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
+from training.policies import MODEL_BASED, load_policy
 from underactuated_env.wrappers import RELATIVE_OBS_DIM, goal_relative
 
 __all__ = [
@@ -72,7 +73,7 @@ def parse_residual(value: str) -> dict[str, Any]:
     agent should pay for every one it makes.
     """
     expert, *numbers = value.split(":")
-    if expert not in ("reference", "paper", "optimal"):
+    if expert not in MODEL_BASED:
         raise ValueError(f"--residual expert must be reference, paper or optimal, got {expert!r}")
     if len(numbers) > 2:
         raise ValueError(f"--residual must be EXPERT[:SCALE[:PENALTY]], got {value!r}")
@@ -154,8 +155,6 @@ class ResidualVecEnv(VecEnvWrapper):
         if not isinstance(venv, DummyVecEnv):
             raise TypeError(f"ResidualVecEnv needs a DummyVecEnv (its experts live in this process), got {type(venv)}")
         super().__init__(venv, observation_space=residual_space())
-        from training.policies import load_policy
-
         self.experts = [load_policy(expert, env) for env in venv.envs]
         self.scale = float(scale)
         self.penalty = float(penalty)
@@ -204,10 +203,10 @@ def bias_probe(expert: str, biases: Sequence[float], episodes: int, seed: int, h
     """``{bias: success rate}``: the expert with a constant correction ``bias`` (normalized; u gains
     ``bias * u_max``) on seeded random-goal episodes, success at 0.05 held for the last 10 s. What a
     residual agent's mean correction does to the expert before any learning."""
-    from training.evaluate import episode_env
-    from training.policies import load_policy
-    from underactuated_env.evaluation import rollout, settling_time
+    from training.evaluate import EvalConfig, _record, episode_env
+    from underactuated_env.evaluation import rollout
 
+    scoring = EvalConfig(policy=expert, episodes=episodes, seed=seed, horizon=horizon, hold=10.0)
     rates = {}
     for bias in biases:
         wins = 0
@@ -216,9 +215,7 @@ def bias_probe(expert: str, biases: Sequence[float], episodes: int, seed: int, h
             policy = load_policy(expert, env)
             if bias:
                 policy = ResidualPolicy(policy, _Constant(), bias, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
-            traj = rollout(env, policy, seed=seed + i)
-            t = settling_time(traj.times, traj.errors, 0.05, 0.05)
-            wins += t is not None and t <= horizon - 10.0 and not traj.velocity_limit_exceeded
+            wins += _record(scoring, i, seed + i, rollout(env, policy, seed=seed + i)).success_coarse
         rates[float(bias)] = wins / episodes
     return rates
 
@@ -233,7 +230,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         description="How an expert fares under a constant correction (a residual agent's bias)."
         " Training a residual agent: python -m training.train --residual EXPERT[:SCALE[:PENALTY]] ...",
     )
-    parser.add_argument("--expert", default="reference", choices=("reference", "paper", "optimal"))
+    parser.add_argument("--expert", default="reference", choices=MODEL_BASED)
     parser.add_argument("--bias", type=float, nargs="+", default=[0.0, 0.001, 0.002, 0.005], help="normalized")
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--seed", type=int, default=10010)

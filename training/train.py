@@ -31,7 +31,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 import underactuated_env  # noqa: F401  (registers the envs)
 from training import cli
-from training.algorithms import TRAINABLE, algorithm_class
+from training.algorithms import TRAINABLE, algorithm_class, saved_algorithm
 from training.curriculum import GoalCurriculum, parse_curriculum
 from training.evaluate import parse_key_values
 from training.residual import ResidualVecEnv, parse_residual, robustness_mix, start_as_expert
@@ -177,7 +177,7 @@ def _check_hyperparams(hyper: dict[str, Any]) -> None:
 def _check_init_from(path: Path, algo: str, wrapper: str | None) -> str:
     """``--init-from``: a saved model of ``algo`` trained without observation normalization, seen through
     the same wrapper as this run (its ``config.yaml`` says which)."""
-    from training.algorithms import saved_algorithm
+    from training.policies import trained_config
 
     if not path.is_file():
         raise ValueError(f"--init-from {path} is not a model file")
@@ -186,8 +186,7 @@ def _check_init_from(path: Path, algo: str, wrapper: str | None) -> str:
         raise ValueError(f"--init-from {path} is a {saved} model, this run trains {algo}")
     if path.with_name("vecnormalize.pkl").is_file():
         raise ValueError(f"--init-from {path} was trained on normalized observations; fine-tuning needs raw ones")
-    config = path.with_name("config.yaml")
-    source = (yaml.safe_load(config.read_text()) or {}).get("env_wrapper") if config.is_file() else None
+    source = trained_config(path).get("env_wrapper")
     if (source or None) != wrapper:
         raise ValueError(f"--init-from {path} saw observations through {source!r}, this run through {wrapper!r}")
     return str(path)
