@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import os
+from typing import Any
 
 import numpy as np
 import pytest
@@ -223,3 +224,32 @@ def test_step_substeps_and_friction_validation() -> None:
         integrator.step(np.zeros(4), 0.0, K, DT, friction=-1.0)
     with pytest.raises(ValueError, match="friction"):
         integrator.step_scalar(0.0, 0.0, 0.0, 0.0, 0.0, K, DT, math.nan)
+
+
+def test_out_arguments_write_in_place_and_refuse_bad_buffers(backend: str) -> None:
+    """``step(..., out=)`` and ``sincos(..., out=)`` give what they return without ``out``, written into the
+    buffers given; a buffer of the wrong shape, dtype or layout, or one that is the state, is refused and
+    left as it was."""
+    rng = np.random.default_rng(4)
+    states, inputs = _random_states(rng, 50, 5.0), rng.uniform(-10, 10, 50)
+    out = np.full((50, 4), 7.0)
+    result = integrator.step(states, inputs, K, DT, out=out)
+    assert result is out
+    np.testing.assert_array_equal(out, integrator.step(states, inputs, K, DT))
+    x = rng.uniform(-4, 4, 30)
+    sin, cos = np.empty(30), np.empty(30)
+    got = integrator.sincos(x, out=(sin, cos))
+    assert got[0] is sin and got[1] is cos
+    expected = integrator.sincos(x)
+    np.testing.assert_array_equal(sin, expected[0])
+    np.testing.assert_array_equal(cos, expected[1])
+    bad_buffers: list[Any] = [np.zeros((50, 3)), np.zeros((50, 4), dtype=np.float32), np.zeros((4, 50)).T]
+    for bad in bad_buffers:
+        before = bad.copy()
+        with pytest.raises(ValueError, match="out must be a C-contiguous float64 array of shape"):
+            integrator.step(states, inputs, K, DT, out=bad)
+        np.testing.assert_array_equal(bad, before)
+    with pytest.raises(ValueError, match="share memory"):
+        integrator.step(states, inputs, K, DT, out=states)
+    with pytest.raises(ValueError, match="out must be"):
+        integrator.sincos(x, out=(sin, np.empty(29)))

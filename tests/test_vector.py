@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from typing import Any, SupportsFloat
 
 import gymnasium as gym
@@ -9,6 +10,8 @@ import numpy as np
 import pytest
 
 import underactuated_env  # noqa: F401
+from underactuated_env import vector_kernel
+from underactuated_env.task import state_to_obs
 from underactuated_env.vector import Underactuated2RVectorEnv
 
 
@@ -94,3 +97,61 @@ def test_vector_never_emits_nan() -> None:
         obs, rew, *_ = venv.step(np.ones((64, 1), dtype=np.float32))
         assert np.all(np.isfinite(obs)) and np.all(np.isfinite(rew))
         assert venv.observation_space.contains(obs)
+
+
+def _compiled_or_skip() -> None:
+    """The compiled step is off only on purpose (``UNDERACTUATED_ENV_NO_KERNELS``); a dev install has numba."""
+    if os.environ.get("UNDERACTUATED_ENV_NO_KERNELS"):
+        pytest.skip("the compiled vector step is turned off by UNDERACTUATED_ENV_NO_KERNELS")
+    assert vector_kernel.AVAILABLE, "numba is missing: install the dev extras"
+
+
+@pytest.mark.parametrize(
+    "env_kwargs",
+    [{}, {"terminate_on_success": False, "success_bonus": 5.0, "angle_tolerance": 0.2, "velocity_tolerance": 0.4}],
+)
+def test_compiled_step_equals_numpy_step(env_kwargs: dict[str, Any]) -> None:
+    """The compiled loop and the numpy path take the same integrator output to the same state, errors,
+    reward and flags, bit for bit: ordinary rows, angles many turns out, non-finite rows, rows over the
+    velocity limit, rows due for their autoreset and rows on the tolerance boundaries."""
+    _compiled_or_skip()
+    n = 96
+    venv = make_vec(n, **env_kwargs).unwrapped
+    venv.reset(seed=3)
+    rng = np.random.default_rng(5)
+    nxt = venv.state + rng.normal(0.0, 0.3, (n, 4))
+    nxt[0:8, 0] += np.array([7.0, -7.0, 40.0, -40.0, 1e6, -1e6, np.pi, -np.pi])
+    nxt[8:12, 1] = np.array([3 * np.pi, -3 * np.pi, 1e9, np.pi])
+    nxt[12, 0], nxt[13, 1], nxt[14, 2], nxt[15, 3] = np.inf, np.nan, -np.inf, np.nan
+    nxt[16:20, 2] = np.array([10.0, -10.0, 10.5, -30.0])
+    tol = venv.task.angle_tolerance
+    offsets = [[1.001 * tol, 0.0], [0.0, -1.001 * tol], [0.5 * tol, 0.0], [0.0, 0.999 * tol]]
+    nxt[20:24, :2] = venv.goal[20:24] + np.array(offsets)
+    nxt[20:24, 2:] = 0.0
+    venv._needs_reset[rng.random(n) < 0.2] = True
+    venv._needs_reset[24] = False
+    a = rng.uniform(-1.0, 1.0, n)
+    start = venv.state.copy()
+    numpy_out = venv._advance_numpy(nxt.copy(), a)
+    numpy_state = venv.state.copy()
+    venv.state[:] = start
+    compiled_out = venv._advance_compiled(nxt.copy(), a)
+    np.testing.assert_array_equal(venv.state, numpy_state)
+    for name, x, y in zip(("errors", "reward", "limit", "success", "terminated"), compiled_out, numpy_out, strict=True):
+        assert x.dtype == y.dtype, name
+        np.testing.assert_array_equal(x, y, err_msg=name)
+    limit, success = numpy_out[2], numpy_out[3]
+    assert limit[12:16].all() and limit[18:20].all()  # non-finite rows and speeds over the bound
+    assert not limit[16:18].any() and not limit[20:24].any()  # a speed of exactly max_velocity is allowed
+    assert success[22] and success[23] and not success[20] and not success[21]  # either side of the tolerance
+
+
+def test_compiled_observation_equals_state_to_obs() -> None:
+    """The compiled encoding is :func:`state_to_obs`'s, velocities clipped, after resets that change goals."""
+    _compiled_or_skip()
+    venv = make_vec(50, max_velocity=1.0).unwrapped
+    venv.reset(seed=8)
+    rng = np.random.default_rng(2)
+    venv.state[:] = rng.uniform(-3.0, 3.0, (50, 4))  # velocities beyond the bound of 1
+    venv._draw(np.arange(0, 50, 7))  # new goals for some rows
+    np.testing.assert_array_equal(venv._obs(), state_to_obs(venv.state, venv.goal, 1.0))

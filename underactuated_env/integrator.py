@@ -96,18 +96,31 @@ def _default_threads() -> int:
     return max(1, min(64, cpus))
 
 
-def sincos(x: ArrayLike) -> tuple[FloatArray, FloatArray]:
+def sincos(x: ArrayLike, out: tuple[FloatArray, FloatArray] | None = None) -> tuple[FloatArray, FloatArray]:
     """``sin x, cos x`` of angles [rad] (any shape) by the backend's libm: what the integrator calls.
 
     The vector env encodes its observations with it (glibc's vector math is several times faster
-    than numpy's loops here); without the compiled integrator it is ``np.sin, np.cos``.
+    than numpy's loops here); without the compiled integrator it is ``np.sin, np.cos``. ``out``: two
+    C-contiguous float64 arrays of ``x``'s shape to write into (the vector env reuses its buffers).
     """
     a = np.ascontiguousarray(x, dtype=np.float64)
+    if out is None:
+        out = (np.empty(a.shape), np.empty(a.shape))
+    else:
+        _check_out("out", out[0], a.shape)
+        _check_out("out", out[1], a.shape)
+    sn, cs = out
     if _compiled is None:
-        return np.sin(a), np.cos(a)
-    sn, cs = np.empty(a.shape), np.empty(a.shape)
-    _compiled.sincos(a.reshape(-1), sn.reshape(-1), cs.reshape(-1))
+        np.sin(a, out=sn)
+        np.cos(a, out=cs)
+    else:
+        _compiled.sincos(a.reshape(-1), sn.reshape(-1), cs.reshape(-1))
     return sn, cs
+
+
+def _check_out(name: str, out: Any, shape: tuple[int, ...]) -> None:
+    if not (isinstance(out, np.ndarray) and out.dtype == np.float64 and out.shape == shape and out.flags.c_contiguous):
+        raise ValueError(f"{name} must be a C-contiguous float64 array of shape {shape}, got {out!r}")
 
 
 def sincos_scalar(x: float) -> tuple[float, float]:
@@ -218,6 +231,7 @@ def step(
     substeps: ArrayLike | None = None,
     friction: float = 0.0,
     phase_step: float = PHASE_STEP,
+    out: FloatArray | None = None,
 ) -> FloatArray:
     """Advance the reduced model by one control period with ``u`` held constant (ZOH).
 
@@ -232,9 +246,10 @@ def step(
             The paper's model, and the default, is frictionless; with ``c > 0`` the elbow is
             integrated with Richardson-extrapolated RK4 substeps in numpy instead.
         phase_step: the substep rule's phase advance (:func:`substeps_for`) when ``substeps`` is None.
+        out: a C-contiguous float64 array of the result's shape to write the result into (not ``state``).
 
     Returns:
-        ``(..., 4)`` next state (angles are not wrapped).
+        ``(..., 4)`` next state (angles are not wrapped); ``out`` when given.
     """
     s = np.asarray(state, dtype=np.float64)
     batch = np.broadcast_shapes(s.shape[:-1], np.shape(u), np.shape(K))
@@ -247,12 +262,20 @@ def step(
         if np.any(np.asarray(substeps) < 1):
             raise ValueError(f"substeps must be >= 1, got {substeps}")
         n = np.ascontiguousarray(np.broadcast_to(np.asarray(substeps, dtype=np.int64), batch).reshape(-1))
+    if out is not None:
+        _check_out("out", out, (*batch, 4))
+        if np.shares_memory(out, flat):
+            raise ValueError("out must not share memory with state")
     if c == 0 and _compiled is not None:
-        out = np.empty((len(u_arr), 4))
-        _compiled.step_runs(flat, u_arr, np.array([float(dt)]), K_arr, n, float(phase_step), out)
-        return out.reshape(*batch, 4)
+        result = np.empty((len(u_arr), 4)) if out is None else out.reshape(-1, 4)
+        _compiled.step_runs(flat, u_arr, np.array([float(dt)]), K_arr, n, float(phase_step), result)
+        return result.reshape(*batch, 4) if out is None else out
     with np.errstate(invalid="ignore", over="ignore"):  # a non-finite state steps to NaN, as compiled
-        return _step_numpy(flat, u_arr, K_arr, float(dt), n, c, phase_step).reshape(*batch, 4)
+        result = _step_numpy(flat, u_arr, K_arr, float(dt), n, c, phase_step).reshape(*batch, 4)
+    if out is None:
+        return result
+    out[...] = result
+    return out
 
 
 def _step_numpy(

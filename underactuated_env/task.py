@@ -42,8 +42,12 @@ __all__ = [
     "clip_action",
     "encode_one",
     "obs_to_state",
+    "reward_rule",
     "scale_start_and_goal",
     "state_to_obs",
+    "success_rule",
+    "terminated_rule",
+    "velocity_limit_rule",
 ]
 
 
@@ -158,6 +162,56 @@ def clip_action(a: Any) -> Any:
     return np.clip(a, -1.0, 1.0)
 
 
+# --------------------------------------------------------------------------- the rules
+# Each rule below is the only statement of its rule. They use nothing but arithmetic, comparisons, ``abs``
+# and ``&``/``|``/``^`` on bools, so one function serves Python floats (the single env), numpy arrays (the
+# vector env without numba, the goal env) and the compiled loop of :mod:`underactuated_env.vector_kernel`,
+# which numba builds from these very functions.
+
+
+def velocity_limit_rule(finite: Any, dq1: Any, dq2: Any, max_velocity: Any) -> Any:
+    """A non-finite next state (``finite`` false) or a joint speed above ``max_velocity`` [rad/s]."""
+    return (finite ^ True) | (abs(dq1) > max_velocity) | (abs(dq2) > max_velocity)
+
+
+def success_rule(e1: Any, e2: Any, w1: Any, w2: Any, angle_tolerance: Any, velocity_tolerance: Any) -> Any:
+    """Both angle errors below ``angle_tolerance`` [rad] and both velocities below ``velocity_tolerance``."""
+    return (
+        (abs(e1) < angle_tolerance)
+        & (abs(e2) < angle_tolerance)
+        & (abs(w1) < velocity_tolerance)
+        & (abs(w2) < velocity_tolerance)
+    )
+
+
+def reward_rule(
+    e1: Any,
+    e2: Any,
+    w1: Any,
+    w2: Any,
+    a: Any,
+    limit: Any,
+    success: Any,
+    angle_weight: float,
+    velocity_weight: float,
+    action_weight: float,
+    velocity_limit_penalty: float,
+    success_bonus: float,
+) -> Any:
+    """``-(angle_weight (e1^2 + e2^2) + velocity_weight (w1^2 + w2^2) + action_weight a^2)``, minus
+    ``velocity_limit_penalty`` where ``limit``, plus ``success_bonus`` where ``success``."""
+    r = -(angle_weight * (e1 * e1 + e2 * e2) + velocity_weight * (w1 * w1 + w2 * w2) + action_weight * (a * a))
+    r = r - velocity_limit_penalty * limit
+    if success_bonus:
+        r = r + success_bonus * success
+    return r
+
+
+def terminated_rule(limit: Any, success: Any, terminate_on_success: bool) -> Any:
+    """The velocity limit, or success when ``terminate_on_success``."""
+    return limit | (success & terminate_on_success)
+
+
 @dataclass(frozen=True)
 class Task:
     """The reward and episode-end rules of ``Underactuated2R`` (validated by the env that builds it).
@@ -189,31 +243,30 @@ class Task:
 
     def velocity_limit(self, finite: Any, dq1: Any, dq2: Any) -> Any:
         """Whether a step ends on the velocity limit: a non-finite next state or ``|dq| > max_velocity``."""
-        v = self.max_velocity
-        if isinstance(finite, bool):
-            return not finite or abs(dq1) > v or abs(dq2) > v
-        return ~finite | (np.abs(dq1) > v) | (np.abs(dq2) > v)
+        return velocity_limit_rule(finite, dq1, dq2, self.max_velocity)
 
     def success(self, e1: Any, e2: Any, w1: Any, w2: Any) -> Any:
         """All four errors inside the tolerances."""
-        at, vt = self.angle_tolerance, self.velocity_tolerance
-        return (abs(e1) < at) & (abs(e2) < at) & (abs(w1) < vt) & (abs(w2) < vt)
+        return success_rule(e1, e2, w1, w2, self.angle_tolerance, self.velocity_tolerance)
 
     def reward(self, e1: Any, e2: Any, w1: Any, w2: Any, a: Any, limit: Any, success: Any) -> Any:
         """The step's reward from its errors, its clipped action ``a`` and its limit and success flags."""
-        r = -(
-            self.angle_weight * (e1 * e1 + e2 * e2)
-            + self.velocity_weight * (w1 * w1 + w2 * w2)
-            + self.action_weight * (a * a)
+        return reward_rule(e1, e2, w1, w2, a, limit, success, *self.reward_weights)
+
+    @property
+    def reward_weights(self) -> tuple[float, float, float, float, float]:
+        """``(angle_weight, velocity_weight, action_weight, velocity_limit_penalty, success_bonus)``."""
+        return (
+            self.angle_weight,
+            self.velocity_weight,
+            self.action_weight,
+            self.velocity_limit_penalty,
+            self.success_bonus,
         )
-        r = r - self.velocity_limit_penalty * limit
-        if self.success_bonus:
-            r = r + self.success_bonus * success
-        return r
 
     def terminated(self, limit: Any, success: Any) -> Any:
         """Termination: the velocity limit, or success when ``terminate_on_success``."""
-        return limit | (success & self.terminate_on_success)
+        return terminated_rule(limit, success, self.terminate_on_success)
 
     def sparse_reward(self, reached: Any, limit: Any) -> Any:
         """The goal variant's reward: 0 where the goal is reached, -1 elsewhere, minus the limit penalty."""

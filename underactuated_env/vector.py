@@ -5,7 +5,9 @@
 Same dynamics (:mod:`.integrator`), observations and task rules (:mod:`.task`) as
 :class:`Underactuated2REnv`: sub-env ``i`` reset with ``seed + i`` follows the trajectory of a
 single env reset with that seed and fed the same actions (bit for bit with the compiled
-integrator, to rounding with the numpy one; tested).
+integrator, to rounding with the numpy one; tested). After the integrator, a step is one loop
+compiled by numba from the task's rule functions (:mod:`.vector_kernel`) where numba is
+installed, else the same rules as numpy calls; the two are tested equal bit for bit.
 
 Autoreset mode: ``AutoresetMode.NEXT_STEP`` (Gymnasium 1.x's default): after a sub-env
 terminates or truncates, the next ``step`` resets it, ignores its action and returns its
@@ -23,7 +25,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from numpy.typing import ArrayLike, NDArray
 
-from underactuated_env import dynamics, integrator
+from underactuated_env import dynamics, integrator, vector_kernel
 from underactuated_env.env import Underactuated2REnv
 from underactuated_env.task import clip_action, state_to_obs
 from underactuated_env.validation import action_array, check_seed, nonnegative_int
@@ -67,6 +69,11 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.action_space = batch_space(t.action_space, num_envs)
         self.state = np.zeros((num_envs, 4))
         self.goal = np.zeros((num_envs, 2))
+        self._goal_obs = np.zeros((num_envs, 4), dtype=np.float32)
+        # scratch reused every step: fresh arrays this size page-fault on every step (glibc hands them back)
+        self._K_rows = np.full(num_envs, self.K)
+        self._u, self._next = np.empty(num_envs), np.empty((num_envs, 4))
+        self._angles, self._sin, self._cos = np.empty(2 * num_envs), np.empty(2 * num_envs), np.empty(2 * num_envs)
         self.steps = np.zeros(num_envs, dtype=np.int64)
         self._needs_reset = np.zeros(num_envs, dtype=bool)
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
@@ -88,10 +95,21 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.goal[indices, 0] = dynamics.wrap_angle(g1)
         self.goal[indices, 1] = dynamics.wrap_angle(g2)
         self.steps[indices] = 0
+        self._goal_changed(indices)
 
     def _obs(self) -> NDArray[np.float32]:
         """Observations ``(N, 10)`` of every sub-env (:func:`underactuated_env.task.state_to_obs`)."""
-        return state_to_obs(self.state, self.goal, self.max_velocity)
+        if not vector_kernel.AVAILABLE:
+            return state_to_obs(self.state, self.goal, self.max_velocity)
+        vector_kernel.angles(self.state, self._angles)
+        sin, cos = integrator.sincos(self._angles, out=(self._sin, self._cos))
+        obs = np.empty((self.num_envs, 10), dtype=np.float32)
+        vector_kernel.encode(sin, cos, self.state, self._goal_obs, self.max_velocity, obs)
+        return obs
+
+    def _goal_changed(self, rows: NDArray[np.intp] | slice = slice(None)) -> None:
+        """Refresh the goal's observation columns (6-9, fixed over an episode) of the sub-envs ``rows``."""
+        self._goal_obs[rows] = state_to_obs(self.state[rows], self.goal[rows])[:, 6:]
 
     def _errors(self, rows: NDArray[np.intp] | slice = slice(None)) -> NDArray[np.float64]:
         """Errors ``(len(rows), 4)``: wrapped angle errors and velocities of the sub-envs ``rows``."""
@@ -126,6 +144,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             self.goal[:] = values["goal"]
         self.state[:, :2] = dynamics.wrap_angle(self.state[:, :2])
         self.goal = dynamics.wrap_angle(self.goal)
+        self._goal_changed()
         self._needs_reset[:] = False
         return self._obs(), {}
 
@@ -178,9 +197,22 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             raise ValueError(f"actions must have shape ({self.num_envs}, 1), got {a.shape}")
         if not np.all(np.isfinite(a)):
             raise ValueError(f"actions contain NaN or inf at envs {np.flatnonzero(~np.isfinite(a[:, 0])).tolist()}")
-        task = self.task
         a_clipped = clip_action(a[:, 0])
-        nxt = integrator.step(self.state, a_clipped * self.u_max, self.K, self.dt)
+        u = np.multiply(a_clipped, self.u_max, out=self._u)
+        nxt = integrator.step(self.state, u, self._K_rows, self.dt, out=self._next)
+        advance = self._advance_compiled if vector_kernel.AVAILABLE else self._advance_numpy
+        e, reward, limit, success, terminated = advance(nxt, a_clipped)
+        truncated = self._truncated()
+        self._autoreset(e, reward, terminated, truncated, success, limit)
+        info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
+        return self._obs(), reward, terminated, truncated, info
+
+    def _advance_numpy(self, nxt: NDArray[np.float64], a_clipped: NDArray[np.float64]) -> tuple[NDArray[Any], ...]:
+        """:func:`underactuated_env.vector_kernel.advance` in numpy: the same rules, called on arrays.
+
+        Returns ``(errors (N, 4), reward, limit, success, terminated)``; updates :attr:`state`.
+        """
+        task = self.task
         each = np.isfinite(nxt)
         finite = each[:, 0] & each[:, 1] & each[:, 2] & each[:, 3]
         limit = task.velocity_limit(finite, nxt[:, 2], nxt[:, 3])
@@ -190,11 +222,31 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         e = self._errors()
         success = task.success(e[:, 0], e[:, 1], e[:, 2], e[:, 3])
         reward = task.reward(e[:, 0], e[:, 1], e[:, 2], e[:, 3], a_clipped, limit, success)
-        terminated = task.terminated(limit, success)
-        truncated = self._truncated()
-        self._autoreset(e, reward, terminated, truncated, success, limit)
-        info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
-        return self._obs(), reward, terminated, truncated, info
+        return e, reward, limit, success, task.terminated(limit, success)
+
+    def _advance_compiled(self, nxt: NDArray[np.float64], a_clipped: NDArray[np.float64]) -> tuple[NDArray[Any], ...]:
+        """:meth:`_advance_numpy` as one compiled loop (:mod:`underactuated_env.vector_kernel`)."""
+        n, task = self.num_envs, self.task
+        e, reward = np.empty((n, 4)), np.empty(n)
+        limit, success, terminated = np.empty(n, dtype=bool), np.empty(n, dtype=bool), np.empty(n, dtype=bool)
+        vector_kernel.advance(
+            nxt,
+            self.state,
+            self.goal,
+            a_clipped,
+            self._needs_reset,
+            task.max_velocity,
+            task.angle_tolerance,
+            task.velocity_tolerance,
+            task.terminate_on_success,
+            task.reward_weights,
+            e,
+            reward,
+            limit,
+            success,
+            terminated,
+        )
+        return e, reward, limit, success, terminated
 
     def _truncated(self) -> NDArray[np.bool_]:
         self.steps += 1
