@@ -26,7 +26,7 @@ import numpy as np
 
 import underactuated_env  # noqa: F401
 from controllers import ThreePhaseController
-from underactuated_env import integrator
+from underactuated_env import integrator, vector_kernel
 
 
 def machine() -> str:
@@ -62,6 +62,33 @@ def vector_env_rate(env_id: str, num_envs: int, steps: int) -> float:
     for i in range(steps):
         envs.step(actions[i % 16])
     return steps * num_envs / (time.perf_counter() - start)
+
+
+def vector_step_parts(num_envs: int, steps: int) -> tuple[float, float, float]:
+    """Seconds per step of the native vector env, of its integrator call alone (same states and actions),
+    and of CartPole's vector step, run in turn on the same schedule."""
+    envs = gym.make_vec("Underactuated2R-v0", num_envs=num_envs, vectorization_mode="vector_entry_point")
+    peer = gym.make_vec("CartPole-v1", num_envs=num_envs, vectorization_mode="vector_entry_point")
+    envs.reset(seed=0)
+    peer.reset(seed=0)
+    envs.action_space.seed(0)
+    peer.action_space.seed(0)
+    actions = [envs.action_space.sample() for _ in range(16)]
+    peer_actions = [peer.action_space.sample() for _ in range(16)]
+    vec: Any = envs.unwrapped
+    total = integrate = cartpole = 0.0
+    for i in range(steps):
+        u = np.clip(actions[i % 16][:, 0].astype(np.float64), -1.0, 1.0) * vec.u_max
+        state = vec.state.copy()
+        t0 = time.perf_counter()
+        integrator.step(state, u, vec.K, vec.dt)
+        t1 = time.perf_counter()
+        envs.step(actions[i % 16])
+        t2 = time.perf_counter()
+        peer.step(peer_actions[i % 16])
+        t3 = time.perf_counter()
+        integrate, total, cartpole = integrate + t1 - t0, total + t2 - t1, cartpole + t3 - t2
+    return total / steps, integrate / steps, cartpole / steps
 
 
 def predict_cost_single(episodes: int, seconds: float) -> tuple[float, ...]:
@@ -179,6 +206,7 @@ def main() -> None:
             args.repeats,
         )
         print(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
+    step_s, integrate_s, cartpole_s = medians(partial(vector_step_parts, 16384, 40), args.repeats)
 
     t_predict, t_step, t_fast, t_replan, replan_rate = medians(partial(predict_cost_single, 3, 60.0), args.repeats)
     print(
@@ -193,7 +221,12 @@ def main() -> None:
         )
 
     print(
-        f"\nreference predict, single env: {t_fast * 1e6:.2f} us per call between replans, {t_replan * 1e6:.1f} us "
+        f"\nvector env N=16384, per step: {step_s * 1e3:.2f} ms, of which the integrator "
+        f"{integrate_s * 1e3:.2f} ms ({'compiled loop' if vector_kernel.AVAILABLE else 'numpy'} after it); "
+        f"CartPoleVectorEnv {cartpole_s * 1e3:.2f} ms"
+    )
+    print(
+        f"reference predict, single env: {t_fast * 1e6:.2f} us per call between replans, {t_replan * 1e6:.1f} us "
         f"per replanning call, one replan per {1 / replan_rate:.1f} steps"
     )
     if args.memory_envs:
