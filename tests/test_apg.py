@@ -132,3 +132,45 @@ def test_sampled_batch_matches_the_suites() -> None:
     assert np.all(np.abs(s[at_rest, 0]) <= 0.3) and np.all(np.abs(g[at_rest] - s[at_rest, 1]) <= 0.3)
     assert np.all(np.abs(s[:, 2:]) <= 0.5) and np.all(np.abs(s[:, :2]) <= math.pi)
     assert np.abs(s[~at_rest, 0]).max() > 3.0  # the random goals lie anywhere
+
+
+def test_init_from_starts_at_the_source_actor_and_refuses_another_network(tmp_path: Path) -> None:
+    source = tmp_path / "source"
+    small = ["--batch-size", "8", "--horizon", "0.25", "--net", "16"]
+    assert apg.main(["--out", str(source), "--iterations", "3", "--learning-rate", "0.05", *small]) == 0
+    tuned = tmp_path / "tuned"
+    init = ["--init-from", str(source / "model.zip")]
+    assert (
+        apg.main(["--out", str(tuned), "--iterations", "1", "--learning-rate", "1e-12", "--seed", "3", *small, *init])
+        == 0
+    )
+    from stable_baselines3 import PPO
+
+    def weights(model: Any) -> np.ndarray:
+        return np.asarray(model.policy.action_net.weight.detach().numpy())
+
+    before = weights(PPO.load(source / "model.zip", device="cpu"))
+    after = weights(PPO.load(tuned / "model.zip", device="cpu"))
+    fresh = weights(apg.make_learner(apg.APGConfig(out="unused", net=(16,), seed=3)))
+    np.testing.assert_allclose(after, before, atol=1e-9)
+    assert np.max(np.abs(fresh - before)) > 1e-3  # the seed alone would have given other weights
+    other = tmp_path / "other"
+    assert apg.main(["--out", str(other), "--iterations", "1", "--batch-size", "8", "--net", "32", *init]) == 2
+    assert not other.exists()
+
+
+def test_first_order_invariant_is_what_the_linearization_cannot_move() -> None:
+    from controllers.nilpotent import linearization
+
+    for K, q2 in ((0.5, 0.3), (2.0, -2.5)):
+        A, B = linearization(np.array([0.0, q2, 0.0, 0.0]), K)
+        reach = np.column_stack([B, A @ B, A @ A @ B, A @ A @ A @ B])
+        w = np.array([apg.first_order_invariant(1.0, 0.0, q2, K), apg.first_order_invariant(0.0, 1.0, q2, K), 0, 0])
+        np.testing.assert_allclose(w @ reach, 0.0, atol=1e-12)
+        assert np.linalg.matrix_rank(reach) == 2 and np.linalg.norm(w) > 1
+
+
+def test_first_order_probe_sees_a_policy_that_does_nothing() -> None:
+    figures = apg.first_order_probe("zero", episodes=20, seed=5, horizon=1.0)
+    assert figures["median_abs_c_change"] == 0.0 and figures["median_abs_e1_end"] == figures["median_abs_e1_start"]
+    assert 0.05 < figures["median_abs_c_start"] < 0.5  # near goals: within 0.3 rad of the start

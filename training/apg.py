@@ -1,6 +1,7 @@
 """Policy optimization through the model: analytic policy gradients on the reduced dynamics.
 
-    python -m training.apg --out agents/apg/random-goals/seed-0 --seed 0 --iterations 1500
+    python -m training.apg --out runs/apg/seed-0 --seed 0 --iterations 3000 --batch-size 256 --horizon 8
+    python -m training.apg --probe ppo:runs/apg/seed-0/model.zip --horizon 10   # the first-order probe
 
 A learner that is told its model. The reduced dynamics (:func:`underactuated_env.dynamics.passive_acceleration_with`
 on torch's sin and cos, RK4 with the action held over each control period) are differentiable, so the cost of a
@@ -37,6 +38,8 @@ from underactuated_env.io import atomic_path, atomic_write_text
 
 __all__ = [
     "APGConfig",
+    "first_order_invariant",
+    "first_order_probe",
     "goal_relative_torch",
     "main",
     "make_learner",
@@ -73,6 +76,8 @@ class APGConfig:
     """The distance is ``sqrt(d^2 + smoothing^2)``: linear (so precise) down to about this."""
     speed_margin: float = 0.8
     speed_penalty: float = 10.0
+    init_from: str | None = None
+    """A saved PPO model (same network, goal-relative observations) whose actor the run starts from."""
     checkpoint_every: int = 250
     """Iterations between checkpoints (``model.zip`` and the rest rewritten); 0: only at the end."""
     env_kwargs: dict[str, Any] = field(default_factory=dict)
@@ -194,7 +199,10 @@ def sample_batch(rng: Any, cfg: APGConfig, init_velocity_range: float = 0.5) -> 
 
 
 def make_learner(cfg: APGConfig) -> Any:
-    """An untrained SB3 PPO model behind the goal-relative wrapper, with ``cfg.net`` for actor and critic."""
+    """An SB3 PPO model behind the goal-relative wrapper, ``cfg.net`` for actor and critic, seeded.
+
+    Untrained, or with the parameters of ``cfg.init_from``.
+    """
     import gymnasium as gym
     from stable_baselines3 import PPO
 
@@ -202,7 +210,13 @@ def make_learner(cfg: APGConfig) -> Any:
 
     env = GoalRelativeObservation(gym.make(cfg.env_id, **cfg.env_kwargs))
     policy_kwargs = {"net_arch": {"pi": list(cfg.net), "vf": list(cfg.net)}, "log_std_init": -2.0}
-    return PPO("MlpPolicy", env, policy_kwargs=policy_kwargs, seed=cfg.seed, device="cpu", verbose=0)
+    model = PPO("MlpPolicy", env, policy_kwargs=policy_kwargs, seed=cfg.seed, device="cpu", verbose=0)
+    if cfg.init_from is not None:
+        try:
+            model.set_parameters(cfg.init_from, exact_match=True, device="cpu")
+        except (RuntimeError, ValueError) as err:
+            raise ValueError(f"--init-from {cfg.init_from} does not fit this run's network: {err}") from None
+    return model
 
 
 def train(
@@ -262,6 +276,67 @@ def train(
     return model, history
 
 
+def first_order_invariant(e1: Any, e2: Any, goal_q2: Any, K: float) -> Any:
+    """``c = (1 + K cos q2_goal) e1 + e2`` [rad]: what no input moves to first order, at rest near the goal.
+
+    At rest the reduced model's linearization (:func:`controllers.nilpotent.linearization`) has
+    ``B = (0, 0, 1, -(1 + K cos q2))`` and ``AB = (1, -(1 + K cos q2), 0, 0)``, and ``A^2 B = 0``:
+    ``(1 + K cos q2, 1, 0, 0)`` is orthogonal to all of them (tested), so moving ``c`` takes loops, an
+    effect of second order in their size. Arguments broadcast.
+    """
+    import numpy as np
+
+    return (1.0 + K * np.cos(goal_q2)) * e1 + e2
+
+
+def first_order_probe(spec: str, episodes: int = 200, seed: int = 0, horizon: float = 10.0) -> dict[str, float]:
+    """What the policy ``spec`` (``ALGO:PATH`` or a baseline name) does to the first-order invariant on near goals.
+
+    Runs ``episodes`` near-goal episodes (goals within 0.3 rad of a start at rest, the leaderboard's near
+    suite, seeds from ``seed``) for ``horizon`` seconds on the native vector env and returns the median absolute
+    angle errors and the median absolute invariant ``c = (1 + K cos q2_goal) e1 + e2`` at the start and the
+    end, the median change of ``c`` and the correlation of its start and end values. A policy that only uses
+    the linear part of the dynamics moves the errors but leaves ``c`` where it was.
+    """
+    import numpy as np
+
+    from training.policies import load_policy
+    from underactuated_env.dynamics import wrap_angle
+    from underactuated_env.vector import Underactuated2RVectorEnv
+
+    kwargs: dict[str, Any] = {"goal_range": 0.3, "init_velocity_range": 0.0, "terminate_on_success": False}
+    env = Underactuated2RVectorEnv(episodes, **kwargs)
+    policy = load_policy(spec, env._template)
+    obs, _ = env.reset(seed=seed)
+    K = env.K
+
+    def errors() -> Any:
+        return wrap_angle(env.state[:, :2] - env.goal)
+
+    def invariant(e: Any) -> Any:
+        return first_order_invariant(e[:, 0], e[:, 1], env.goal[:, 1], K)
+
+    e0 = errors()
+    c0 = invariant(e0)
+    starts = np.ones(episodes, dtype=bool)
+    for _ in range(max(1, round(horizon / env.dt))):
+        action, _ = policy.predict(obs, episode_start=starts, deterministic=True)
+        starts[:] = False
+        obs, *_ = env.step(np.asarray(action, dtype=np.float32).reshape(episodes, 1))
+    e1 = errors()
+    c1 = invariant(e1)
+    return {
+        "median_abs_e1_start": float(np.median(np.abs(e0[:, 0]))),
+        "median_abs_e2_start": float(np.median(np.abs(e0[:, 1]))),
+        "median_abs_e1_end": float(np.median(np.abs(e1[:, 0]))),
+        "median_abs_e2_end": float(np.median(np.abs(e1[:, 1]))),
+        "median_abs_c_start": float(np.median(np.abs(c0))),
+        "median_abs_c_end": float(np.median(np.abs(c1))),
+        "median_abs_c_change": float(np.median(np.abs(c1 - c0))),
+        "correlation_c_start_end": float(np.corrcoef(c0, c1)[0, 1]),
+    }
+
+
 def run(cfg: APGConfig, command: str = "", log: Callable[[str], None] | None = print) -> Path:
     """Train as :func:`train` and write ``cfg.out``: ``model.zip``, ``config.yaml`` and ``history.yaml``.
 
@@ -304,13 +379,18 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     import underactuated_env
     from training import cli
+    from training.train import check_init_from
 
     parser = argparse.ArgumentParser(
         prog="python -m training.apg",
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--out", type=Path, required=True, help="run folder (model.zip, config.yaml, history.yaml)")
+    parser.add_argument("--out", type=Path, help="run folder (model.zip, config.yaml, history.yaml)")
+    parser.add_argument(
+        "--probe", metavar="SPEC", help="instead of training: the first-order probe of a policy (ALGO:PATH or a name)"
+    )
+    parser.add_argument("--probe-episodes", type=int, default=200, help="near-goal episodes of the probe")
     parser.add_argument("--env-id", default="Underactuated2R-v0", help="the env whose model and task are learned")
     parser.add_argument("--seed", type=int, default=0, help="network initialization and the training batches")
     parser.add_argument("--iterations", type=int, default=APGConfig.iterations, help="gradient steps")
@@ -318,20 +398,45 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--horizon", type=float, default=APGConfig.horizon, help="length of each rollout [s]")
     parser.add_argument("--learning-rate", type=float, default=APGConfig.learning_rate, help="Adam's initial step")
     parser.add_argument("--net", type=int, nargs="+", default=list(APGConfig.net), help="hidden layer widths")
+    parser.add_argument(
+        "--checkpoint-every", type=int, default=APGConfig.checkpoint_every, help="iterations between checkpoints"
+    )
+    parser.add_argument("--init-from", type=Path, help="start from this saved PPO model's actor (e.g. a clone)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
     args = parser.parse_args(argv)
+    if args.probe is not None:
+        try:
+            if args.out is not None:
+                raise ValueError("--probe runs no training: drop --out")
+            cli.seed("--seed", args.seed, args.probe_episodes)
+            cli.count("--probe-episodes", args.probe_episodes, 100_000)
+            figures = first_order_probe(args.probe, args.probe_episodes, args.seed, args.horizon)
+        except (ValueError, gym.error.Error) as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 2
+        print(
+            yaml.safe_dump(
+                {"policy": args.probe, "seed": args.seed, "horizon": args.horizon, **figures}, sort_keys=False
+            )
+        )
+        return 0
     try:
+        if args.out is None:
+            raise ValueError("--out is required to train (or give --probe SPEC)")
         cli.seed("--seed", args.seed)
         cli.count("--iterations", args.iterations, 10**7)
         cli.count("--batch-size", args.batch_size, 10**6)
         cli.positive("--horizon", args.horizon)
         cli.positive("--learning-rate", args.learning_rate)
         cli.count("--threads", args.threads, 256)
+        if args.checkpoint_every < 0:
+            raise ValueError(f"--checkpoint-every must be an int >= 0, got {args.checkpoint_every}")
         for width in args.net:
             cli.count("--net", width, 65_536)
         if args.env_id not in underactuated_env.ENV_IDS or args.env_id.endswith("Goal-v0"):
             raise ValueError(f"--env-id must be Underactuated2R-v0 or Underactuated2RPaper-v0, got {args.env_id!r}")
         cli.writable_folder("--out", args.out)
+        init_from = None if args.init_from is None else check_init_from(args.init_from, "ppo", WRAPPER)
         cfg = APGConfig(
             out=str(args.out),
             env_id=args.env_id,
@@ -341,6 +446,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             horizon=args.horizon,
             learning_rate=args.learning_rate,
             net=tuple(args.net),
+            checkpoint_every=args.checkpoint_every,
+            init_from=init_from,
         )
         torch.set_num_threads(args.threads)
         t0 = time.perf_counter()

@@ -38,7 +38,7 @@ from training.residual import ResidualVecEnv, parse_residual, robustness_mix, st
 from underactuated_env.io import atomic_path, atomic_write_text
 from underactuated_env.wrappers import load_wrapper
 
-__all__ = ["ALGOS", "TrainConfig", "load_defaults", "main", "train"]
+__all__ = ["ALGOS", "TrainConfig", "check_init_from", "load_defaults", "main", "train"]
 
 ALGOS = TRAINABLE
 MAX_TIMESTEPS = 10**10
@@ -126,7 +126,7 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
     curriculum = args.goal_curriculum if args.goal_curriculum is not None else defaults.get("goal_curriculum")
     curriculum = None if curriculum in (None, "", "none") else parse_curriculum(curriculum)
     residual = None if args.residual is None else parse_residual(args.residual)
-    init_from = None if args.init_from is None else _check_init_from(args.init_from, args.algo, wrapper)
+    init_from = None if args.init_from is None else check_init_from(args.init_from, args.algo, wrapper)
     if residual is not None and (wrapper is not None or args.vec_env != "dummy"):
         raise ValueError("--residual shows the agent its own features: no --env-wrapper, and --vec-env dummy")
     return TrainConfig(
@@ -174,7 +174,7 @@ def _check_hyperparams(hyper: dict[str, Any]) -> None:
             raise ValueError(f"--hyperparams {key} must be an int >= 1, got {value!r}")
 
 
-def _check_init_from(path: Path, algo: str, wrapper: str | None) -> str:
+def check_init_from(path: Path, algo: str, wrapper: str | None) -> str:
     """``--init-from``: a saved model of ``algo`` trained without observation normalization, seen through
     the same wrapper as this run (its ``config.yaml`` says which)."""
     from training.policies import trained_config
