@@ -174,3 +174,18 @@ def test_first_order_probe_sees_a_policy_that_does_nothing() -> None:
     figures = apg.first_order_probe("zero", episodes=20, seed=5, horizon=1.0)
     assert figures["median_abs_c_change"] == 0.0 and figures["median_abs_e1_end"] == figures["median_abs_e1_start"]
     assert 0.05 < figures["median_abs_c_start"] < 0.5  # near goals: within 0.3 rad of the start
+
+
+def test_carry_over_continues_the_first_rows_unless_they_ended_too_fast() -> None:
+    fresh, fresh_g2 = torch.zeros(8, 4), torch.zeros(8)
+    last = torch.arange(32, dtype=torch.float32).reshape(8, 4) / 100
+    last[1, 3] = 10.0  # ended at the velocity bound: starts afresh
+    last[2, 0] = float("nan")
+    last_g2 = torch.full((8,), 0.7)
+    state, g2 = apg._carry_over(fresh, fresh_g2, last, last_g2, 0.5, 10.0)
+    kept = [0, 3]
+    np.testing.assert_array_equal(state[kept].numpy(), last[kept].numpy())
+    np.testing.assert_array_equal(g2[kept].numpy(), last_g2[kept].numpy())
+    others = [1, 2, 4, 5, 6, 7]
+    np.testing.assert_array_equal(state[others].numpy(), 0.0)
+    np.testing.assert_array_equal(g2[others].numpy(), 0.0)

@@ -76,6 +76,10 @@ class APGConfig:
     """The distance is ``sqrt(d^2 + smoothing^2)``: linear (so precise) down to about this."""
     speed_margin: float = 0.8
     speed_penalty: float = 10.0
+    carry_fraction: float = 0.0
+    """Fraction of each batch that continues the previous batch's rollouts from where they ended."""
+    action_noise: float = 0.0
+    """Std of Gaussian noise added to the action in training rollouts (normalized units); 0: none."""
     init_from: str | None = None
     """A saved PPO model (same network, goal-relative observations) whose actor the run starts from."""
     checkpoint_every: int = 250
@@ -148,11 +152,12 @@ def rollout_cost(
     u_max: float,
     max_velocity: float,
     cfg: APGConfig,
+    noise: Any = None,
 ) -> tuple[Any, Any]:
     """Roll ``actor`` (features ``(B, 9)`` -> action ``(B, 1)``) out from ``state (B, 4)`` in the goal's frame.
 
     Returns ``(cost, final_errors (B, 4))``: the time-weighted mean distance plus the speed penalty, and
-    the wrapped errors (e1, e2, dq1, dq2) at the end.
+    the wrapped errors (e1, e2, dq1, dq2) at the end. ``noise``: the torch generator of the action noise.
     """
     import torch
 
@@ -160,7 +165,10 @@ def rollout_cost(
     weights = 0.0
     bound = cfg.speed_margin * max_velocity
     for k in range(steps):
-        a = _straight_through_clip(actor(goal_relative_torch(state, goal2, max_velocity))[:, 0])
+        z = actor(goal_relative_torch(state, goal2, max_velocity))[:, 0]
+        if cfg.action_noise > 0:  # dither: the expected second-order effect of small loops has a gradient
+            z = z + cfg.action_noise * torch.randn(z.shape, generator=noise, dtype=z.dtype)
+        a = _straight_through_clip(z)
         state = rk4_step(state, u_max * a, K, dt)
         e1 = torch.atan2(torch.sin(state[:, 0]), torch.cos(state[:, 0]))
         e2 = state[:, 1] - goal2
@@ -196,6 +204,20 @@ def sample_batch(rng: Any, cfg: APGConfig, init_velocity_range: float = 0.5) -> 
     speeds = torch.where(near[:, None], torch.zeros_like(speeds), speeds)
     state = torch.stack([e1, q2, speeds[:, 0], speeds[:, 1]], dim=-1).double()
     return state, g2.double()
+
+
+def _carry_over(state: Any, g2: Any, last: Any, last_g2: Any, fraction: float, max_velocity: float) -> tuple[Any, Any]:
+    """The first ``fraction`` of the batch continues the last rollouts where they ended (same goals).
+
+    So the policy also learns what to do after ``horizon`` seconds: an evaluation runs far longer than a
+    training rollout. Rows that ended at or beyond ``max_velocity`` start afresh.
+    """
+    import torch
+
+    m = int(fraction * state.shape[0])
+    keep = torch.zeros(state.shape[0], dtype=torch.bool)
+    keep[:m] = (last[:m, 2:].abs() < max_velocity).all(-1) & torch.isfinite(last[:m]).all(-1)
+    return torch.where(keep[:, None], last, state), torch.where(keep, last_g2, g2)
 
 
 def make_learner(cfg: APGConfig) -> Any:
@@ -247,9 +269,13 @@ def train(
     steps = max(1, round(cfg.horizon / dt))
     history: list[dict[str, float]] = []
     start = time.perf_counter()
+    carried: tuple[Any, Any] | None = None
     for it in range(cfg.iterations):
         state, g2 = (x.float() for x in sample_batch(rng, cfg, unwrapped.init_velocity_range))
-        cost, e = rollout_cost(actor, state, g2, steps, K, dt, u_max, v_max, cfg)
+        if carried is not None:
+            state, g2 = _carry_over(state, g2, *carried, cfg.carry_fraction, v_max)
+        cost, e = rollout_cost(actor, state, g2, steps, K, dt, u_max, v_max, cfg, noise=rng)
+        carried = (torch.stack([e[:, 0], g2 + e[:, 1], e[:, 2], e[:, 3]], dim=-1), g2)
         opt.zero_grad()
         cost.backward()
         norm = float(torch.nn.utils.clip_grad_norm_(actor_params, cfg.grad_clip))
@@ -401,6 +427,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--checkpoint-every", type=int, default=APGConfig.checkpoint_every, help="iterations between checkpoints"
     )
+    parser.add_argument(
+        "--action-noise", type=float, default=0.0, help="std of the training rollouts' action noise (normalized)"
+    )
+    parser.add_argument(
+        "--carry-fraction", type=float, default=0.0, help="fraction of each batch continuing the last rollouts"
+    )
     parser.add_argument("--init-from", type=Path, help="start from this saved PPO model's actor (e.g. a clone)")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
     args = parser.parse_args(argv)
@@ -429,6 +461,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         cli.positive("--horizon", args.horizon)
         cli.positive("--learning-rate", args.learning_rate)
         cli.count("--threads", args.threads, 256)
+        if not 0 <= args.carry_fraction <= 1:
+            raise ValueError(f"--carry-fraction must be a number in [0, 1], got {args.carry_fraction}")
+        if not (math.isfinite(args.action_noise) and args.action_noise >= 0):
+            raise ValueError(f"--action-noise must be a finite number >= 0, got {args.action_noise}")
         if args.checkpoint_every < 0:
             raise ValueError(f"--checkpoint-every must be an int >= 0, got {args.checkpoint_every}")
         for width in args.net:
@@ -448,6 +484,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             net=tuple(args.net),
             checkpoint_every=args.checkpoint_every,
             init_from=init_from,
+            action_noise=args.action_noise,
+            carry_fraction=args.carry_fraction,
         )
         torch.set_num_threads(args.threads)
         t0 = time.perf_counter()
