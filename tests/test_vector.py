@@ -146,6 +146,19 @@ def test_compiled_step_equals_numpy_step(env_kwargs: dict[str, Any]) -> None:
     assert success[22] and success[23] and not success[20] and not success[21]  # either side of the tolerance
 
 
+def test_goals_set_by_hand_show_in_the_next_observation() -> None:
+    venv = make_vec(20).unwrapped
+    venv.reset(seed=3)
+    zero = np.zeros((20, 1), dtype=np.float32)
+    venv.goal[5] = [1.0, -2.0]  # in place
+    obs, *_ = venv.step(zero)
+    np.testing.assert_array_equal(obs, state_to_obs(venv.state, venv.goal, venv.max_velocity))
+    assert obs[5, 6] == np.float32(np.cos(1.0))
+    venv.goal = np.full((20, 2), 0.5)  # a new array
+    obs, *_ = venv.step(zero)
+    np.testing.assert_array_equal(obs, state_to_obs(venv.state, venv.goal, venv.max_velocity))
+
+
 def test_compiled_observation_equals_state_to_obs() -> None:
     """The compiled encoding is :func:`state_to_obs`'s, velocities clipped, after resets that change goals."""
     _compiled_or_skip()

@@ -70,6 +70,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.state = np.zeros((num_envs, 4))
         self.goal = np.zeros((num_envs, 2))
         self._goal_obs = np.zeros((num_envs, 4), dtype=np.float32)
+        self._goal_seen = np.zeros((num_envs, 2))  # the goals _goal_obs was made from
         # scratch reused every step: fresh arrays this size page-fault on every step (glibc hands them back)
         self._K_rows = np.full(num_envs, self.K)
         self._u, self._next = np.empty(num_envs), np.empty((num_envs, 4))
@@ -101,6 +102,8 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         """Observations ``(N, 10)`` of every sub-env (:func:`underactuated_env.task.state_to_obs`)."""
         if not vector_kernel.AVAILABLE:
             return state_to_obs(self.state, self.goal, self.max_velocity)
+        if not np.array_equal(self.goal, self._goal_seen):  # goals set by hand since (a public array)
+            self._goal_changed()
         vector_kernel.angles(self.state, self._angles)
         sin, cos = integrator.sincos(self._angles, out=(self._sin, self._cos))
         obs = np.empty((self.num_envs, 10), dtype=np.float32)
@@ -110,6 +113,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
     def _goal_changed(self, rows: NDArray[np.intp] | slice = slice(None)) -> None:
         """Refresh the goal's observation columns (6-9, fixed over an episode) of the sub-envs ``rows``."""
         self._goal_obs[rows] = state_to_obs(self.state[rows], self.goal[rows])[:, 6:]
+        self._goal_seen[rows] = self.goal[rows]
 
     def _errors(self, rows: NDArray[np.intp] | slice = slice(None)) -> NDArray[np.float64]:
         """Errors ``(len(rows), 4)``: wrapped angle errors and velocities of the sub-envs ``rows``."""
