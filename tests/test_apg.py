@@ -13,7 +13,7 @@ import yaml
 
 torch = pytest.importorskip("torch")
 
-from training import apg  # noqa: E402
+from training import apg, first_order  # noqa: E402
 from training.policies import load_policy  # noqa: E402
 from underactuated_env import integrator  # noqa: E402
 from underactuated_env.task import state_to_obs  # noqa: E402
@@ -165,13 +165,13 @@ def test_first_order_invariant_is_what_the_linearization_cannot_move() -> None:
     for K, q2 in ((0.5, 0.3), (2.0, -2.5)):
         A, B = linearization(np.array([0.0, q2, 0.0, 0.0]), K)
         reach = np.column_stack([B, A @ B, A @ A @ B, A @ A @ A @ B])
-        w = np.array([apg.first_order_invariant(1.0, 0.0, q2, K), apg.first_order_invariant(0.0, 1.0, q2, K), 0, 0])
+        w = np.array([first_order.invariant(1.0, 0.0, q2, K), first_order.invariant(0.0, 1.0, q2, K), 0, 0])
         np.testing.assert_allclose(w @ reach, 0.0, atol=1e-12)
         assert np.linalg.matrix_rank(reach) == 2 and np.linalg.norm(w) > 1
 
 
 def test_first_order_probe_sees_a_policy_that_does_nothing() -> None:
-    figures = apg.first_order_probe("zero", episodes=20, seed=5, horizon=1.0)
+    figures = first_order.probe("zero", episodes=20, seed=5, horizon=1.0)
     assert figures["median_abs_c_change"] == 0.0 and figures["median_abs_e1_end"] == figures["median_abs_e1_start"]
     assert 0.05 < figures["median_abs_c_start"] < 0.5  # near goals: within 0.3 rad of the start
 

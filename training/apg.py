@@ -38,8 +38,6 @@ from underactuated_env.io import atomic_path, atomic_write_text
 
 __all__ = [
     "APGConfig",
-    "first_order_invariant",
-    "first_order_probe",
     "goal_relative_torch",
     "main",
     "make_learner",
@@ -87,6 +85,13 @@ class APGConfig:
     env_kwargs: dict[str, Any] = field(default_factory=dict)
 
 
+def _wrap(angle: Any) -> Any:
+    """Angles [rad] wrapped to [-pi, pi] in torch (differentiable)."""
+    import torch
+
+    return torch.atan2(torch.sin(angle), torch.cos(angle))
+
+
 def goal_relative_torch(state: Any, goal2: Any, max_velocity: float) -> Any:
     """:func:`underactuated_env.wrappers.goal_relative` in torch, from ``state (B, 4)`` and ``goal2 (B,)``.
 
@@ -96,8 +101,7 @@ def goal_relative_torch(state: Any, goal2: Any, max_velocity: float) -> Any:
 
     e1, q2, dq1, dq2 = state.unbind(-1)
     e2 = q2 - goal2
-    w1 = torch.atan2(torch.sin(e1), torch.cos(e1))
-    w2 = torch.atan2(torch.sin(e2), torch.cos(e2))
+    w1, w2 = _wrap(e1), _wrap(e2)
     dist = torch.sqrt(w1 * w1 + w2 * w2 + 1e-12) / math.pi
     return torch.stack(
         [
@@ -170,9 +174,7 @@ def rollout_cost(
             z = z + cfg.action_noise * torch.randn(z.shape, generator=noise, dtype=z.dtype)
         a = _straight_through_clip(z)
         state = rk4_step(state, u_max * a, K, dt)
-        e1 = torch.atan2(torch.sin(state[:, 0]), torch.cos(state[:, 0]))
-        e2 = state[:, 1] - goal2
-        e2 = torch.atan2(torch.sin(e2), torch.cos(e2))
+        e1, e2 = _wrap(state[:, 0]), _wrap(state[:, 1] - goal2)
         v = cfg.velocity_weight
         d2 = e1 * e1 + e2 * e2 + v * v * (state[:, 2] ** 2 + state[:, 3] ** 2)
         dist = torch.sqrt(d2 + cfg.smoothing**2)
@@ -234,10 +236,9 @@ def make_learner(cfg: APGConfig) -> Any:
     policy_kwargs = {"net_arch": {"pi": list(cfg.net), "vf": list(cfg.net)}, "log_std_init": -2.0}
     model = PPO("MlpPolicy", env, policy_kwargs=policy_kwargs, seed=cfg.seed, device="cpu", verbose=0)
     if cfg.init_from is not None:
-        try:
-            model.set_parameters(cfg.init_from, exact_match=True, device="cpu")
-        except (RuntimeError, ValueError) as err:
-            raise ValueError(f"--init-from {cfg.init_from} does not fit this run's network: {err}") from None
+        from training.train import start_from
+
+        start_from(model, cfg.init_from)
     return model
 
 
@@ -302,67 +303,6 @@ def train(
     return model, history
 
 
-def first_order_invariant(e1: Any, e2: Any, goal_q2: Any, K: float) -> Any:
-    """``c = (1 + K cos q2_goal) e1 + e2`` [rad]: what no input moves to first order, at rest near the goal.
-
-    At rest the reduced model's linearization (:func:`controllers.nilpotent.linearization`) has
-    ``B = (0, 0, 1, -(1 + K cos q2))`` and ``AB = (1, -(1 + K cos q2), 0, 0)``, and ``A^2 B = 0``:
-    ``(1 + K cos q2, 1, 0, 0)`` is orthogonal to all of them (tested), so moving ``c`` takes loops, an
-    effect of second order in their size. Arguments broadcast.
-    """
-    import numpy as np
-
-    return (1.0 + K * np.cos(goal_q2)) * e1 + e2
-
-
-def first_order_probe(spec: str, episodes: int = 200, seed: int = 0, horizon: float = 10.0) -> dict[str, float]:
-    """What the policy ``spec`` (``ALGO:PATH`` or a baseline name) does to the first-order invariant on near goals.
-
-    Runs ``episodes`` near-goal episodes (goals within 0.3 rad of a start at rest, the leaderboard's near
-    suite, seeds from ``seed``) for ``horizon`` seconds on the native vector env and returns the median absolute
-    angle errors and the median absolute invariant ``c = (1 + K cos q2_goal) e1 + e2`` at the start and the
-    end, the median change of ``c`` and the correlation of its start and end values. A policy that only uses
-    the linear part of the dynamics moves the errors but leaves ``c`` where it was.
-    """
-    import numpy as np
-
-    from training.policies import load_policy
-    from underactuated_env.dynamics import wrap_angle
-    from underactuated_env.vector import Underactuated2RVectorEnv
-
-    kwargs: dict[str, Any] = {"goal_range": 0.3, "init_velocity_range": 0.0, "terminate_on_success": False}
-    env = Underactuated2RVectorEnv(episodes, **kwargs)
-    policy = load_policy(spec, env._template)
-    obs, _ = env.reset(seed=seed)
-    K = env.K
-
-    def errors() -> Any:
-        return wrap_angle(env.state[:, :2] - env.goal)
-
-    def invariant(e: Any) -> Any:
-        return first_order_invariant(e[:, 0], e[:, 1], env.goal[:, 1], K)
-
-    e0 = errors()
-    c0 = invariant(e0)
-    starts = np.ones(episodes, dtype=bool)
-    for _ in range(max(1, round(horizon / env.dt))):
-        action, _ = policy.predict(obs, episode_start=starts, deterministic=True)
-        starts[:] = False
-        obs, *_ = env.step(np.asarray(action, dtype=np.float32).reshape(episodes, 1))
-    e1 = errors()
-    c1 = invariant(e1)
-    return {
-        "median_abs_e1_start": float(np.median(np.abs(e0[:, 0]))),
-        "median_abs_e2_start": float(np.median(np.abs(e0[:, 1]))),
-        "median_abs_e1_end": float(np.median(np.abs(e1[:, 0]))),
-        "median_abs_e2_end": float(np.median(np.abs(e1[:, 1]))),
-        "median_abs_c_start": float(np.median(np.abs(c0))),
-        "median_abs_c_end": float(np.median(np.abs(c1))),
-        "median_abs_c_change": float(np.median(np.abs(c1 - c0))),
-        "correlation_c_start_end": float(np.corrcoef(c0, c1)[0, 1]),
-    }
-
-
 def run(cfg: APGConfig, command: str = "", log: Callable[[str], None] | None = print) -> Path:
     """Train as :func:`train` and write ``cfg.out``: ``model.zip``, ``config.yaml`` and ``history.yaml``.
 
@@ -394,7 +334,9 @@ def run(cfg: APGConfig, command: str = "", log: Callable[[str], None] | None = p
 
 
 def _steps(cfg: APGConfig) -> int:
-    return max(1, round(cfg.horizon / float(cfg.env_kwargs.get("dt", 0.025))))
+    from underactuated_env.env import DEFAULT_DT
+
+    return max(1, round(cfg.horizon / float(cfg.env_kwargs.get("dt", DEFAULT_DT))))
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -404,7 +346,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     import torch
 
     import underactuated_env
-    from training import cli
+    from training import cli, first_order
     from training.train import check_init_from
 
     parser = argparse.ArgumentParser(
@@ -442,7 +384,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 raise ValueError("--probe runs no training: drop --out")
             cli.seed("--seed", args.seed, args.probe_episodes)
             cli.count("--probe-episodes", args.probe_episodes, 100_000)
-            figures = first_order_probe(args.probe, args.probe_episodes, args.seed, args.horizon)
+            figures = first_order.probe(args.probe, args.probe_episodes, args.seed, args.horizon)
         except (ValueError, gym.error.Error) as err:
             print(f"error: {err}", file=sys.stderr)
             return 2

@@ -38,7 +38,7 @@ from training.residual import ResidualVecEnv, parse_residual, robustness_mix, st
 from underactuated_env.io import atomic_path, atomic_write_text
 from underactuated_env.wrappers import load_wrapper
 
-__all__ = ["ALGOS", "TrainConfig", "check_init_from", "load_defaults", "main", "train"]
+__all__ = ["ALGOS", "TrainConfig", "check_init_from", "load_defaults", "main", "start_from", "train"]
 
 ALGOS = TRAINABLE
 MAX_TIMESTEPS = 10**10
@@ -192,6 +192,18 @@ def check_init_from(path: Path, algo: str, wrapper: str | None) -> str:
     return str(path)
 
 
+def start_from(model: Any, path: str) -> None:
+    """Load the saved model ``path``'s parameters into ``model`` (fine-tuning starts from them).
+
+    Raises:
+        ValueError: if its network does not fit ``model``'s.
+    """
+    try:
+        model.set_parameters(path, exact_match=True, device="cpu")
+    except Exception as err:  # a network of another shape: RuntimeError or ValueError from torch/SB3
+        raise ValueError(f"--init-from {path} does not fit this run's network: {err}") from None
+
+
 def check_buildable(cfg: TrainConfig) -> None:
     """Build the env and the model once (one env, nothing trained or written), so that an unknown env
     argument or hyperparameter fails before the run starts.
@@ -216,10 +228,7 @@ def check_buildable(cfg: TrainConfig) -> None:
         except Exception as err:  # SB3 raises TypeError, ValueError or AssertionError; a bad expression anything
             raise ValueError(f"--hyperparams {cfg.hyperparams}: {type(err).__name__}: {err}") from None
         if cfg.init_from is not None:
-            try:
-                model.set_parameters(cfg.init_from, exact_match=True, device="cpu")
-            except Exception as err:  # a network of another shape: RuntimeError or ValueError from torch/SB3
-                raise ValueError(f"--init-from {cfg.init_from} does not fit this run's network: {err}") from None
+            start_from(model, cfg.init_from)
     finally:
         venv.close()
 
@@ -305,7 +314,7 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
     if cfg.residual is not None:
         start_as_expert(model)  # the untrained agent is the expert
     if cfg.init_from is not None:
-        model.set_parameters(cfg.init_from, exact_match=True, device="cpu")  # fine-tuning: start from it
+        start_from(model, cfg.init_from)  # fine-tuning: start from it
     per_env = max(1, cfg.n_envs)
     extra = [] if cfg.goal_curriculum is None else [GoalCurriculum(cfg.goal_curriculum, cfg.total_timesteps)]
     everything = CallbackList(
