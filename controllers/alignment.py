@@ -31,15 +31,18 @@ def paper_terminal_law(error: float, velocity: float, gamma: float) -> float:
     return -gamma * math.copysign(1.0, s) if s != 0.0 else 0.0
 
 
-def hold_input(error: float, velocity: float, frequency: float, u_bound: float) -> float:
-    """Critically damped PD on the base: ``u = -w^2 e - 2 w dq1`` [rad/s^2], clipped to ``u_bound``.
+def hold_input(error: float, velocity: float, dt: float, u_bound: float, gain: float, settle_time: float) -> float:
+    """One step of the base's hold: ``u = -(gain / dt) (dq1 + e / settle_time)`` [rad/s^2], clipped to ``u_bound``.
 
-    ``error`` [rad], ``velocity`` [rad/s], ``frequency`` ``w`` [rad/s]. Under the zero-order hold the
-    closed loop ``ddq1 = u`` is stable for ``w dt`` up to about 1 (tests check ``w dt = 0.2``). The
-    elbow follows: ``p = (1 + K cos q2) dq1 + dq2`` obeys ``dp/dt = -K sin q2 dq1 (dq1 + dq2)``, in which
-    the input does not appear, so holding ``q1`` and ``dq1`` near zero holds ``dq2`` near ``p``.
+    ``error`` ``e`` [rad], ``velocity`` ``dq1`` [rad/s], ``dt`` [s], ``gain`` in (0, 1] [-], ``settle_time``
+    [s]. Under the zero-order hold, ``dq1`` after the step is ``(1 - gain) dq1 - gain e / settle_time`` plus
+    what the input noise adds: ``gain = 1`` leaves only the noise of that one step, the least speed variance
+    a noisy input allows (the base's speed is what pumps the elbow's momentum, below), and the position
+    follows at the slow rate ``1 / settle_time``. A smaller gain reacts less to a noisy speed estimate. The
+    elbow follows: ``p = (1 + K cos q2) dq1 + dq2`` obeys ``dp/dt = -K sin q2 dq1 (dq1 + dq2)``, in which the
+    input does not appear, so holding ``q1`` and ``dq1`` near still holds ``dq2`` near ``p``.
     """
-    u = -frequency * frequency * error - 2.0 * frequency * velocity
+    u = -gain / dt * (velocity + error / settle_time)
     return -u_bound if u < -u_bound else (u_bound if u > u_bound else u)
 
 

@@ -102,16 +102,21 @@ class ControllerConfig:
     is judged as it will be once the base is back on its goal, ``e2 + c e1`` and ``p = dq2 + c dq1``
     with ``c = 1 + K cos q2`` (both unchanged by the input to first order). Once the base is aligned,
     that elbow error is below the band and ``p`` would not carry it out of ``band_exit`` times the band
-    within ``hold_drift_time``, the base is held on its goal by a PD law (:func:`hold_input`, one step at
-    a time) instead of steering on; steering resumes when an error leaves the wider band (hysteresis).
+    within ``hold_drift_time``, the base is held (:func:`hold_input`, one step at a time) instead of
+    steering on; steering resumes when an error leaves the wider band (hysteresis). Only ``z = e2 + c e1``
+    is fixed while the base holds, so the base holds at ``e1 = z / (1 + c)``, where the two joints' errors
+    are equal (``e2 = z - c e1``): the least worst-joint error the elbow's drift leaves.
     :func:`~controllers.three_phase.policy.noise_settings` sets it from an env's declared noise."""
     band_exit: float = 4.0
     """Hysteresis of the practical band: steering resumes above this multiple of it [-]."""
     hold_drift_time: float = 120.0
     """The band is entered only when the elbow's momentum would take at least this long [s] to carry
     it out of ``band_exit`` times the band."""
-    hold_frequency: float = 8.0
-    """Natural frequency [rad/s] of the critically damped PD that holds the base in the band."""
+    hold_gain: float = 1.0
+    """Fraction of the base's speed error the hold removes in one step (:func:`hold_input`) [-]: 1, the least
+    speed variance under input noise; less where the speed is known only through noisy measurements."""
+    hold_settle_time: float = 2.0
+    """Time constant [s] with which the hold brings the base to its holding point."""
     speed_margin: float = 0.8
     """Plans keep both joint speeds below this fraction of the env's ``max_velocity`` [-]: alignments
     are checked on the true model, cycles against the bound ``|dq2| + (1 + K) max |dq1|``."""
@@ -134,7 +139,7 @@ class ControllerConfig:
             "min_speed",
             "max_coast",
             "gamma",
-            "hold_frequency",
+            "hold_settle_time",
             "hold_drift_time",
         ):
             value = getattr(self, name)
@@ -158,6 +163,8 @@ class ControllerConfig:
             raise ValueError(f"ControllerConfig.patient_after must be an int >= 0 or None, got {self.patient_after!r}")
         if not math.isfinite(self.slide_depth) or self.slide_depth < 0:
             raise ValueError(f"ControllerConfig.slide_depth must be finite and >= 0, got {self.slide_depth!r}")
+        if not math.isfinite(self.hold_gain) or not 0 < self.hold_gain <= 1:
+            raise ValueError(f"ControllerConfig.hold_gain must lie in (0, 1], got {self.hold_gain!r}")
         if not math.isfinite(self.band_exit) or self.band_exit < 1:
             raise ValueError(f"ControllerConfig.band_exit must be finite and >= 1, got {self.band_exit!r}")
         for name in ("use_four_segment", "shape_speed", "entry_floor"):

@@ -108,14 +108,19 @@ def noise_settings(actuator_noise: float, observation_noise: float, dt: float) -
     step leaves unexplained: alignment counts as done below ``4 s`` (not 1e-6, which noise never
     meets), and the practical band is ``4 s``, at least 2.5e-4 and at most 0.02 [rad], or 0.01 where the
     measurement noise is the larger part of ``s`` (the filter then knows the elbow's momentum only
-    roughly, and a hold in a wide band drifted out of it unseen). Without noise: ``{}`` (the exact end game).
+    roughly, and a hold in a wide band drifted out of it unseen). The hold removes the base's whole speed
+    each step (``hold_gain`` 1) where the input noise is the larger part, 0.4 of it where the measurement
+    noise is (it would be fed back in full), with a settle time of 0.25 s there (the critically damped
+    8 rad/s PD this hold replaced, which tuning found better under measurement noise). Without noise: ``{}``
+    (the exact end game).
     """
     s = observation_noise + actuator_noise * dt
     if s <= 0.0:
         return {}
-    cap = 0.01 if observation_noise >= actuator_noise * dt else 0.02
-    band = min(cap, max(2.5e-4, 4.0 * s))
-    return {"align_tolerance": max(1e-6, 4.0 * s), "practical_band": band}
+    measured = observation_noise >= actuator_noise * dt
+    band = min(0.01 if measured else 0.02, max(2.5e-4, 4.0 * s))
+    hold = {"hold_gain": 0.4, "hold_settle_time": 0.25} if measured else {"hold_gain": 1.0, "hold_settle_time": 2.0}
+    return {"align_tolerance": max(1e-6, 4.0 * s), "practical_band": band, **hold}
 
 
 def _decode(obs: list[float]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

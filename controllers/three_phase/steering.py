@@ -67,7 +67,7 @@ class Steering(Contraction):
             # (e1, dq1), q2 + c q1 and the momentum p = c dq1 + dq2 (c = 1 + K cos q2) do not change
             c = 1.0 + self.K * math.cos(q2)
             q2, v = q2 + c * e1, v + c * w
-            held = self._practical_hold(e1, w, dynamics.wrap_angle_scalar(float(q2 - goal[1])), v)
+            held = self._practical_hold(e1, w, dynamics.wrap_angle_scalar(float(q2 - goal[1])), v, c)
             if held is not None:
                 return held
         if abs(e1) > cfg.align_tolerance or abs(w) > cfg.align_tolerance:
@@ -76,15 +76,20 @@ class Steering(Contraction):
         if abs(e2) < cfg.hold_angle:
             phase, detail, inputs = self._end_game(q2, v, e2)
             if noisy and phase == "hold":  # under noise the base is held by feedback, not left to drift
-                return phase, detail, np.array([hold_input(e1, w, cfg.hold_frequency, self.a_max)])
+                return phase, detail, np.array([self._hold_input(e1, w)])
             return phase, detail, inputs
         return self._phase_two(q2, v, float(goal[1]))
 
-    def _practical_hold(self, e1: float, w: float, e2: float, p: float) -> Plan | None:
-        """One PD step holding the base when the errors are inside the practical band (with hysteresis):
+    def _hold_input(self, e1: float, w: float) -> float:
+        cfg = self.config
+        return hold_input(e1, w, self.dt, self.a_max, cfg.hold_gain, cfg.hold_settle_time)
+
+    def _practical_hold(self, e1: float, w: float, e2: float, p: float, c: float) -> Plan | None:
+        """One step holding the base when the errors are inside the practical band (with hysteresis):
         ``|e1|, |dq1|`` below the alignment tolerance, ``|e2|`` [rad] (of the elbow once the base is back)
         below the band and, to enter, a momentum ``p`` [rad/s] that keeps it inside ``band_exit`` times the
-        band for ``hold_drift_time``."""
+        band for ``hold_drift_time``. The base holds where the joints' errors are equal, ``e2 / (1 + c)``
+        from its goal (``c = 1 + K cos q2``)."""
         cfg = self.config
         memory = self._episode
         scale = cfg.band_exit if memory.holding else 1.0
@@ -100,7 +105,7 @@ class Steering(Contraction):
         )
         if not memory.holding:
             return None
-        return "hold", "practical band", np.array([hold_input(e1, w, cfg.hold_frequency, self.a_max)])
+        return "hold", "practical band", np.array([self._hold_input(e1 - e2 / (1.0 + c), w)])
 
     def _alignment(self, e1: float, w: float, q2: float, v: float) -> NDArray[np.float64]:
         if self.config.alignment == "bang_bang":
