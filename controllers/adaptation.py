@@ -1,4 +1,4 @@
-"""Online identification of the coupling constant K for model-based policies (model mismatch).
+"""Online identification for model-based policies: the coupling K (model mismatch) and the elbow's friction.
 
 The elbow's equation is linear in K: ``ddq2 + u = -K (sin(q2) dq1^2 + cos(q2) u)``. Over one control
 period of ``dt`` with the input ``u`` held, the trapezoidal rule on two successive measured states gives
@@ -10,9 +10,17 @@ and ``y ~= -K phi`` (error O(dt^3) per period). :class:`CouplingEstimator` keeps
 :class:`AdaptiveCoupling` rebuilds the wrapped model-based policy on ``K_hat`` once enough motion has been
 seen (``sum phi^2`` above ``excitation``) and ``K_hat`` differs from the K the policy plans with by more
 than ``tolerance`` (relative). The rebuilt policy plans from the current state, as at an episode start.
-
 The estimate is clipped into the env's declared range of K (``plant_K_range``: the designer's uncertainty
-about the arm, never the episode's realization); :func:`adapt` reads it and wraps only when it is declared.
+about the arm, never the episode's realization).
+
+Viscous friction at the elbow (``ddq2 -= c dq2``, which the paper leaves out and no env declares) leaves a
+residual against the frictionless model: with ``f`` one period of the model (nominal K) from the measured
+state, ``r = dq2[k+1] - f(state[k], u)[dq2] ~= -c (q2[k+1] - q2[k])`` (the period's integral of dq2, exact;
+the rest is O(c^2 dt^2)). :class:`FrictionEstimator` fits ``c`` by least squares with its standard error
+(jointly with the coupling's regressor where K is uncertain too), and
+the policy is rebuilt on it once it is significant (at least ``0.003`` 1/s and five standard errors) and
+``friction_tolerance`` away from the friction the policy plans with. :func:`adapt` wraps a policy when the
+env declares ``plant_K_range`` or the policy asks for the friction's identification.
 """
 
 from __future__ import annotations
@@ -27,10 +35,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from controllers.observations import checked_arm, observation_rows
+from underactuated_env import dynamics, integrator
 from underactuated_env.task import obs_to_state
 from underactuated_env.validation import positive_finite
 
-__all__ = ["AdaptiveCoupling", "CouplingEstimator", "adapt"]
+__all__ = ["AdaptiveCoupling", "CouplingEstimator", "FrictionEstimator", "adapt"]
 
 
 class CouplingEstimator:
@@ -70,40 +79,108 @@ class CouplingEstimator:
         return float(np.clip(-self.phi_y / self.phi_phi, *self.K_range))
 
 
+class FrictionEstimator:
+    """Least-squares estimate of the elbow's viscous friction ``c`` [1/s] (see the module docstring).
+
+    ``dt`` [s] is the control period and ``K`` the nominal coupling: each transition is compared with one
+    period of the frictionless model with that K. With ``with_coupling`` (K is uncertain too), the
+    residual is fitted jointly on the friction's regressor and the coupling's, ``r ~= -dK phi - c dq2``
+    with ``phi`` as in :class:`CouplingEstimator`, so that an error in K is not taken for friction.
+    """
+
+    MINIMUM = 0.003
+    """Smallest friction [1/s] worth planning with: below it, a 2 s cycle's prediction moves by < 1e-4."""
+
+    def __init__(self, dt: float, K: float, with_coupling: bool = False) -> None:
+        self.dt = positive_finite("dt", dt)
+        self.K = positive_finite("K", K)
+        self.columns = 2 if with_coupling else 1
+        self.sums = [0.0] * 6
+        """``sum`` of ``x0 x0, x0 x1, x1 x1, x0 r, x1 r, r r`` over the periods (x0 = dq2's integral, x1 = phi)."""
+        self.count = 0
+
+    def add(self, before: NDArray[np.float64], u: float, after: NDArray[np.float64]) -> None:
+        """One period: ``before``/``after (4,)`` measured, ``u`` [rad/s^2] held between."""
+        q1, q2, dq1, dq2 = (float(x) for x in before)
+        predicted = integrator.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
+        r = float(after[3]) - predicted[3]
+        x0 = dynamics.wrap_angle_scalar(float(after[1]) - q2)
+        s1 = math.sin(after[1]) * after[2] ** 2 + math.cos(after[1]) * u
+        x1 = 0.5 * self.dt * (math.sin(q2) * dq1**2 + math.cos(q2) * u + s1)
+        if math.isfinite(x0) and math.isfinite(x1) and math.isfinite(r):
+            for i, v in enumerate((x0 * x0, x0 * x1, x1 * x1, x0 * r, x1 * r, r * r)):
+                self.sums[i] += v
+            self.count += 1
+
+    def estimate(self) -> tuple[float, float] | None:
+        """``(c_hat, standard error)`` [1/s], ``c_hat`` clipped to ``[0, 1]``; None before enough motion."""
+        g00, g01, g11, m0, m1, rr = self.sums
+        if self.columns == 1:
+            det, inv00, g01, g11, m1 = g00, 1.0, 0.0, 1.0, 0.0  # the one-column fit, in the same formulas
+        else:
+            det, inv00 = g00 * g11 - g01 * g01, g11
+        if self.count <= self.columns or det <= 1e-12 * (g00 + g11) ** 2 or g00 <= 0.0:
+            return None
+        c = -(g11 * m0 - g01 * m1) / det
+        dK = -(g00 * m1 - g01 * m0) / det
+        sse = max(rr + 2.0 * (c * m0 + dK * m1) + c * c * g00 + 2.0 * c * dK * g01 + dK * dK * g11, 0.0)
+        variance = sse / (self.count - self.columns) * inv00 / det
+        return min(max(c, 0.0), 1.0), math.sqrt(variance)
+
+    def significant(self) -> float | None:
+        """The estimate when it is at least :attr:`MINIMUM` and five standard errors, else None."""
+        found = self.estimate()
+        if found is None or found[0] < max(self.MINIMUM, 5.0 * found[1]):
+            return None
+        return found[0]
+
+
 @dataclass
 class _Env:
-    """One env's identification: its estimator, its policy, the K that policy plans with, the last (state, u)."""
+    """One env's identification: its estimators, its policy, the K and friction it plans with, the last (state, u)."""
 
-    estimator: CouplingEstimator
+    coupling: CouplingEstimator | None
+    friction_estimator: FrictionEstimator | None
     policy: Any
     K: float
+    friction: float = 0.0
     last: tuple[NDArray[np.float64], float] | None = None
 
 
 class AdaptiveCoupling:
-    """A model-based policy rebuilt on the identified K: ``make_policy(K)`` returns an SB3-``predict`` policy.
+    """A model-based policy rebuilt on what is identified: ``make_policy(K, friction)`` returns an
+    SB3-``predict`` policy planning with coupling ``K`` and elbow friction ``friction`` [1/s].
 
     ``K`` is the nominal coupling, ``dt`` [s], ``u_max`` [rad/s^2], ``max_velocity`` [rad/s] the env's;
-    ``K_range`` the declared uncertainty. Per env index it keeps the last measured state and action, the
-    estimator and its own policy (built on the nominal K at each episode start).
+    ``K_range`` the declared uncertainty (None: K is known, not identified); ``identify_friction`` whether
+    the friction is identified (else ``make_policy`` is always given 0). Per env index it keeps the last
+    measured state and action, the estimators and its own policy (built on the nominal K and no friction
+    at each episode start).
     """
 
     def __init__(
         self,
-        make_policy: Callable[[float], Any],
+        make_policy: Callable[[float, float], Any],
         K: float,
         dt: float,
         u_max: float,
         max_velocity: float,
-        K_range: tuple[float, float],
+        K_range: tuple[float, float] | None,
         excitation: float = 0.05,
         tolerance: float = 0.02,
+        identify_friction: bool = False,
+        friction_tolerance: float = 0.2,
     ) -> None:
         self.make_policy = make_policy
         self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
-        self.K_range = CouplingEstimator(dt, K_range).K_range  # validated before anything is kept
+        # validated before anything is kept
+        self.K_range = None if K_range is None else CouplingEstimator(dt, K_range).K_range
         self.excitation = positive_finite("excitation", excitation)
         self.tolerance = positive_finite("tolerance", tolerance)
+        if not isinstance(identify_friction, bool):
+            raise ValueError(f"identify_friction must be True or False, got {identify_friction!r}")
+        self.identify_friction = identify_friction
+        self.friction_tolerance = positive_finite("friction_tolerance", friction_tolerance)
         self._envs: list[_Env] = []
 
     def reset(self) -> None:
@@ -111,11 +188,34 @@ class AdaptiveCoupling:
         self._envs = []
 
     def _fresh(self) -> _Env:
-        return _Env(CouplingEstimator(self.dt, self.K_range), self.make_policy(self.K), self.K)
+        coupling = None if self.K_range is None else CouplingEstimator(self.dt, self.K_range)
+        friction = FrictionEstimator(self.dt, self.K, self.K_range is not None) if self.identify_friction else None
+        return _Env(coupling, friction, self.make_policy(self.K, 0.0), self.K)
 
     def planning_K(self, j: int = 0) -> float:
         """The K env ``j``'s policy plans with now."""
         return self._envs[j].K
+
+    def planning_friction(self, j: int = 0) -> float:
+        """The friction [1/s] env ``j``'s policy plans with now."""
+        return self._envs[j].friction
+
+    def _update(self, env: _Env, after: NDArray[np.float64]) -> None:
+        """Add the transition into ``after`` and rebuild the policy when an estimate has moved enough."""
+        assert env.last is not None
+        K, friction = env.K, env.friction
+        if env.coupling is not None:
+            env.coupling.add(*env.last, after)
+            K_hat = env.coupling.estimate()
+            if K_hat is not None and env.coupling.excitation >= self.excitation and abs(K_hat - K) > self.tolerance * K:
+                K = K_hat
+        if env.friction_estimator is not None:
+            env.friction_estimator.add(*env.last, after)
+            c_hat = env.friction_estimator.significant()
+            if c_hat is not None and abs(c_hat - friction) > self.friction_tolerance * c_hat:
+                friction = c_hat
+        if (K, friction) != (env.K, env.friction):
+            env.policy, env.K, env.friction = self.make_policy(K, friction), K, friction
 
     def predict(
         self,
@@ -136,25 +236,27 @@ class AdaptiveCoupling:
         for j in range(n):
             env = self._envs[j]
             if env.last is not None:
-                env.estimator.add(*env.last, measured[j])
-                K_hat = env.estimator.estimate()
-                if (
-                    K_hat is not None
-                    and env.estimator.excitation >= self.excitation
-                    and abs(K_hat - env.K) > self.tolerance * env.K
-                ):
-                    env.policy, env.K = self.make_policy(K_hat), K_hat
+                self._update(env, measured[j])
             action, _ = env.policy.predict(rows[j], deterministic=deterministic)
             actions[j] = np.clip(np.asarray(action, dtype=np.float32).reshape(1), -1.0, 1.0)
             env.last = (measured[j].copy(), float(actions[j, 0]) * self.u_max)
         return (actions[0] if obs.ndim == 1 else actions), state
 
 
-def adapt(make_policy: Callable[[float], Any], env: gym.Env[Any, Any]) -> Any:
-    """``make_policy(K)`` behind :class:`AdaptiveCoupling` when ``env`` declares ``plant_K_range``, else itself."""
+def adapt(make_policy: Callable[[float, float], Any], env: gym.Env[Any, Any], identify_friction: bool = False) -> Any:
+    """``make_policy(K, friction)`` behind :class:`AdaptiveCoupling` when ``env`` declares ``plant_K_range``
+    or ``identify_friction`` is set, else ``make_policy(K, 0)``."""
     base: Any = env.unwrapped
     d = getattr(base, "disturbances", None)
     K_range = getattr(d, "plant_K_range", None) if d is not None else None
-    if K_range is None:
-        return make_policy(base.K)
-    return AdaptiveCoupling(make_policy, base.K, base.dt, base.u_max, base.max_velocity, tuple(K_range))
+    if K_range is None and not identify_friction:
+        return make_policy(base.K, 0.0)
+    return AdaptiveCoupling(
+        make_policy,
+        base.K,
+        base.dt,
+        base.u_max,
+        base.max_velocity,
+        None if K_range is None else tuple(K_range),
+        identify_friction=identify_friction,
+    )

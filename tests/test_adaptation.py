@@ -1,4 +1,5 @@
-"""Online identification of K (model mismatch): the estimator against the integrator, the wrapper's rebuilds."""
+"""Online identification of K (model mismatch) and of the elbow's friction: the estimators against the
+integrator, the wrapper's rebuilds."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ from numpy.typing import NDArray
 
 import underactuated_env  # noqa: F401 (registers the env ids)
 from controllers import ThreePhaseController
-from controllers.adaptation import AdaptiveCoupling, CouplingEstimator, adapt
+from controllers.adaptation import AdaptiveCoupling, CouplingEstimator, FrictionEstimator, adapt
 from training.policies import load_policy
 from underactuated_env import integrator
 from underactuated_env.evaluation import goal_errors, rollout, settling_time
@@ -19,14 +20,16 @@ from underactuated_env.evaluation import goal_errors, rollout, settling_time
 DT = 0.025
 
 
-def _transitions(K: float, steps: int, seed: int) -> list[tuple[NDArray[np.float64], float, NDArray[np.float64]]]:
+def _transitions(
+    K: float, steps: int, seed: int, friction: float = 0.0
+) -> list[tuple[NDArray[np.float64], float, NDArray[np.float64]]]:
     """A random-input trajectory on the env's integrator: (state, u, next state) per period."""
     rng = np.random.default_rng(seed)
     x = np.array([0.0, 0.7, 0.0, 0.0])
     out = []
     for _ in range(steps):
         u = float(rng.uniform(-5.0, 5.0)) - 2.0 * x[2]  # a little damping keeps the speeds moderate
-        nxt = integrator.step(x, u, K, DT)
+        nxt = integrator.step(x, u, K, DT, friction=friction)
         out.append((x, u, nxt))
         x = nxt
     return out
@@ -58,14 +61,15 @@ def test_bad_K_range_is_refused(K_range: tuple[float, float]) -> None:
     with pytest.raises(ValueError, match="K_range"):
         CouplingEstimator(DT, K_range)
     with pytest.raises(ValueError, match="K_range"):
-        AdaptiveCoupling(lambda K: None, 0.5, DT, 10.0, 10.0, K_range)
+        AdaptiveCoupling(lambda K, c: None, 0.5, DT, 10.0, 10.0, K_range)
 
 
 def test_wrapper_rebuilds_the_policy_on_the_plants_K() -> None:
     env = gym.make("Underactuated2R-v0", plant_K_range=[0.3, 0.7], terminate_on_success=False)
     built: list[float] = []
 
-    def make(K: float) -> Any:
+    def make(K: float, friction: float) -> Any:
+        assert friction == 0.0  # not identified unless asked for
         built.append(K)
         return ThreePhaseController(K, DT, 10.0)
 
@@ -81,10 +85,13 @@ def test_wrapper_rebuilds_the_policy_on_the_plants_K() -> None:
 
 
 def test_adapt_wraps_only_when_the_env_declares_a_K_range() -> None:
-    plain = adapt(lambda K: ("policy", K), gym.make("Underactuated2R-v0"))
-    assert plain == ("policy", 0.5)
-    wrapped = adapt(lambda K: ("policy", K), gym.make("Underactuated2R-v0", plant_K_range=[0.4, 0.6]))
+    plain = adapt(lambda K, c: ("policy", K, c), gym.make("Underactuated2R-v0"))
+    assert plain == ("policy", 0.5, 0.0)
+    wrapped = adapt(lambda K, c: ("policy", K, c), gym.make("Underactuated2R-v0", plant_K_range=[0.4, 0.6]))
     assert isinstance(wrapped, AdaptiveCoupling) and wrapped.K_range == (0.4, 0.6)
+    assert not wrapped.identify_friction
+    frictional = adapt(lambda K, c: ("policy", K, c), gym.make("Underactuated2R-v0"), identify_friction=True)
+    assert isinstance(frictional, AdaptiveCoupling) and frictional.K_range is None
 
 
 @pytest.mark.slow
@@ -104,7 +111,89 @@ def test_every_model_based_policy_is_loaded_behind_the_identification() -> None:
     for spec in ("reference", "paper", "optimal"):
         policy = load_policy(spec, env)
         assert isinstance(policy, AdaptiveCoupling), spec
-        a, b, c = policy.make_policy(0.5), policy.make_policy(0.5), policy.make_policy(0.4)
+        a, b, c = policy.make_policy(0.5, 0.0), policy.make_policy(0.5, 0.0), policy.make_policy(0.4, 0.0)
+        assert policy.identify_friction == (spec == "reference")  # the paper's design and optimal: not
         assert a is not b and (a.K, b.K, c.K) == (0.5, 0.5, 0.4)
         if spec == "optimal":
             assert a.solver is b.solver and c.solver is not a.solver and c.solver.K == 0.4
+
+
+@pytest.mark.parametrize("friction", [0.01, 0.03, 0.1])
+def test_friction_estimator_recovers_the_elbows_friction_from_its_transitions(friction: float) -> None:
+    """The residual against one frictionless period is ``-c`` times the period's change of q2, to O(c^2 dt^2)."""
+    est = FrictionEstimator(DT, 0.5)
+    for before, u, after in _transitions(0.5, 400, seed=1, friction=friction):
+        est.add(before, u, after)
+    found = est.estimate()
+    assert found is not None
+    assert found[0] == pytest.approx(friction, rel=0.01)
+    assert found[1] < 0.01 * friction  # the fit leaves a small standard error
+    assert est.significant() == found[0]
+
+
+def test_friction_estimator_finds_none_on_the_frictionless_model() -> None:
+    est = FrictionEstimator(DT, 0.5)
+    assert est.estimate() is None
+    for before, u, after in _transitions(0.5, 400, seed=2):
+        est.add(before, u, after)
+    found = est.estimate()
+    assert found is not None and found[0] < 1e-9
+    assert est.significant() is None
+
+
+def test_friction_estimator_is_not_fooled_by_noise() -> None:
+    """Measurement noise on the frictionless model: the estimate stays within its five standard errors."""
+    rng = np.random.default_rng(5)
+    est = FrictionEstimator(DT, 0.5)
+    for before, u, after in _transitions(0.5, 800, seed=3):
+        est.add(before + 1e-3 * rng.standard_normal(4), u, after + 1e-3 * rng.standard_normal(4))
+    assert est.significant() is None
+
+
+@pytest.mark.parametrize(("K", "friction"), [(0.35, 0.0), (0.7, 0.0), (0.35, 0.03), (0.7, 0.1)])
+def test_joint_fit_separates_an_error_in_K_from_friction(K: float, friction: float) -> None:
+    """The plant's K differs from the nominal 0.5: with the coupling's regressor beside the friction's, the
+    fit finds the friction (or none); alone, the error in K stays in its residual and blurs the estimate."""
+    joint, alone = FrictionEstimator(DT, 0.5, with_coupling=True), FrictionEstimator(DT, 0.5)
+    for before, u, after in _transitions(K, 400, seed=4, friction=friction):
+        joint.add(before, u, after)
+        alone.add(before, u, after)
+    found, blurred = joint.estimate(), alone.estimate()
+    assert found is not None and blurred is not None
+    assert found[0] == pytest.approx(friction, abs=0.02 * friction + 1e-3)
+    assert (joint.significant() is None) == (friction == 0.0)
+    assert blurred[1] > 100 * found[1]
+
+
+def test_controller_refuses_a_bad_friction_and_keeps_it_across_config_changes() -> None:
+    for bad in (-0.1, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="friction"):
+            ThreePhaseController(0.5, DT, 10.0, friction=bad)
+    ctrl = ThreePhaseController(0.5, DT, 10.0, friction=0.04)
+    assert ctrl.with_config(eta=0.5).friction == 0.04
+    assert ctrl.steering.model.friction == 0.04  # what its cycles are simulated with
+
+
+def test_the_reference_identifies_the_plants_friction_and_plans_with_it() -> None:
+    env = gym.make("Underactuated2R-v0", elbow_friction=0.05, terminate_on_success=False)
+    policy = load_policy("reference", env)
+    assert isinstance(policy, AdaptiveCoupling)
+    obs, _ = env.reset(seed=7204)
+    for _ in range(400):
+        action, _ = policy.predict(obs)
+        obs, *_ = env.step(action)
+    assert policy.planning_friction() == pytest.approx(0.05, rel=0.2)
+    assert policy._envs[0].policy.friction == policy.planning_friction()  # the controller plans with it
+    assert policy.planning_K() == 0.5  # K is not identified without a declared range
+
+
+@pytest.mark.slow
+def test_frictional_livelock_settles_with_the_identification() -> None:
+    """Seed 7204 with elbow friction 0.03 1/s: planned on the frictionless model, the contraction ended
+    4e-4 rad past the goal every time and went round again from 85 s to the end of 120 s (a livelock);
+    with the friction identified it settles within 0.05 and stays."""
+    env = gym.make("Underactuated2R-v0", elbow_friction=0.03, terminate_on_success=False, max_episode_steps=4800)
+    traj = rollout(env, load_policy("reference", env), seed=7204)
+    times = np.arange(len(traj.states), dtype=np.float64) * DT
+    t = settling_time(times, goal_errors(traj.states, traj.goal), 0.05, 0.05)
+    assert t is not None and t < 110.0

@@ -217,6 +217,22 @@ def test_step_runs_is_successive_steps(backend: str) -> None:
         integrator.step_runs(s, values, -durations, 0.8)
 
 
+def test_step_runs_with_friction_is_successive_frictional_steps() -> None:
+    """The planners' runs with elbow friction: the same as stepping each run with ``step(friction=c)``, and
+    not the frictionless result."""
+    rng = np.random.default_rng(10)
+    s = _random_states(rng, 50, 3.0)
+    values, durations = rng.uniform(-8, 8, (50, 3)), np.array([0.2, 0.05, 0.4])
+    expected = s
+    for r in range(3):
+        expected = integrator.step(expected, values[:, r], 0.5, float(durations[r]), friction=0.05)
+    got = integrator.step_runs(s, values, durations, 0.5, friction=0.05)
+    np.testing.assert_array_equal(got, expected)
+    assert np.max(np.abs(got[:, 3] - integrator.step_runs(s, values, durations, 0.5)[:, 3])) > 1e-4
+    with pytest.raises(ValueError, match="friction"):
+        integrator.step_runs(s, values, durations, 0.5, friction=-0.1)
+
+
 def test_step_substeps_and_friction_validation() -> None:
     with pytest.raises(ValueError, match="substeps"):
         integrator.step(np.zeros(4), 0.0, K, DT, substeps=0)

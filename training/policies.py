@@ -246,17 +246,19 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
             algorithm or made for another env.
     """
     # the model-based policies are told the env's declared delays (controllers.latency), measurement noise
-    # (controllers.estimation) and uncertainty about K (controllers.adaptation)
+    # (controllers.estimation) and uncertainty about K (controllers.adaptation, which also identifies the
+    # elbow's friction for the reference)
     if spec in ("reference", "paper"):
         base: Any = env.unwrapped
         built = ThreePhaseController.from_env(env) if spec == "reference" else None
         config = built.config if built is not None else PAPER_CONFIG
         vmax = built.max_velocity if built is not None else base.max_velocity
 
-        def three_phase(K: float) -> ThreePhaseController:
-            return ThreePhaseController(K, base.dt, base.u_max, config, max_velocity=vmax)
+        def three_phase(K: float, friction: float) -> ThreePhaseController:
+            return ThreePhaseController(K, base.dt, base.u_max, config, max_velocity=vmax, friction=friction)
 
-        return estimate(compensate(adapt(three_phase, env), env), env)
+        # the reference also identifies the elbow's friction, which no env declares; the paper's design does not
+        return estimate(compensate(adapt(three_phase, env, identify_friction=spec == "reference"), env), env)
     if spec == "optimal":
         try:
             from controllers.optimal import OptimalController
@@ -267,7 +269,7 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         nominal = OptimalController.from_env(env)
         solvers = {nominal.K: nominal.solver}  # one planner per K, shared by the envs' controllers
 
-        def optimal(K: float) -> OptimalController:
+        def optimal(K: float, friction: float) -> OptimalController:  # friction: never identified here
             if K not in solvers:
                 solvers[K] = OptimalController(K, nominal.dt, nominal.u_max, nominal.max_velocity).solver
             return OptimalController(K, nominal.dt, nominal.u_max, nominal.max_velocity, solver=solvers[K])

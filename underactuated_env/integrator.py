@@ -306,7 +306,12 @@ def _step_numpy(
 
 
 def step_runs(
-    state: ArrayLike, values: ArrayLike, durations: ArrayLike, K: float, phase_step: float = PHASE_STEP
+    state: ArrayLike,
+    values: ArrayLike,
+    durations: ArrayLike,
+    K: float,
+    phase_step: float = PHASE_STEP,
+    friction: float = 0.0,
 ) -> FloatArray:
     """:func:`step` through a sequence of constant-input runs, in one call (the planners' simulations).
 
@@ -316,6 +321,7 @@ def step_runs(
         durations: ``(R,)`` length of each run [s] (> 0).
         K: coupling constant.
         phase_step: the substep rule's phase advance (:func:`substeps_for`).
+        friction: the elbow's viscous friction ``c`` [1/s] as in :func:`step` (0: compiled when available).
 
     Returns:
         ``(M, 4)`` end states: ``step`` of run 0, then of run 1 from there, and so on.
@@ -327,12 +333,13 @@ def step_runs(
         raise ValueError(f"need state (M, 4), values (M, R) and durations (R,), got {s.shape}, {v.shape}, {d.shape}")
     if not np.all(d > 0):
         raise ValueError(f"durations must be > 0, got {d}")
-    if _compiled is not None:
+    c = _check_friction(friction)
+    if c == 0 and _compiled is not None:
         out = np.empty(s.shape)
         _compiled.step_runs(s, v, d, np.full(len(s), float(K)), None, float(phase_step), out)
         return out
     for r in range(len(d)):
-        s = step(s, v[:, r], K, float(d[r]), phase_step=phase_step)
+        s = step(s, v[:, r], K, float(d[r]), phase_step=phase_step, friction=c)
     return s
 
 

@@ -55,14 +55,16 @@ def segment_runs(a8: ArrayLike, a4: ArrayLike = 0.0) -> tuple[FloatArray, Runs]:
 
 
 class CycleModel:
-    """Builds cycles for an env's ``dt`` and simulates input sequences on the true model with ``K``.
+    """Builds cycles for an env's ``dt`` and simulates input sequences on the true model with ``K``
+    (and the elbow's viscous ``friction`` [1/s], 0 in the paper's model).
 
     Every simulation starts at ``(0, q2, 0, v)`` (q1 aligned at rest): ``(q1, q2, dq1, dq2)`` [rad, rad/s].
     """
 
-    def __init__(self, K: float, dt: float) -> None:
+    def __init__(self, K: float, dt: float, friction: float = 0.0) -> None:
         self.K = K
         self.dt = dt
+        self.friction = friction
         self._profile_cache: dict[int, tuple[FloatArray, FloatArray]] = {}
 
     def segment_steps(self, T2: float) -> int:
@@ -94,7 +96,7 @@ class CycleModel:
         s = np.zeros((run_values.shape[0], 4))
         s[:, 1] = q2
         s[:, 3] = v
-        return integrator.step_runs(s, run_values, durations, self.K, PLAN_PHASE_STEP)
+        return integrator.step_runs(s, run_values, durations, self.K, PLAN_PHASE_STEP, self.friction)
 
     def simulate_runs(self, q2: float, v: float, T2: float, run_values: FloatArray, runs: Runs) -> FloatArray:
         """End states ``(M, 4)`` of cycles of duration T2 given as constant runs (:func:`segment_runs`)."""
@@ -115,7 +117,7 @@ class CycleModel:
         s = np.repeat(np.asarray(state, dtype=np.float64).reshape(1, 4), len(inputs), axis=0)
         peak = np.full(len(inputs), float(np.max(np.abs(s[0, 2:]))))
         for k in range(inputs.shape[1]):
-            s = integrator.step(s, inputs[:, k], self.K, self.dt)
+            s = integrator.step(s, inputs[:, k], self.K, self.dt, friction=self.friction)
             peak = np.maximum(peak, np.max(np.abs(s[:, 2:]), axis=1))
         return peak
 
@@ -128,4 +130,4 @@ class CycleModel:
         runs = constant_runs(inputs)
         values = np.repeat(inputs[:, [start for start, _ in runs]], m, axis=0)
         durations = [(stop - start) * self.dt for start, stop in runs]
-        return integrator.step_runs(s, values, durations, self.K, PLAN_PHASE_STEP).reshape(rows, m, 4)
+        return integrator.step_runs(s, values, durations, self.K, PLAN_PHASE_STEP, self.friction).reshape(rows, m, 4)

@@ -22,6 +22,7 @@ from controllers.three_phase.steering import Steering
 from controllers.three_phase.transition import EpisodeMemory
 from underactuated_env.env import DEFAULT_MAX_VELOCITY
 from underactuated_env.task import OBS_DIM
+from underactuated_env.validation import nonnegative_finite
 
 __all__ = ["PhaseRecord", "ThreePhaseController", "noise_settings"]
 
@@ -144,6 +145,9 @@ class ThreePhaseController:
         config: tuning, :class:`ControllerConfig`.
         max_velocity: the env's velocity bound [rad/s]: observations never exceed it (the env clips
             them), so ``predict`` refuses one that does, as outside the observation space.
+        friction: the elbow's viscous friction [1/s] the planning's cycle model simulates (``ddq2``
+            gains ``-friction dq2``; 0, the paper's frictionless model). The env does not declare it:
+            :class:`controllers.adaptation.AdaptiveCoupling` identifies it and rebuilds the controller.
     """
 
     def __init__(
@@ -153,8 +157,10 @@ class ThreePhaseController:
         u_max: float,
         config: ControllerConfig | None = None,
         max_velocity: float = DEFAULT_MAX_VELOCITY,
+        friction: float = 0.0,
     ) -> None:
         self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
+        self.friction = nonnegative_finite("friction", friction)
         if config is not None and not isinstance(config, ControllerConfig):
             raise ValueError(f"config must be a ControllerConfig or None, got {config!r}")
         self.config = config or ControllerConfig()
@@ -163,7 +169,12 @@ class ThreePhaseController:
         self._batch: _Batch | None = None
         """Batched mode: the episodes' plans, cursors and step counts as arrays (see :class:`_Batch`)."""
         self.steering = Steering(
-            self.K, self.dt, self.a_max, self.config, speed_limit=self.config.speed_margin * self.max_velocity
+            self.K,
+            self.dt,
+            self.a_max,
+            self.config,
+            speed_limit=self.config.speed_margin * self.max_velocity,
+            friction=self.friction,
         )
         """The planning (phases, planner, cycle model); the rest of this class is the policy interface."""
 
@@ -182,7 +193,9 @@ class ThreePhaseController:
 
     def with_config(self, **changes: Any) -> ThreePhaseController:
         """A new controller with some config fields changed."""
-        return ThreePhaseController(self.K, self.dt, self.u_max, replace(self.config, **changes), self.max_velocity)
+        return ThreePhaseController(
+            self.K, self.dt, self.u_max, replace(self.config, **changes), self.max_velocity, self.friction
+        )
 
     # ------------------------------------------------------------------ policy API
     def reset(self) -> None:

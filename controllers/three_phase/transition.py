@@ -53,13 +53,20 @@ class Transition:
         a_max: largest cycle amplitude [rad/s^2].
         config: tuning.
         speed_limit: joint speed [rad/s] the plans stay below (inf: no limit).
+        friction: the elbow's viscous friction [1/s] the cycle model simulates (0: the paper's model).
     """
 
     def __init__(
-        self, K: float, dt: float, a_max: float, config: ControllerConfig, speed_limit: float = math.inf
+        self,
+        K: float,
+        dt: float,
+        a_max: float,
+        config: ControllerConfig,
+        speed_limit: float = math.inf,
+        friction: float = 0.0,
     ) -> None:
         self.K, self.dt, self.a_max, self.config = K, dt, a_max, config
-        self.model = CycleModel(K, dt)
+        self.model = CycleModel(K, dt, friction)
         self.planner = make_planner(config, self.model, a_max, speed_limit)
         self._episode = EpisodeMemory()
         self._entry_cache: dict[tuple[float, int], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
