@@ -245,10 +245,17 @@ class AdaptiveCoupling:
 
 def adapt(make_policy: Callable[[float, float], Any], env: gym.Env[Any, Any], identify_friction: bool = False) -> Any:
     """``make_policy(K, friction)`` behind :class:`AdaptiveCoupling` when ``env`` declares ``plant_K_range``
-    or ``identify_friction`` is set, else ``make_policy(K, 0)``."""
+    or ``identify_friction`` is set, else ``make_policy(K, 0)``.
+
+    Friction is not identified where the env declares actuator or measurement noise: there the residual
+    is mostly noise, and the rebuilds it set off cost more than friction does (on the robustness
+    benchmark's seed 63000, actuator noise 0.3: 90% -> 82% at 0.05 with the friction identified).
+    """
     base: Any = env.unwrapped
     d = getattr(base, "disturbances", None)
     K_range = getattr(d, "plant_K_range", None) if d is not None else None
+    if d is not None and (d.actuator_noise > 0 or d.observation_noise > 0):
+        identify_friction = False
     if K_range is None and not identify_friction:
         return make_policy(base.K, 0.0)
     return AdaptiveCoupling(

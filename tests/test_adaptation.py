@@ -92,6 +92,13 @@ def test_adapt_wraps_only_when_the_env_declares_a_K_range() -> None:
     assert not wrapped.identify_friction
     frictional = adapt(lambda K, c: ("policy", K, c), gym.make("Underactuated2R-v0"), identify_friction=True)
     assert isinstance(frictional, AdaptiveCoupling) and frictional.K_range is None
+    noisy_envs = [
+        gym.make("Underactuated2R-v0", actuator_noise=0.1),
+        gym.make("Underactuated2R-v0", observation_noise=1e-3),
+    ]
+    for noisy_env in noisy_envs:  # declared noise: friction is not identified
+        noisy = adapt(lambda K, c: ("policy", K, c), noisy_env, identify_friction=True)
+        assert noisy == ("policy", 0.5, 0.0)
 
 
 @pytest.mark.slow

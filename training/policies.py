@@ -257,7 +257,8 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         def three_phase(K: float, friction: float) -> ThreePhaseController:
             return ThreePhaseController(K, base.dt, base.u_max, config, max_velocity=vmax, friction=friction)
 
-        # the reference also identifies the elbow's friction, which no env declares; the paper's design does not
+        # the reference also identifies the elbow's friction (no env declares it; not under declared noise);
+        # the paper's design does not
         return estimate(compensate(adapt(three_phase, env, identify_friction=spec == "reference"), env), env)
     if spec == "optimal":
         try:
