@@ -42,6 +42,14 @@ from underactuated_env.validation import positive_finite
 __all__ = ["AdaptiveCoupling", "CouplingEstimator", "FrictionEstimator", "adapt"]
 
 
+def coupling_regressor(before: NDArray[np.float64], u: float, after: NDArray[np.float64], dt: float) -> float:
+    """``phi = dt/2 (s[k] + s[k+1])``, ``s = sin(q2) dq1^2 + cos(q2) u``: the period's ``y ~= -K phi``
+    (module docstring), from the measured ``before``/``after (4,)`` and the held ``u`` [rad/s^2]."""
+    s0 = math.sin(before[1]) * before[2] ** 2 + math.cos(before[1]) * u
+    s1 = math.sin(after[1]) * after[2] ** 2 + math.cos(after[1]) * u
+    return float(0.5 * dt * (s0 + s1))
+
+
 class CouplingEstimator:
     """Least-squares estimate of K from measured transitions of one env (see the module docstring).
 
@@ -59,9 +67,7 @@ class CouplingEstimator:
 
     def add(self, before: NDArray[np.float64], u: float, after: NDArray[np.float64]) -> None:
         """One period: ``before``/``after (4,): q1, q2, dq1, dq2`` measured, ``u`` [rad/s^2] held between."""
-        s0 = math.sin(before[1]) * before[2] ** 2 + math.cos(before[1]) * u
-        s1 = math.sin(after[1]) * after[2] ** 2 + math.cos(after[1]) * u
-        phi = 0.5 * self.dt * (s0 + s1)
+        phi = coupling_regressor(before, u, after, self.dt)
         y = after[3] - before[3] + u * self.dt
         if math.isfinite(phi) and math.isfinite(y):
             self.phi_y += phi * y
@@ -85,7 +91,7 @@ class FrictionEstimator:
     ``dt`` [s] is the control period and ``K`` the nominal coupling: each transition is compared with one
     period of the frictionless model with that K. With ``with_coupling`` (K is uncertain too), the
     residual is fitted jointly on the friction's regressor and the coupling's, ``r ~= -dK phi - c dq2``
-    with ``phi`` as in :class:`CouplingEstimator`, so that an error in K is not taken for friction.
+    with ``phi`` from :func:`coupling_regressor`, so that an error in K is not taken for friction.
     """
 
     MINIMUM = 0.003
@@ -105,8 +111,7 @@ class FrictionEstimator:
         predicted = integrator.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
         r = float(after[3]) - predicted[3]
         x0 = dynamics.wrap_angle_scalar(float(after[1]) - q2)
-        s1 = math.sin(after[1]) * after[2] ** 2 + math.cos(after[1]) * u
-        x1 = 0.5 * self.dt * (math.sin(q2) * dq1**2 + math.cos(q2) * u + s1)
+        x1 = coupling_regressor(before, u, after, self.dt) if self.columns == 2 else 0.0
         if math.isfinite(x0) and math.isfinite(x1) and math.isfinite(r):
             for i, v in enumerate((x0 * x0, x0 * x1, x1 * x1, x0 * r, x1 * r, r * r)):
                 self.sums[i] += v
