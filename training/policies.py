@@ -2,7 +2,8 @@
 
 Spec strings: ``reference`` (the three-phase controller, improved planner), ``paper`` (the
 paper's design: eqs. 7 and 9, constant T2 = 1 s), ``optimal`` (minimum-time maneuvers tracked by
-TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` extra), ``zero``
+TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` extra), ``arcs``
+(short bang-bang maneuvers by batched shooting, :class:`controllers.arc_expert.ArcExpert`), ``zero``
 (u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
 ``a2c``, ``ddpg``) or sb3-contrib one (``tqc``, ``crossq``, ``recurrentppo``).
 """
@@ -38,7 +39,7 @@ __all__ = [
     "trained_config",
 ]
 
-MODEL_BASED = ("reference", "paper", "optimal")
+MODEL_BASED = ("reference", "paper", "optimal", "arcs")
 """The experts: the policies built from the env's model (and loaded behind the estimation layers)."""
 SB3_ALGOS = tuple(ALGORITHMS)
 """Algorithm names of ``ALGO:PATH`` specs (:data:`training.algorithms.ALGORITHMS`)."""
@@ -276,6 +277,13 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
             return OptimalController(K, nominal.dt, nominal.u_max, nominal.max_velocity, solver=solvers[K])
 
         return estimate(compensate(adapt(optimal, env), env), env)
+    if spec == "arcs":
+        from controllers.arc_expert import ArcExpert
+
+        def arcs(K: float, friction: float) -> ArcExpert:  # friction: never identified here
+            return ArcExpert.from_env(env, K=K)
+
+        return estimate(compensate(adapt(arcs, env), env), env)
     if spec == "zero":
         return ConstantPolicy(0.0)
     if spec == "random":
@@ -284,6 +292,6 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
     if sep and algo.lower() in SB3_ALGOS and path:
         return _load_sb3(algo.lower(), Path(path), env)
     raise ValueError(
-        f"unknown policy {spec!r}: expected reference, paper, optimal, zero, random "
+        f"unknown policy {spec!r}: expected reference, paper, optimal, arcs, zero, random "
         f"or ALGO:PATH with ALGO in {SB3_ALGOS}"
     )

@@ -1,0 +1,152 @@
+"""A fast bang-bang expert on :mod:`controllers.arcs`: batched, stateful or stateless.
+
+Outside the hold radius the expert flies a short bang-bang maneuver to the goal at rest, planned by
+:func:`~controllers.arcs.solve`; each step it applies the plan's input averaged over the
+period (what a zero-order hold can apply), then drops the elapsed time from the plan and re-fits its
+remaining arcs to the state actually reached (:func:`~controllers.arcs.polish`): a feedback on
+the switching times. A plan that no longer lands (error above ``replan_error``) is replaced by a fresh
+solve. Inside ``hold_radius`` (every error, angles in rad and speeds in rad/s) it holds the base with
+:func:`controllers.alignment.hold_input`; the elbow then keeps the momentum it arrived with, so the
+radius is also how far the expert lets the elbow drift before it flies another maneuver (the system is
+not small-time locally controllable: the shortest correction of even a 1e-3 error is a maneuver of
+about 1.4 s, see ``docs/rl-baselines.md``).
+
+:meth:`ArcExpert.label` is the stateless form that DAgger needs: a fresh solve from every state (no
+plan survives from an earlier call), the first period's input of the shortest maneuver found.
+
+State in the goal's frame: ``(e1, q2, dq1, dq2)`` [rad, rad, rad/s, rad/s]; ``goal2`` the elbow's goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from controllers.arcs import ArcConfig, advance, first_input, polish, solve
+from underactuated_env.dynamics import wrap_angle
+from underactuated_env.task import obs_to_state
+
+FloatArray = NDArray[np.float64]
+
+__all__ = ["ArcExpert", "ExpertConfig", "goal_frame"]
+
+
+@dataclass(frozen=True)
+class ExpertConfig:
+    """Settings of :class:`ArcExpert`."""
+
+    arcs: ArcConfig = field(default_factory=ArcConfig)
+    hold_radius: float = 0.01
+    hold_gain: float = 0.4
+    hold_settle_time: float = 0.25
+    polish_iterations: int = 4
+    replan_error: float = 0.02
+    """A tracked plan whose re-fit lands worse than this [rad, rad/s] is replaced by a fresh solve."""
+
+
+def goal_frame(observations: Any) -> tuple[FloatArray, FloatArray]:
+    """Env observations ``(B, 10)`` -> states in the goal's frame ``(B, 4)`` and elbow goals ``(B,)``."""
+    state, goal = obs_to_state(np.asarray(observations, dtype=np.float64).reshape(-1, 10))
+    state[:, 0] = wrap_angle(state[:, 0] - goal[:, 0])
+    return state, goal[:, 1]
+
+
+class ArcExpert:
+    """The expert for an arm of coupling ``K``, period ``dt`` [s] and bound ``u_max`` [rad/s^2].
+
+    :meth:`predict` follows SB3's interface on env observations ``(10,)`` or ``(B, 10)``; it keeps a plan
+    per row, dropped where ``episode_start`` is True.
+    """
+
+    def __init__(self, K: float, dt: float, u_max: float, config: ExpertConfig | None = None, seed: int = 0) -> None:
+        self.K, self.dt, self.u_max = float(K), float(dt), float(u_max)
+        self.config = config or ExpertConfig()
+        if self.config.arcs.level > self.u_max:
+            raise ValueError(f"the arcs' level {self.config.arcs.level} exceeds u_max {self.u_max}")
+        self.seed = seed
+        self._calls = 0
+        self._sign: FloatArray | None = None
+        self._durations: FloatArray | None = None
+
+    @classmethod
+    def from_env(cls, env: Any, K: float | None = None, seed: int = 0) -> ArcExpert:
+        """The expert for ``env``'s arm and limits: arcs at 98% of ``u_max``, speeds kept below 85% (at most
+        95%) of ``max_velocity``. ``K`` overrides the env's coupling (an estimate, say)."""
+        base = env.unwrapped
+        arcs = ArcConfig(
+            level=0.98 * base.u_max, speed_bound=0.85 * base.max_velocity, speed_limit=0.95 * base.max_velocity
+        )
+        return cls(base.K if K is None else K, base.dt, base.u_max, ExpertConfig(arcs=arcs), seed=seed)
+
+    def _fresh(self, state: FloatArray, goal2: FloatArray) -> tuple[FloatArray, FloatArray]:
+        self._calls += 1
+        arcs = solve(state, goal2, self.K, self.config.arcs, seed=self.seed + self._calls)
+        # no maneuver found: an empty plan (the expert holds, and tries again next step)
+        return arcs.sign, np.where(arcs.ok[:, None], arcs.durations, 0.0)
+
+    def _hold(self, state: FloatArray) -> FloatArray:
+        c = self.config
+        u = -c.hold_gain / self.dt * (state[:, 2] + state[:, 0] / c.hold_settle_time)
+        return np.clip(u, -self.u_max, self.u_max)
+
+    def _near(self, state: FloatArray, goal2: FloatArray) -> NDArray[np.bool_]:
+        e = np.abs(np.stack([state[:, 0], wrap_angle(state[:, 1] - goal2), state[:, 2], state[:, 3]], -1))
+        return e.max(-1) < self.config.hold_radius
+
+    def inputs(self, state: FloatArray, goal2: FloatArray, start: NDArray[np.bool_]) -> FloatArray:
+        """This period's input ``(B,)`` [rad/s^2] from ``state (B, 4)``; ``start`` rows forget their plan."""
+        b = len(state)
+        if self._sign is None or len(self._sign) != b:
+            self._sign, self._durations = np.ones(b), np.zeros((b, self.config.arcs.arcs))
+            start = np.ones(b, dtype=bool)
+        assert self._durations is not None
+        sign, d = self._sign.copy(), self._durations.copy()
+        d[start] = 0.0
+        near = self._near(state, goal2)
+        flying = (d.sum(-1) > 0) & ~near
+        if flying.any():
+            d_fit, err, _ = polish(
+                state[flying],
+                goal2[flying],
+                sign[flying],
+                d[flying],
+                self.K,
+                self.config.arcs,
+                self.config.polish_iterations,
+                dt=self.dt,
+            )
+            d[flying] = np.where((err < self.config.replan_error)[:, None], d_fit, 0.0)
+        need = (d.sum(-1) <= 0) & ~near
+        if need.any():
+            sign[need], d[need] = self._fresh(state[need], goal2[need])
+        d[near] = 0.0
+        u = np.where(near, self._hold(state), first_input(sign, d, self.config.arcs.level, self.dt))
+        self._sign, self._durations = advance(sign, d, self.dt)
+        return u
+
+    def label(self, observations: Any) -> NDArray[np.float32]:
+        """Stateless actions ``(B, 1)`` (normalized by ``u_max``) at env observations ``(B, 10)``."""
+        state, goal2 = goal_frame(observations)
+        near = self._near(state, goal2)
+        u = self._hold(state)
+        if (~near).any():
+            sign, d = self._fresh(state[~near], goal2[~near])
+            u[~near] = first_input(sign, d, self.config.arcs.level, self.dt)
+        return (u / self.u_max).astype(np.float32).reshape(-1, 1)
+
+    def predict(
+        self,
+        observation: Any,
+        state: Any = None,
+        episode_start: Any = None,
+        deterministic: bool = False,
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = np.asarray(observation, dtype=np.float64)
+        single = obs.ndim == 1
+        x, goal2 = goal_frame(obs)
+        start = np.zeros(len(x), dtype=bool) if episode_start is None else np.asarray(episode_start, bool).reshape(-1)
+        a = (self.inputs(x, goal2, start) / self.u_max).astype(np.float32).reshape(-1, 1)
+        return (a[0] if single else a), state
