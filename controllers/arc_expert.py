@@ -67,7 +67,6 @@ class ArcExpert:
         if self.config.arcs.level > self.u_max:
             raise ValueError(f"the arcs' level {self.config.arcs.level} exceeds u_max {self.u_max}")
         self.seed = seed
-        self._calls = 0
         self._sign: FloatArray | None = None
         self._durations: FloatArray | None = None
 
@@ -82,8 +81,7 @@ class ArcExpert:
         return cls(base.K if K is None else K, base.dt, base.u_max, ExpertConfig(arcs=arcs), seed=seed)
 
     def _fresh(self, state: FloatArray, goal2: FloatArray) -> tuple[FloatArray, FloatArray]:
-        self._calls += 1
-        arcs = solve(state, goal2, self.K, self.config.arcs, seed=self.seed + self._calls)
+        arcs = solve(state, goal2, self.K, self.config.arcs, seed=self.seed)
         # no maneuver found: an empty plan (the expert holds, and tries again next step)
         return arcs.sign, np.where(arcs.ok[:, None], arcs.durations, 0.0)
 

@@ -1,4 +1,4 @@
-"""Bang-bang maneuvers by batched shooting on the arcs' durations: a cheap labeller for imitation.
+"""Bang-bang maneuvers by batched shooting on the arcs' durations: short maneuvers in milliseconds.
 
 A maneuver is ``arcs`` arcs of constant base acceleration ``+-level`` with alternating signs, the
 first of sign ``sign``, lasting ``durations (arcs,)`` [s] (an arc may be empty). From a start in the
@@ -12,7 +12,13 @@ converged one. Its residual is the final error, a penalty on speed above ``speed
 weight times the duration, so that the solutions it finds are short; a last few iterations without
 that weight polish the landing to ``tolerance``. It is a local method: it finds *short* maneuvers,
 upper bounds on the minimum time, not certified optima (:mod:`controllers.optimal.min_time`, on
-CasADi/IPOPT, is the reference solver: about 10 s a maneuver against some 50 ms here).
+CasADi/IPOPT, is the reference solver: about 10 s a maneuver against 60-100 ms here, in batches).
+Which local solution is kept depends on the random starts: two seeds agree on the first input of
+the maneuver from only 50-70% of the states of an expert's episodes (``docs/rl-baselines.md``).
+
+:func:`polish` re-fits given maneuvers, in continuous time or as the env applies them
+(:func:`sampled_inputs`: each period's input is the maneuver's average over it, integrated by the
+env's own integrator), which is how :class:`controllers.arc_expert.ArcExpert` lands to 1e-8.
 
 The base's motion is exact (``ddq1`` is the input); the elbow's equation
 (:func:`underactuated_env.dynamics.passive_acceleration_with`) is integrated by RK4 with
@@ -37,7 +43,8 @@ __all__ = ["ArcConfig", "Arcs", "advance", "final_state", "first_input", "polish
 
 @dataclass(frozen=True)
 class ArcConfig:
-    """Settings of :func:`solve` (chosen on problems from seeds 0-9, see ``training/arc_clone.py``)."""
+    """Settings of :func:`solve`, chosen on 200 random-goal problems (seed 0): four arcs at full level landed
+    half of them within the speed bound, six arcs with the speed penalty 84-88%."""
 
     arcs: int = 6
     level: float = 9.8
@@ -110,7 +117,9 @@ def _rollout(
 def final_state(
     state: ArrayLike, goal2: ArrayLike, sign: ArrayLike, durations: ArrayLike, K: float, cfg: ArcConfig | None = None
 ) -> FloatArray:
-    """Final errors ``(B, 4)`` (e1, e2 wrapped, dq1, dq2) of the maneuvers ``(sign, durations)`` from ``state (B, 4)``."""
+    """Final errors ``(B, 4)`` (e1, e2 wrapped, dq1, dq2) of maneuvers ``(sign, durations)`` from ``state (B, 4)``.
+
+    In continuous time, on the planning model (RK4, ``cfg.substeps`` steps an arc)."""
     cfg = cfg or ArcConfig()
     s = np.atleast_2d(np.asarray(state, dtype=np.float64))
     d = np.atleast_2d(np.asarray(durations, dtype=np.float64))

@@ -43,7 +43,7 @@ __all__ = ["MIN_SEEDS", "SUITES", "Suite", "committed_agents", "main", "policy_n
 MIN_SEEDS = 3
 """Training seeds a configuration needs to be on the leaderboard (its IQM and interval are over seeds)."""
 
-BASELINES = ("reference", "optimal", "paper", "zero", "random")
+BASELINES = ("reference", "optimal", "arcs", "paper", "zero", "random")
 GOAL_ENV_ID = "Underactuated2RGoal-v0"
 
 
