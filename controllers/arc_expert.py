@@ -1,11 +1,12 @@
 """A fast bang-bang expert on :mod:`controllers.arcs`: batched, stateful or stateless.
 
-Outside the hold radius the expert flies a short bang-bang maneuver to the goal at rest, planned by
-:func:`~controllers.arcs.solve`; each step it applies the plan's input averaged over the
+The expert flies a short bang-bang maneuver to the goal at rest, planned by
+:func:`~controllers.arcs.solve`, to its end; each step it applies the plan's input averaged over the
 period (what a zero-order hold can apply), then drops the elapsed time from the plan and re-fits its
 remaining arcs to the state actually reached (:func:`~controllers.arcs.polish`): a feedback on
 the switching times. A plan that no longer lands (error above ``replan_error``) is replaced by a fresh
-solve. Inside ``hold_radius`` (every error, angles in rad and speeds in rad/s) it holds the base with
+solve. With no maneuver under way, inside ``hold_radius`` (every error, angles in rad and speeds in
+rad/s) it holds the base with
 :func:`controllers.alignment.hold_input`; the elbow then keeps the momentum it arrived with, so the
 radius is also how far the expert lets the elbow drift before it flies another maneuver (the system is
 not small-time locally controllable: the shortest correction of even a 1e-3 error is a maneuver of
@@ -40,6 +41,10 @@ class ExpertConfig:
 
     arcs: ArcConfig = field(default_factory=ArcConfig)
     hold_radius: float = 0.01
+    hold_drift: float = 1e-6
+    """The expert holds only while the elbow's momentum ``|(1 + K cos q2) dq1 + dq2|`` [rad/s], which the
+    hold cannot change (:func:`controllers.alignment.hold_input`), is below this: it then drifts less than
+    2e-4 rad in 200 s. A landing with more flies another maneuver."""
     hold_gain: float = 0.4
     hold_settle_time: float = 0.25
     polish_iterations: int = 4
@@ -69,6 +74,8 @@ class ArcExpert:
         self.seed = seed
         self._sign: FloatArray | None = None
         self._durations: FloatArray | None = None
+        self.plan: tuple[FloatArray, FloatArray] | None = None
+        """``(sign (B,), durations (B, arcs))`` behind the last :meth:`inputs` call."""
 
     @classmethod
     def from_env(cls, env: Any, K: float | None = None, seed: int = 0) -> ArcExpert:
@@ -91,8 +98,10 @@ class ArcExpert:
         return np.clip(u, -self.u_max, self.u_max)
 
     def _near(self, state: FloatArray, goal2: FloatArray) -> NDArray[np.bool_]:
+        """Rows to hold: every error inside ``hold_radius`` and the elbow's momentum below ``hold_drift``."""
         e = np.abs(np.stack([state[:, 0], wrap_angle(state[:, 1] - goal2), state[:, 2], state[:, 3]], -1))
-        return e.max(-1) < self.config.hold_radius
+        momentum = np.abs((1.0 + self.K * np.cos(state[:, 1])) * state[:, 2] + state[:, 3])
+        return (e.max(-1) < self.config.hold_radius) & (momentum < self.config.hold_drift)
 
     def inputs(self, state: FloatArray, goal2: FloatArray, start: NDArray[np.bool_]) -> FloatArray:
         """This period's input ``(B,)`` [rad/s^2] from ``state (B, 4)``; ``start`` rows forget their plan."""
@@ -104,7 +113,7 @@ class ArcExpert:
         sign, d = self._sign.copy(), self._durations.copy()
         d[start] = 0.0
         near = self._near(state, goal2)
-        flying = (d.sum(-1) > 0) & ~near
+        flying = d.sum(-1) > 0  # a maneuver under way is flown to its end, even through the hold radius
         if flying.any():
             d_fit, err, _ = polish(
                 state[flying],
@@ -120,8 +129,8 @@ class ArcExpert:
         need = (d.sum(-1) <= 0) & ~near
         if need.any():
             sign[need], d[need] = self._fresh(state[need], goal2[need])
-        d[near] = 0.0
-        u = np.where(near, self._hold(state), first_input(sign, d, self.config.arcs.level, self.dt))
+        u = np.where(d.sum(-1) > 0, first_input(sign, d, self.config.arcs.level, self.dt), self._hold(state))
+        self.plan = (sign, d)  # the maneuvers this period's inputs came from (empty rows: holding)
         self._sign, self._durations = advance(sign, d, self.dt)
         return u
 

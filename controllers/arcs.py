@@ -204,7 +204,13 @@ def _levenberg_marquardt(
         r_shift = residual(shifted.reshape(-1, m), weight, m)[0].reshape(m, b, -1)
         J = ((r_shift - r[None]) / eps).transpose(1, 2, 0)
         JT = J.transpose(0, 2, 1)
-        step = -np.linalg.solve(JT @ J + lam[:, None, None] * eye, (JT @ r[..., None]))[..., 0]
+        with np.errstate(all="ignore"):
+            JTJ, g = JT @ J, JT @ r[..., None]
+            floor = 1e-10 * (1.0 + np.abs(np.trace(JTJ, axis1=1, axis2=2)))  # keeps A invertible in floating point
+            A = JTJ + (lam + floor)[:, None, None] * eye
+        bad = ~(np.isfinite(A).all((1, 2)) & np.isfinite(g).all((1, 2)))  # a rollout that blew up: no step from it
+        A[bad], g[bad] = eye[0], 0.0
+        step = -np.linalg.solve(A, g)[..., 0]
         trial = np.maximum(d + np.clip(step, -0.3, 0.3), 0.0)
         r_new, errors_new, peak_new = residual(trial, weight, 1)
         norm_new = (r_new * r_new).sum(-1)

@@ -13,7 +13,7 @@ from scipy.integrate import solve_ivp
 import underactuated_env  # noqa: F401  (registers the envs)
 from controllers.arc_expert import ArcExpert, ExpertConfig, goal_frame
 from controllers.arcs import ArcConfig, advance, final_state, first_input, polish, sampled_inputs, solve
-from underactuated_env import dynamics, integrator
+from underactuated_env import dynamics
 from underactuated_env.dynamics import wrap_angle
 
 K, DT = 0.5, 0.025
@@ -21,7 +21,7 @@ PAPER_START = np.array([[0.0, math.pi / 8, 0.0, 0.23]])
 PAPER_GOAL2 = np.array([math.pi / 4])
 
 
-def _dop853(start: np.ndarray, sign: float, durations: np.ndarray, level: float) -> np.ndarray:
+def _dop853_arcs(start: np.ndarray, sign: float, durations: np.ndarray, level: float) -> np.ndarray:
     """The bang-bang maneuver integrated arc by arc by DOP853 at 1e-12 (an independent integrator)."""
     x = np.asarray(start, dtype=float)
     for k, d in enumerate(durations):
@@ -60,7 +60,7 @@ def test_continuous_rollout_converges_to_dop853_at_fourth_order() -> None:
     rng = np.random.default_rng(0)
     start = np.array([0.3, -1.2, 0.4, -0.2])
     durations = rng.uniform(0.1, 0.6, 6)
-    x = _dop853(start, 1.0, durations, ArcConfig().level)
+    x = _dop853_arcs(start, 1.0, durations, ArcConfig().level)
     expected = np.array([wrap_angle(x[0]), wrap_angle(x[1]), x[2], x[3]])
     miss = []
     for n in (10, 20, 40):
@@ -70,15 +70,31 @@ def test_continuous_rollout_converges_to_dop853_at_fourth_order() -> None:
     assert 10 < miss[0] / miss[1] < 24 and 10 < miss[1] / miss[2] < 24  # RK4: 16x per halving
 
 
-def test_solved_maneuvers_land_on_dop853(solved, random_problems) -> None:  # type: ignore[no-untyped-def]
+def test_solved_maneuvers_refitted_on_the_grid_land_on_dop853(solved, random_problems) -> None:  # type: ignore[no-untyped-def]
+    """The planned maneuvers, re-fitted as the env applies them and replayed period by period on DOP853
+    (an independent integrator), land on the goal at rest."""
     start, goal2 = random_problems
     assert solved.ok.sum() >= 6  # a local method: most random problems, not all
-    for i in np.flatnonzero(solved.ok):
-        x = _dop853(start[i], solved.sign[i], solved.durations[i], ArcConfig().level)
-        miss = [wrap_angle(x[0]), wrap_angle(x[1] - goal2[i]), x[2], x[3]]
-        assert np.abs(miss).max() < 1e-2  # the plan: RK4, 10 steps an arc (the fit on the grid lands, below)
-        assert 0.5 < solved.T[i] < 8.0
-    assert np.all(np.isinf(solved.T[~solved.ok]))
+    assert np.all(np.isinf(solved.T[~solved.ok])) and np.all((solved.T[solved.ok] > 0.5) & (solved.T[solved.ok] < 8))
+    rows = np.flatnonzero(solved.ok)
+    d, err, _ = polish(start[rows], goal2[rows], solved.sign[rows], solved.durations[rows], K, ArcConfig(), 8, dt=DT)
+    assert np.all(err < 1e-7)
+    steps = int(np.ceil(d.sum(-1).max() / DT)) + 2
+    u = sampled_inputs(solved.sign[rows], d, ArcConfig().level, DT, steps)
+    for i, row in enumerate(rows):
+        x = start[row].copy()
+        for j in range(steps):
+            sol = solve_ivp(
+                lambda t, y, uj=u[i, j]: dynamics.reduced_rhs(y, uj, K),
+                (0.0, DT),
+                x,
+                method="DOP853",
+                rtol=1e-12,
+                atol=1e-12,
+            )
+            x = sol.y[:, -1]
+        miss = [wrap_angle(x[0]), wrap_angle(x[1] - goal2[row]), x[2], x[3]]
+        assert np.abs(miss).max() < 1e-6
 
 
 def test_paper_case_takes_about_the_minimum_time() -> None:
@@ -109,21 +125,6 @@ def test_advance_shifts_the_plan_by_one_period() -> None:
     assert np.allclose(later.sum(-1), np.maximum(durations.sum(-1) - DT, 0.0))
     u = sampled_inputs(sign, durations, 9.8, DT, 20)
     assert np.allclose(sampled_inputs(later_sign, later, 9.8, DT, 19), u[:, 1:], atol=1e-9)
-
-
-def test_sampled_fit_lands_as_the_env_applies_it(solved, random_problems) -> None:  # type: ignore[no-untyped-def]
-    """After a fit on the grid, replaying the period averages on the env's integrator lands on the goal."""
-    start, goal2 = random_problems
-    rows = np.flatnonzero(solved.ok)[:3]
-    d, err, _ = polish(start[rows], goal2[rows], solved.sign[rows], solved.durations[rows], K, ArcConfig(), 8, dt=DT)
-    steps = int(np.ceil(d.sum(-1).max() / DT)) + 2
-    u = sampled_inputs(solved.sign[rows], d, ArcConfig().level, DT, steps)
-    x = start[rows].copy()
-    for j in range(steps):
-        x = integrator.step(x, u[:, j], K, DT)
-    miss = np.stack([wrap_angle(x[:, 0]), wrap_angle(x[:, 1] - goal2[rows]), x[:, 2], x[:, 3]], -1)
-    assert np.abs(miss).max(-1).max() < 1e-6
-    assert np.all(err < 1e-6)
 
 
 def test_bad_input_is_refused() -> None:
@@ -169,8 +170,13 @@ def test_expert_settles_and_holds_at_1e_3() -> None:
     assert np.all(worst_late < 1e-3)
 
 
-def test_hold_inside_the_radius() -> None:
-    expert = ArcExpert(K, DT, 10.0, ExpertConfig(hold_radius=0.01))
-    state = np.array([[0.004, 1.0, 0.002, 0.0]])
-    u = expert.inputs(state, np.array([1.0]), np.array([True]))
-    assert u[0] == pytest.approx(-0.4 / DT * (0.002 + 0.004 / 0.25))
+def test_holds_inside_the_radius_only_without_elbow_momentum() -> None:
+    expert = ArcExpert(K, DT, 10.0, ExpertConfig(hold_radius=0.01, hold_drift=1e-6))
+    q2, dq1 = 1.0, 0.002
+    still = np.array([[0.004, q2, dq1, -(1 + K * math.cos(q2)) * dq1]])  # momentum (1 + K cos q2) dq1 + dq2 = 0
+    u = expert.inputs(still, np.array([q2]), np.array([True]))
+    assert u[0] == pytest.approx(-0.4 / DT * (dq1 + 0.004 / 0.25))
+    assert expert.plan is not None and expert.plan[1].sum() == 0.0  # no maneuver
+    drifting = still + np.array([[0.0, 0.0, 0.0, 1e-4]])  # the hold could not stop this elbow: fly again
+    expert.inputs(drifting, np.array([q2]), np.array([True]))
+    assert expert.plan[1].sum() > 0.5
