@@ -18,7 +18,8 @@ several maneuvers. Here the network names one maneuver, and its labels are made 
 2. **Rounds** (``--rounds``): the current network flies ``--round-episodes`` episodes; each visited
    state (every ``--label-every`` steps) and each demonstration state is labelled by re-fitting the
    network's *own* maneuver from that state (:func:`controllers.arcs.polish`); where that does not land,
-   a fresh solve labels a subsample (``--fresh``). The network is trained again on everything: its
+   a demonstration state keeps the expert's label and a fresh solve labels a subsample of the others
+   (``--fresh``). The network is trained again on everything: its
    targets are the solutions nearest to what it already says, so they vary smoothly with the state.
 
 Sign by cross-entropy, durations (of the labelled sign's head) by mean squared error [s].
@@ -170,14 +171,24 @@ def demonstrations(cfg: PlanNetConfig, rng: np.random.Generator) -> tuple[FloatA
 
 
 def relabel(
-    net: Any, x: FloatArray, g2: FloatArray, cfg: PlanNetConfig, arcs: ArcConfig, fresh: int, rng: np.random.Generator
+    net: Any,
+    data: tuple[FloatArray, ...],
+    cfg: PlanNetConfig,
+    arcs: ArcConfig,
+    fresh: int,
+    rng: np.random.Generator,
 ) -> tuple[FloatArray, ...]:
-    """Labels for ``x``: the network's own maneuver re-fitted; where that fails, fresh solves for ``fresh`` of them."""
+    """Labels for the states of ``data = (x, g2, sign, durations, labelled)``: the network's own maneuver
+    re-fitted where that lands (within 1e-4 on the planning model); else the label the state had (a
+    demonstration's, ``labelled`` True), else a fresh solve for up to ``fresh`` of the rest (others dropped).
+    Returns ``(x, g2, sign, durations)`` of the labelled states."""
+    x, g2, sign0, d0, labelled = data
     sign, d = predict_plan(net, x, g2, arcs.arcs)
     d_fit, err, peak = polish(x, g2, sign, d, K_DEFAULT, arcs, cfg.polish_iterations)
-    ok = (err < 1e-6) & (peak < arcs.speed_limit)
-    out = [(x[ok], g2[ok], sign[ok], d_fit[ok])]
-    failed = np.flatnonzero(~ok)
+    ok = (err < 1e-4) & (peak < arcs.speed_limit)
+    keep = ~ok & labelled
+    out = [(x[ok], g2[ok], sign[ok], d_fit[ok]), (x[keep], g2[keep], sign0[keep], d0[keep])]
+    failed = np.flatnonzero(~ok & ~labelled)
     if len(failed) and fresh:
         pick = rng.choice(failed, size=min(fresh, len(failed)), replace=False)
         new = solve(x[pick], g2[pick], K_DEFAULT, arcs, seed=cfg.seed)
@@ -243,17 +254,18 @@ def train(cfg: PlanNetConfig, log: Callable[[str], None] | None = print) -> tupl
     net = _network(cfg, arcs.arcs)
     loss = _fit(net, demo, cfg, cfg.epochs, arcs.arcs, cfg.seed)
     history = [{"round": 0.0, "rows": float(len(demo[0])), "loss": loss, "seconds": time.perf_counter() - t0}]
-    visited_x, visited_g = demo[0], demo[1]
+    pool = (*demo, np.ones(len(demo[0]), dtype=bool))  # every state so far, with its label where it has one
     for r in range(1, cfg.rounds + 1):
         fx, fg, landed = _fly(net, cfg, arcs, rng)
-        visited_x, visited_g = np.concatenate([visited_x, fx]), np.concatenate([visited_g, fg])
-        data = relabel(net, visited_x, visited_g, cfg, arcs, cfg.fresh, rng)
+        unlabelled = (fx, fg, np.ones(len(fx)), np.zeros((len(fx), arcs.arcs)), np.zeros(len(fx), dtype=bool))
+        pool = tuple(np.concatenate([a, b]) for a, b in zip(pool, unlabelled, strict=True))
+        data = relabel(net, pool, cfg, arcs, cfg.fresh, rng)
         loss = _fit(net, data, cfg, max(1, cfg.epochs // 2), arcs.arcs, cfg.seed + r)
         history.append(
             {
                 "round": float(r),
                 "rows": float(len(data[0])),
-                "states": float(len(visited_x)),
+                "states": float(len(pool[0])),
                 "loss": loss,
                 "within_0.05_after_flight": float(landed[0]),
                 "seconds": time.perf_counter() - t0,
@@ -278,11 +290,13 @@ def load(path: Path, env: Any) -> PlanNetPolicy:
     base = env.unwrapped
     if (base.K, base.dt, base.u_max) != (K_DEFAULT, DT, U_MAX):
         raise ValueError(
-            f"a plan net is trained for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; got the env's {base.K}, {base.dt}, {base.u_max}"
+            f"a plan net is trained for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; "
+            f"the env has {base.K}, {base.dt}, {base.u_max}"
         )
     try:
         config = yaml.safe_load(config_path.read_text())
-        cfg = PlanNetConfig(**{k: (tuple(v) if k == "net" else v) for k, v in config["run"].items()})
+        run: dict[str, Any] = dict(config["run"])
+        cfg = PlanNetConfig(**(run | {"net": tuple(run["net"])}))
         net = _network(cfg, ArcConfig().arcs)
         net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
     except Exception as err:  # a corrupt or foreign file
@@ -303,6 +317,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=PlanNetConfig.rounds)
     parser.add_argument("--round-episodes", type=int, default=PlanNetConfig.round_episodes)
     parser.add_argument("--epochs", type=int, default=PlanNetConfig.epochs)
+    parser.add_argument("--horizon", type=float, default=PlanNetConfig.horizon, help="episode length [s]")
+    parser.add_argument("--fresh", type=int, default=PlanNetConfig.fresh, help="fresh solves per round")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
     args = parser.parse_args(argv)
     try:
@@ -312,6 +328,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         cli.count("--episodes", args.episodes, 10**6)
         cli.count("--round-episodes", args.round_episodes, 10**6)
         cli.count("--epochs", args.epochs, 10**5)
+        cli.positive("--horizon", args.horizon)
+        if not 0 <= args.fresh <= 10**6:
+            raise ValueError(f"--fresh must be an int in [0, 1000000], got {args.fresh}")
         cli.count("--threads", args.threads, 256)
         if not 0 <= args.rounds <= 1000:
             raise ValueError(f"--rounds must be an int in [0, 1000], got {args.rounds}")
@@ -324,6 +343,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             rounds=args.rounds,
             round_episodes=args.round_episodes,
             epochs=args.epochs,
+            horizon=args.horizon,
+            fresh=args.fresh,
         )
         net, history = train(cfg)
         args.out.mkdir(parents=True, exist_ok=True)
