@@ -338,7 +338,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--dagger-rounds", type=int, default=0, help="DAgger rounds after cloning (needs --expert); 0: none"
     )
     parser.add_argument(
-        "--expert", default=None, help="DAgger's labeller: reference, paper or optimal, asked afresh at every state"
+        "--expert",
+        default=None,
+        help="DAgger's labeller: reference, paper, optimal or arcs, asked afresh at every state",
     )
     parser.add_argument("--dagger-episodes", type=int, default=10, help="learner episodes labelled per round")
     parser.add_argument("--dagger-horizon", type=float, default=30.0, help="their length [s]")
@@ -358,7 +360,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.dagger_rounds < 0 or args.dagger_rounds > 1000:
             raise ValueError(f"--dagger-rounds must be an int in [0, 1000], got {args.dagger_rounds}")
         if args.dagger_rounds and args.expert not in MODEL_BASED:
-            raise ValueError(f"--dagger-rounds needs --expert reference, paper or optimal, got {args.expert!r}")
+            raise ValueError(f"--dagger-rounds needs --expert reference, paper, optimal or arcs, got {args.expert!r}")
         cli.count("--dagger-episodes", args.dagger_episodes, 100_000)
         cli.positive("--dagger-horizon", args.dagger_horizon)
         cfg = BCConfig(

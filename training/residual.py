@@ -74,7 +74,7 @@ def parse_residual(value: str) -> dict[str, Any]:
     """
     expert, *numbers = value.split(":")
     if expert not in MODEL_BASED:
-        raise ValueError(f"--residual expert must be reference, paper or optimal, got {expert!r}")
+        raise ValueError(f"--residual expert must be reference, paper, optimal or arcs, got {expert!r}")
     if len(numbers) > 2:
         raise ValueError(f"--residual must be EXPERT[:SCALE[:PENALTY]], got {value!r}")
     try:

@@ -413,7 +413,7 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         metavar="EXPERT[:SCALE[:PENALTY]]",
         help="residual RL: the agent adds SCALE (default 0.1) times its action to the expert's "
-        "(reference, paper or optimal), which runs with it, paying PENALTY (default 1) times its squared "
+        "(reference, paper, optimal or arcs), which runs with it, paying PENALTY (default 1) times its squared "
         "action per step (training.residual); EXPERT[:SCALE[:PENALTY]]",
     )
     parser.add_argument(
