@@ -45,6 +45,9 @@ class ExpertConfig:
     """The expert holds only while the elbow's momentum ``|(1 + K cos q2) dq1 + dq2|`` [rad/s], which the
     hold cannot change (:func:`controllers.alignment.hold_input`), is below this: it then drifts less than
     2e-4 rad in 200 s. A landing with more flies another maneuver."""
+    max_refly: int = 2
+    """Maneuvers flown in a row from inside the radius for the momentum alone; then it holds anyway (an input
+    error it is not told of would otherwise keep it flying)."""
     hold_gain: float = 0.4
     hold_settle_time: float = 0.25
     polish_iterations: int = 4
@@ -74,6 +77,7 @@ class ArcExpert:
         self.seed = seed
         self._sign: FloatArray | None = None
         self._durations: FloatArray | None = None
+        self._refly = np.zeros(0, dtype=np.int64)
         self.plan: tuple[FloatArray, FloatArray] | None = None
         """``(sign (B,), durations (B, arcs))`` behind the last :meth:`inputs` call."""
 
@@ -97,22 +101,31 @@ class ArcExpert:
         u = -c.hold_gain / self.dt * (state[:, 2] + state[:, 0] / c.hold_settle_time)
         return np.clip(u, -self.u_max, self.u_max)
 
-    def _near(self, state: FloatArray, goal2: FloatArray) -> NDArray[np.bool_]:
-        """Rows to hold: every error inside ``hold_radius`` and the elbow's momentum below ``hold_drift``."""
+    def _inside(self, state: FloatArray, goal2: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
+        """Rows with every error inside ``hold_radius``, and rows whose elbow momentum is below ``hold_drift``."""
         e = np.abs(np.stack([state[:, 0], wrap_angle(state[:, 1] - goal2), state[:, 2], state[:, 3]], -1))
         momentum = np.abs((1.0 + self.K * np.cos(state[:, 1])) * state[:, 2] + state[:, 3])
-        return (e.max(-1) < self.config.hold_radius) & (momentum < self.config.hold_drift)
+        return e.max(-1) < self.config.hold_radius, momentum < self.config.hold_drift
+
+    def _near(self, state: FloatArray, goal2: FloatArray) -> NDArray[np.bool_]:
+        """Rows to hold, for a state met afresh: inside the radius and without elbow momentum."""
+        inside, still = self._inside(state, goal2)
+        return inside & still
 
     def inputs(self, state: FloatArray, goal2: FloatArray, start: NDArray[np.bool_]) -> FloatArray:
         """This period's input ``(B,)`` [rad/s^2] from ``state (B, 4)``; ``start`` rows forget their plan."""
         b = len(state)
         if self._sign is None or len(self._sign) != b:
             self._sign, self._durations = np.ones(b), np.zeros((b, self.config.arcs.arcs))
+            self._refly = np.zeros(b, dtype=np.int64)
             start = np.ones(b, dtype=bool)
         assert self._durations is not None
         sign, d = self._sign.copy(), self._durations.copy()
         d[start] = 0.0
-        near = self._near(state, goal2)
+        self._refly[start] = 0
+        inside, still = self._inside(state, goal2)
+        # inside the radius it holds unless the elbow still moves; then it flies again, at most max_refly times
+        near = inside & (still | (self._refly >= self.config.max_refly))
         flying = d.sum(-1) > 0  # a maneuver under way is flown to its end, even through the hold radius
         if flying.any():
             d_fit, err, _ = polish(
@@ -129,6 +142,7 @@ class ArcExpert:
         need = (d.sum(-1) <= 0) & ~near
         if need.any():
             sign[need], d[need] = self._fresh(state[need], goal2[need])
+        self._refly = np.where(need & inside, self._refly + 1, np.where(inside, self._refly, 0))
         u = np.where(d.sum(-1) > 0, first_input(sign, d, self.config.arcs.level, self.dt), self._hold(state))
         self.plan = (sign, d)  # the maneuvers this period's inputs came from (empty rows: holding)
         self._sign, self._durations = advance(sign, d, self.dt)

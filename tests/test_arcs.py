@@ -193,3 +193,12 @@ def test_label_consistency_command(tmp_path, capsys) -> None:  # type: ignore[no
     assert 0.0 <= same["first_agrees_with_taken"] <= 1.0
     assert label_consistency.main(["--dataset", str(tmp_path / "nowhere"), "--states", "5"]) == 2
     assert "not a dataset folder" in capsys.readouterr().err
+
+
+def test_max_refly_bounds_the_maneuvers_flown_for_momentum_alone() -> None:
+    q2, dq1 = 1.0, 0.002
+    drifting = np.array([[0.004, q2, dq1, -(1 + K * math.cos(q2)) * dq1 + 1e-4]])
+    never = ArcExpert(K, DT, 10.0, ExpertConfig(hold_radius=0.01, hold_drift=1e-6, max_refly=0))
+    u = never.inputs(drifting, np.array([q2]), np.array([True]))
+    assert never.plan is not None and never.plan[1].sum() == 0.0  # holds at once
+    assert u[0] == pytest.approx(-0.4 / DT * (dq1 + 0.004 / 0.25))
