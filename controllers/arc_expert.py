@@ -142,7 +142,8 @@ class ArcExpert:
         need = (d.sum(-1) <= 0) & ~near
         if need.any():
             sign[need], d[need] = self._fresh(state[need], goal2[need])
-        self._refly = np.where(need & inside, self._refly + 1, np.where(inside, self._refly, 0))
+        # counts maneuvers begun from inside the radius; one begun from outside starts the count again
+        self._refly = np.where(need, np.where(inside, self._refly + 1, 0), self._refly)
         u = np.where(d.sum(-1) > 0, first_input(sign, d, self.config.arcs.level, self.dt), self._hold(state))
         self.plan = (sign, d)  # the maneuvers this period's inputs came from (empty rows: holding)
         self._sign, self._durations = advance(sign, d, self.dt)

@@ -13,7 +13,7 @@ from scipy.integrate import solve_ivp
 import underactuated_env  # noqa: F401  (registers the envs)
 from controllers.arc_expert import ArcExpert, ExpertConfig, goal_frame
 from controllers.arcs import ArcConfig, advance, final_state, first_input, polish, sampled_inputs, solve
-from underactuated_env import dynamics
+from underactuated_env import dynamics, integrator
 from underactuated_env.dynamics import wrap_angle
 
 K, DT = 0.5, 0.025
@@ -202,3 +202,22 @@ def test_max_refly_bounds_the_maneuvers_flown_for_momentum_alone() -> None:
     u = never.inputs(drifting, np.array([q2]), np.array([True]))
     assert never.plan is not None and never.plan[1].sum() == 0.0  # holds at once
     assert u[0] == pytest.approx(-0.4 / DT * (dq1 + 0.004 / 0.25))
+
+
+@pytest.mark.slow
+def test_under_an_input_bias_it_stops_reflying_and_holds() -> None:
+    """A small constant input error keeps the elbow moving after every landing; the expert flies at most
+    max_refly maneuvers from inside the radius for that, then holds near the goal."""
+    expert = ArcExpert(K, DT, 10.0, ExpertConfig(max_refly=1))
+    x, g2 = np.array([[0.004, 1.0, 0.0, 1e-4]]), np.array([1.0])
+    begun, flying_before, start = 0, False, np.array([True])
+    for _ in range(600):  # 15 s
+        u = expert.inputs(x, g2, start)
+        start[:] = False
+        assert expert.plan is not None
+        flying = bool(expert.plan[1].sum() > 0)
+        begun += flying and not flying_before
+        flying_before = flying
+        x = integrator.step(x, u + 0.005, np.array([K]), DT)
+    assert 1 <= begun <= 2  # the first maneuver (for the momentum) and at most one more
+    assert not flying and np.abs([x[0, 0], x[0, 1] - g2[0]]).max() < 0.01
