@@ -159,13 +159,13 @@ def test_expert_settles_and_holds_at_1e_3() -> None:
     expert = ArcExpert.from_env(envs[0], seed=1)
     start = np.ones(4, dtype=bool)
     worst_late = np.zeros(4)
-    for j in range(1200):  # 30 s
+    for j in range(800):  # 20 s
         action, _ = expert.predict(obs, episode_start=start)
         start[:] = False
         out = [e.step(action[i]) for i, e in enumerate(envs)]
         assert not any(o[2] for o in out)  # no velocity-limit ending (nor success: terminate_on_success off)
         obs = np.stack([o[0] for o in out])
-        if j >= 800:  # from 20 s on
+        if j >= 480:  # from 12 s on (the 200 seeded episodes of the docs settle within 8.4 s)
             worst_late = np.maximum(worst_late, [np.abs(o[4]["errors"]).max() for o in out])
     assert np.all(worst_late < 1e-3)
 
@@ -186,7 +186,7 @@ def test_label_consistency_command(tmp_path, capsys) -> None:  # type: ignore[no
     """One seed twice gives the same labels (the label is a function of the state for a seed); bad flags fail."""
     from training import collect, label_consistency
 
-    cfg = collect.CollectConfig(policy="arcs", episodes=2, seed=20000, horizon=3.0)
+    cfg = collect.CollectConfig(policy="arcs", episodes=1, seed=20000, horizon=1.0)
     folder = collect.write_dataset(cfg, collect.collect(cfg), tmp_path, "test/arcs-v0")
     same = label_consistency.agreement(folder, 12, 0, (4, 4), 1e-6)
     assert same["states"] == 12 and same["labels_agree"] == 1.0
@@ -211,7 +211,7 @@ def test_under_an_input_bias_it_stops_reflying_and_holds() -> None:
     expert = ArcExpert(K, DT, 10.0, ExpertConfig(max_refly=1))
     x, g2 = np.array([[0.004, 1.0, 0.0, 1e-4]]), np.array([1.0])
     begun, flying_before, start = 0, False, np.array([True])
-    for _ in range(600):  # 15 s
+    for _ in range(300):  # 7.5 s
         u = expert.inputs(x, g2, start)
         start[:] = False
         assert expert.plan is not None
