@@ -160,11 +160,7 @@ class ArcExpert:
         return (u / self.u_max).astype(np.float32).reshape(-1, 1)
 
     def predict(
-        self,
-        observation: Any,
-        state: Any = None,
-        episode_start: Any = None,
-        deterministic: bool = False,
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
     ) -> tuple[NDArray[np.float32], Any]:
         obs = np.asarray(observation, dtype=np.float64)
         single = obs.ndim == 1
