@@ -9,8 +9,8 @@ solve. With no maneuver under way, inside ``hold_radius`` (every error, angles i
 rad/s) it holds the base with
 :func:`controllers.alignment.hold_input`; the elbow then keeps the momentum it arrived with, so the
 radius is also how far the expert lets the elbow drift before it flies another maneuver (the system is
-not small-time locally controllable: the shortest correction of even a 1e-3 error is a maneuver of
-about 1.4 s, see ``docs/rl-baselines.md``).
+not small-time locally controllable: a small error may take a maneuver of seconds to correct, as a
+large one does).
 
 :meth:`ArcExpert.label` is the stateless form that DAgger needs: a fresh solve from every state (no
 plan survives from an earlier call), the first period's input of the shortest maneuver found.

@@ -12,9 +12,9 @@ converged one. Its residual is the final error, a penalty on speed above ``speed
 weight times the duration, so that the solutions it finds are short; a last few iterations without
 that weight polish the landing to ``tolerance``. It is a local method: it finds *short* maneuvers,
 upper bounds on the minimum time, not certified optima (:mod:`controllers.optimal.min_time`, on
-CasADi/IPOPT, is the reference solver: about 10 s a maneuver against 60-100 ms here, in batches).
+CasADi/IPOPT, is the reference solver: about 10 s a maneuver against about 0.1 s here, in batches).
 Which local solution is kept depends on the random starts: two seeds agree on the first input of
-the maneuver from only 50-70% of the states of an expert's episodes (``docs/rl-baselines.md``).
+the maneuver from 62.5% of 200 states of the expert's episodes (``python -m training.label_consistency``).
 
 :func:`polish` re-fits given maneuvers, in continuous time or as the env applies them
 (:func:`sampled_inputs`: each period's input is the maneuver's average over it, integrated by the
@@ -43,8 +43,8 @@ __all__ = ["ArcConfig", "Arcs", "advance", "final_state", "first_input", "polish
 
 @dataclass(frozen=True)
 class ArcConfig:
-    """Settings of :func:`solve`, chosen on 200 random-goal problems (seed 0): four arcs at full level landed
-    half of them within the speed bound, six arcs with the speed penalty 84-88%."""
+    """Settings of :func:`solve`, chosen by trial on random-goal problems, not tuned: with four arcs many
+    problems had no maneuver within the speed bound; six arcs and the speed penalty find one for most."""
 
     arcs: int = 6
     level: float = 9.8

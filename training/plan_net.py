@@ -10,7 +10,7 @@ period's average input: no solver, no expert and no model at run time, only the 
 
 Why a maneuver and not the action: the bang-bang expert's action jumps at every switch and depends on
 which of many local solutions it is flying (two seeds of its restarts agree on the first input from only
-50-70% of the states, ``python -m training.label_consistency``), so cloning the action fits an average of
+62.5% of 200 states, ``python -m training.label_consistency``), so cloning the action fits an average of
 several maneuvers. Here the network names one maneuver, and its labels are made consistent with it:
 
 1. **Demonstrations**: the stateful :class:`~controllers.arc_expert.ArcExpert` flown on ``--episodes``
