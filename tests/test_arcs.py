@@ -4,6 +4,7 @@ checked on DOP853 and on the env's integrator, the zero-order-hold inputs, and t
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -145,7 +146,7 @@ def test_label_is_a_function_of_the_observation() -> None:
     assert np.array_equal(expert.label(obs), first)
     assert np.abs(first).max() <= 1.0
     state, goal2 = goal_frame(obs[-1])
-    base = env.unwrapped  # last reset: seed 2
+    base: Any = env.unwrapped  # last reset: seed 2
     assert state[0, 0] == pytest.approx(wrap_angle(base.state[0] - base.goal[0]), abs=1e-6)
     assert np.allclose(state[0, 1:], base.state[1:], atol=1e-5)
     assert goal2[0] == pytest.approx(base.goal[1], abs=1e-6)

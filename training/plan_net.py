@@ -182,7 +182,8 @@ def relabel(
     re-fitted where that lands (within 1e-4 on the planning model); else the label the state had (a
     demonstration's, ``labelled`` True), else a fresh solve for up to ``fresh`` of the rest (others dropped).
     Returns ``(x, g2, sign, durations)`` of the labelled states."""
-    x, g2, sign0, d0, labelled = data
+    x, g2, sign0, d0 = data[:4]
+    labelled = np.asarray(data[4], dtype=bool)
     sign, d = predict_plan(net, x, g2, arcs.arcs)
     d_fit, err, peak = polish(x, g2, sign, d, K_DEFAULT, arcs, cfg.polish_iterations)
     ok = (err < 1e-4) & (peak < arcs.speed_limit)
