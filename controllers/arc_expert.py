@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from controllers.alignment import hold_input
 from controllers.arcs import ArcConfig, advance, first_input, polish, solve
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.task import obs_to_state
@@ -97,9 +98,10 @@ class ArcExpert:
         return arcs.sign, np.where(arcs.ok[:, None], arcs.durations, 0.0)
 
     def _hold(self, state: FloatArray) -> FloatArray:
+        """:func:`controllers.alignment.hold_input` on every row ``(B,)`` [rad/s^2]."""
         c = self.config
-        u = -c.hold_gain / self.dt * (state[:, 2] + state[:, 0] / c.hold_settle_time)
-        return np.clip(u, -self.u_max, self.u_max)
+        rows = zip(state[:, 0], state[:, 2], strict=True)
+        return np.array([hold_input(e, v, self.dt, self.u_max, c.hold_gain, c.hold_settle_time) for e, v in rows])
 
     def _inside(self, state: FloatArray, goal2: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
         """Rows with every error inside ``hold_radius``, and rows whose elbow momentum is below ``hold_drift``."""

@@ -45,13 +45,15 @@ from controllers.arc_expert import ArcExpert, goal_frame
 from controllers.arcs import ArcConfig, first_input, polish, solve
 from underactuated_env import integrator
 from underactuated_env.dynamics import wrap_angle
+from underactuated_env.env import DEFAULT_DT, DEFAULT_U_MAX
 from underactuated_env.io import atomic_path, atomic_write_text
+from underactuated_env.params import DEFAULT_K
 
 FloatArray = NDArray[np.float64]
 
 __all__ = ["PlanNetConfig", "PlanNetPolicy", "features", "load", "main", "train"]
 
-K_DEFAULT, DT, U_MAX = 0.5, 0.025, 10.0
+K_DEFAULT, DT, U_MAX = DEFAULT_K, DEFAULT_DT, DEFAULT_U_MAX  # the arm the planner is trained for
 
 
 @dataclass(frozen=True)
