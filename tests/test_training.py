@@ -215,3 +215,60 @@ def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_p
     assert row.startswith(f"| {SUITES[0].name} | `ppo-tiny` | 3 | ")
     assert row.endswith("| 90% [70%, 100%] | 70% [50%, 90%] | 50% [40%, 70%] | 50% [20%, 90%] |")
     assert main([*args, "--seeds", "1", "1"]) == 2  # repeated seeds are refused
+
+
+def test_native_vector_env_training_shows_the_wrapper_and_reloads(tmp_path: Path) -> None:
+    """``--vec-env native``: one native vector env behind the wrapper's transform; the saved model then acts
+    through the harness on plain single envs as SB3's own load of it does."""
+    from underactuated_env.wrappers import GoalRelativeObservation, goal_relative
+
+    out = tmp_path / "native"
+    args = ["--algo", "ppo", "--total-timesteps", "1024", "--seed", "1", "--n-envs", "16", "--vec-env", "native"]
+    args += ["--out", str(out), "--eval-freq", "512", "--eval-episodes", "1", "--no-progress-bar"]
+    args += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeObservation"]
+    args += ["--env-kwargs", "max_episode_steps=20", "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
+    assert main(args) == 0
+    config = yaml.safe_load((out / "config.yaml").read_text())
+    assert config["vec_env"] == "native" and config["n_envs"] == 16
+    model = PPO.load(out / "model.zip", device="cpu")
+    assert model.num_timesteps == 1024 and model.observation_space.shape == (9,)
+    env = gym.make("Underactuated2R-v0")
+    obs = np.stack([env.reset(seed=s)[0] for s in range(4)])
+    x = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: GoalRelativeObservation(env)]))
+    expected, _ = model.predict(x.normalize_obs(goal_relative(obs)), deterministic=True)
+    actions, _ = load_policy(f"ppo:{out / 'model.zip'}", env).predict(obs, deterministic=True)
+    np.testing.assert_allclose(actions, expected, rtol=0, atol=1e-6)
+
+
+def test_native_training_env_transforms_every_observation_and_monitors_episodes() -> None:
+    from training.vec_env import NativeVecEnv, native_training_env
+    from underactuated_env.wrappers import GoalRelativeObservation, goal_relative
+
+    kwargs = {"max_episode_steps": 3, "init_velocity_range": 0.1}
+    venv = native_training_env(4, 7, kwargs, GoalRelativeObservation)
+    plain = NativeVecEnv(4, seed=7, max_episode_steps=3, init_velocity_range=0.1)
+    assert venv.observation_space.shape == (9,) and kwargs == {"max_episode_steps": 3, "init_velocity_range": 0.1}
+    np.testing.assert_array_equal(venv.reset(), goal_relative(plain.reset()))
+    actions = np.random.default_rng(0).uniform(-1, 1, (3, 4, 1)).astype(np.float32)
+    for k, a in enumerate(actions):
+        obs, rewards, dones, infos = venv.step(a)
+        p_obs, p_rewards, p_dones, p_infos = plain.step(a)
+        np.testing.assert_array_equal(dones, p_dones)
+        np.testing.assert_array_equal(obs, goal_relative(p_obs))
+        np.testing.assert_array_equal(rewards, p_rewards)
+        if k == 2:  # the time limit: every sub-env ends, with its episode's return and length
+            assert dones.all()
+            for info, p_info in zip(infos, p_infos, strict=True):
+                assert info["episode"]["l"] == 3
+                shown = goal_relative(p_info["terminal_observation"])
+                np.testing.assert_array_equal(info["terminal_observation"], shown)
+    assert venv.get_attr("init_velocity_range") == [0.1] * 4
+
+
+def test_native_vector_env_refuses_what_it_cannot_simulate(tmp_path: Path, capsys) -> None:  # type: ignore[no-untyped-def]
+    base = ["--algo", "ppo", "--total-timesteps", "64", "--vec-env", "native", "--out", str(tmp_path / "x")]
+    assert main([*base, "--env-id", "Underactuated2RPaper-v0"]) == 2
+    assert "--vec-env native" in capsys.readouterr().err
+    assert main([*base, "--disturbance-mix", "robustness"]) == 2
+    assert "--disturbance-mix" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()

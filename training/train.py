@@ -9,7 +9,8 @@ format, one entry per env id); ``--hyperparams`` overrides them. Writes into ``-
 ``model.zip``, ``config.yaml`` (the resolved configuration and the command),
 ``vecnormalize.pkl`` (when observations are normalized), TensorBoard logs in ``tb/``,
 checkpoints in ``checkpoints/`` and periodic evaluations (mean return and success rate) in
-``eval/``. ``--vec-env subproc`` runs several envs in subprocesses (``SubprocVecEnv``).
+``eval/``. ``--vec-env subproc`` runs several envs in subprocesses (``SubprocVecEnv``); ``--vec-env
+native`` steps them all in one call of the native vector env (``Underactuated2R-v0``, no disturbances).
 """
 
 from __future__ import annotations
@@ -129,6 +130,11 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
     init_from = None if args.init_from is None else check_init_from(args.init_from, args.algo, wrapper)
     if residual is not None and (wrapper is not None or args.vec_env != "dummy"):
         raise ValueError("--residual shows the agent its own features: no --env-wrapper, and --vec-env dummy")
+    if args.vec_env == "native" and (args.env_id != "Underactuated2R-v0" or args.disturbance_mix is not None):
+        raise ValueError(
+            "--vec-env native steps the nominal Underactuated2R-v0 in one call: "
+            f"not {args.env_id!r} nor with --disturbance-mix"
+        )
     return TrainConfig(
         algo=args.algo,
         env_id=args.env_id,
@@ -242,6 +248,10 @@ def training_envs(cfg: TrainConfig, n_envs: int, seed: int, mix: bool, vec_cls: 
 
     env_id = f"underactuated_env:{cfg.env_id}"  # subprocesses import the package, which registers the ids
     wrapper = None if cfg.env_wrapper is None else load_wrapper(cfg.env_wrapper)
+    if cfg.vec_env == "native":
+        from training.vec_env import native_training_env
+
+        return native_training_env(n_envs, seed, cfg.env_kwargs, wrapper)
     if not mix:
         venv = make_vec_env(
             env_id, n_envs=n_envs, seed=seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls, wrapper_class=wrapper
@@ -403,10 +413,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--checkpoint-freq", type=int, default=100000, help="env steps between checkpoints")
     parser.add_argument(
         "--vec-env",
-        choices=("dummy", "subproc"),
+        choices=("dummy", "subproc", "native"),
         default="dummy",
         help="subproc runs the envs in subprocesses (SubprocVecEnv); the env steps in ~12 us, so "
-        "in-process (DummyVecEnv) is usually faster",
+        "in-process (DummyVecEnv) is usually faster; native steps all of them in one numpy call "
+        "(training.vec_env.NativeVecEnv, Underactuated2R-v0 only): for hundreds of envs",
     )
     parser.add_argument(
         "--residual",

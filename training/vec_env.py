@@ -15,12 +15,18 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices, VecEnvObs, VecEnvStepReturn
+from stable_baselines3.common.vec_env.base_vec_env import (
+    VecEnv,
+    VecEnvIndices,
+    VecEnvObs,
+    VecEnvStepReturn,
+    VecEnvWrapper,
+)
 
 from underactuated_env import MAX_EPISODE_STEPS
 from underactuated_env.vector import Underactuated2RVectorEnv
 
-__all__ = ["NativeVecEnv"]
+__all__ = ["NativeVecEnv", "TransformedVecEnv", "native_training_env"]
 
 
 class NativeVecEnv(VecEnv):
@@ -69,7 +75,9 @@ class NativeVecEnv(VecEnv):
         return [None if seed is None else seed + i for i in range(self.num_envs)]
 
     def get_attr(self, attr_name: str, indices: VecEnvIndices = None) -> list[Any]:
-        return [getattr(self.venv, attr_name) for _ in self._indices(indices)]
+        # the sub-envs' settings (init_velocity_range, ...) live on the vector env's template env
+        owner = self.venv if hasattr(self.venv, attr_name) else self.venv._template
+        return [getattr(owner, attr_name) for _ in self._indices(indices)]
 
     def set_attr(self, attr_name: str, value: Any, indices: VecEnvIndices = None) -> None:
         setattr(self.venv, attr_name, value)
@@ -89,3 +97,52 @@ class NativeVecEnv(VecEnv):
         if isinstance(indices, int):
             return [indices]
         return indices
+
+
+class TransformedVecEnv(VecEnvWrapper):
+    """Shows the agent ``wrapper.transform(obs, template)`` of every observation of a :class:`NativeVecEnv`
+    (terminal observations too): a gymnasium observation wrapper such as
+    :class:`underactuated_env.wrappers.GoalRelativeObservation`, applied to the whole batch at once.
+
+    ``template`` is a single env of the same arguments; the wrapper around it gives the observation space.
+    """
+
+    def __init__(self, venv: VecEnv, wrapper: type[Any], template: Any) -> None:
+        if not callable(getattr(wrapper, "transform", None)):
+            raise ValueError(f"{wrapper.__name__} has no transform(observation, env): the native vector env needs one")
+        self.wrapper, self.template = wrapper, template
+        super().__init__(venv, observation_space=wrapper(template).observation_space)
+
+    def _show(self, obs: Any) -> NDArray[np.float32]:
+        return np.asarray(self.wrapper.transform(obs, self.template), dtype=np.float32)
+
+    def reset(self) -> VecEnvObs:
+        return self._show(self.venv.reset())
+
+    def step_wait(self) -> VecEnvStepReturn:
+        obs, rewards, dones, infos = self.venv.step_wait()
+        for info in infos:
+            if "terminal_observation" in info:
+                info["terminal_observation"] = self._show(info["terminal_observation"])
+        return self._show(obs), rewards, dones, infos
+
+
+def native_training_env(
+    n_envs: int, seed: int | None, env_kwargs: dict[str, Any], wrapper: type[Any] | None = None
+) -> VecEnv:
+    """The training envs as one :class:`NativeVecEnv` of ``n_envs`` sub-envs, monitored (episode returns and
+    lengths for SB3's logs), behind ``wrapper``'s transform when given.
+
+    ``env_kwargs`` are ``Underactuated2R-v0``'s arguments; ``max_episode_steps`` among them sets the time
+    limit (default the registered one).
+    """
+    from stable_baselines3.common.vec_env import VecMonitor
+
+    from underactuated_env.env import Underactuated2REnv
+
+    kwargs = dict(env_kwargs)
+    steps = kwargs.pop("max_episode_steps", MAX_EPISODE_STEPS)
+    venv: VecEnv = VecMonitor(NativeVecEnv(n_envs, seed=seed, max_episode_steps=steps, **kwargs))
+    if wrapper is not None:
+        venv = TransformedVecEnv(venv, wrapper, Underactuated2REnv(**kwargs))
+    return venv
