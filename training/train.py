@@ -22,6 +22,7 @@ import signal
 import sys
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -88,6 +89,9 @@ class TrainConfig:
     """A saved model of the same algorithm whose parameters the run starts from (fine-tuning)."""
     disturbance_mix: str | None = None
     """``"robustness"``: the training envs get :func:`training.residual.robustness_mix`'s disturbances."""
+    start_curriculum: dict[str, Any] | None = None
+    """``{"path", "lead", "threshold"}``: training episodes start on the expert's maneuvers
+    (:mod:`training.reverse_curriculum`)."""
     torch_threads: int = 1
     command: str = ""
 
@@ -130,6 +134,13 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
     init_from = None if args.init_from is None else check_init_from(args.init_from, args.algo, wrapper)
     if residual is not None and (wrapper is not None or args.vec_env != "dummy"):
         raise ValueError("--residual shows the agent its own features: no --env-wrapper, and --vec-env dummy")
+    start_curriculum = None
+    if args.start_curriculum is not None:
+        from training.reverse_curriculum import parse_start_curriculum
+
+        if args.vec_env != "native" or curriculum is not None:
+            raise ValueError("--start-curriculum needs --vec-env native and no --goal-curriculum")
+        start_curriculum = parse_start_curriculum(args.start_curriculum)
     if args.vec_env == "native" and (args.env_id != "Underactuated2R-v0" or args.disturbance_mix is not None):
         raise ValueError(
             "--vec-env native steps the nominal Underactuated2R-v0 in one call: "
@@ -158,6 +169,7 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
         residual=residual,
         init_from=init_from,
         disturbance_mix=args.disturbance_mix,
+        start_curriculum=start_curriculum,
         torch_threads=int(args.torch_threads),
         command=" ".join(shlex.quote(a) for a in ["python", "-m", "training.train", *sys.argv[1:]]),
     )
@@ -239,9 +251,12 @@ def check_buildable(cfg: TrainConfig) -> None:
         venv.close()
 
 
-def training_envs(cfg: TrainConfig, n_envs: int, seed: int, mix: bool, vec_cls: Any = None) -> Any:
+def training_envs(
+    cfg: TrainConfig, n_envs: int, seed: int, mix: bool, vec_cls: Any = None, starts: bool = False
+) -> Any:
     """The run's vector env: ``n_envs`` monitored envs (:func:`~training.residual.robustness_mix`'s
-    disturbances cycled over them when ``mix``), behind the wrapper or the expert of ``cfg``."""
+    disturbances cycled over them when ``mix``), behind the wrapper or the expert of ``cfg``; with ``starts``,
+    on ``cfg``'s start curriculum if it has one."""
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.monitor import Monitor
     from stable_baselines3.common.vec_env import DummyVecEnv
@@ -249,9 +264,15 @@ def training_envs(cfg: TrainConfig, n_envs: int, seed: int, mix: bool, vec_cls: 
     env_id = f"underactuated_env:{cfg.env_id}"  # subprocesses import the package, which registers the ids
     wrapper = None if cfg.env_wrapper is None else load_wrapper(cfg.env_wrapper)
     if cfg.vec_env == "native":
-        from training.vec_env import native_training_env
+        from training.vec_env import NativeVecEnv, native_training_env
 
-        return native_training_env(n_envs, seed, cfg.env_kwargs, wrapper)
+        make_base: Any = NativeVecEnv
+        if starts and cfg.start_curriculum is not None:
+            from training.reverse_curriculum import PooledStartsVecEnv, load_starts
+
+            pool = load_starts(cfg.start_curriculum["path"])
+            make_base = partial(PooledStartsVecEnv, starts=pool, lead=cfg.start_curriculum["lead"])
+        return native_training_env(n_envs, seed, cfg.env_kwargs, wrapper, make_base)
     if not mix:
         venv = make_vec_env(
             env_id, n_envs=n_envs, seed=seed, env_kwargs=cfg.env_kwargs, vec_env_cls=vec_cls, wrapper_class=wrapper
@@ -305,7 +326,7 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
 
     torch.set_num_threads(cfg.torch_threads)
     vec_cls = SubprocVecEnv if cfg.vec_env == "subproc" and cfg.n_envs > 1 else DummyVecEnv
-    venv = training_envs(cfg, cfg.n_envs, cfg.seed, mix=cfg.disturbance_mix is not None, vec_cls=vec_cls)
+    venv = training_envs(cfg, cfg.n_envs, cfg.seed, mix=cfg.disturbance_mix is not None, vec_cls=vec_cls, starts=True)
     # the evaluations use the benchmark's goal distribution, whatever the curriculum, undisturbed
     eval_env = training_envs(cfg, 1, cfg.seed + EVAL_SEED_OFFSET, mix=False)
     if cfg.normalize:
@@ -326,7 +347,13 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
     if cfg.init_from is not None:
         start_from(model, cfg.init_from)  # fine-tuning: start from it
     per_env = max(1, cfg.n_envs)
-    extra = [] if cfg.goal_curriculum is None else [GoalCurriculum(cfg.goal_curriculum, cfg.total_timesteps)]
+    extra: list[BaseCallback] = []
+    if cfg.goal_curriculum is not None:
+        extra.append(GoalCurriculum(cfg.goal_curriculum, cfg.total_timesteps))
+    if cfg.start_curriculum is not None:
+        from training.reverse_curriculum import StartCurriculum
+
+        extra.append(StartCurriculum(cfg.start_curriculum["threshold"]))
     everything = CallbackList(
         [
             *extra,
@@ -439,6 +466,14 @@ def main(argv: list[str] | None = None) -> int:
         choices=("robustness",),
         default=None,
         help="train under the robustness benchmark's disturbances, one category per sub-env at its middle level",
+    )
+    parser.add_argument(
+        "--start-curriculum",
+        default=None,
+        metavar="FILE[:LEAD[:THRESHOLD]]",
+        help="start training episodes on the expert's maneuvers of FILE (python -m training.reverse_curriculum) "
+        "at most LEAD s (default 0.25) before their end, 1.3x earlier whenever THRESHOLD (default 0.6) of the "
+        "last 100 episodes succeed, then from the env's own starts; needs --vec-env native",
     )
     parser.add_argument("--torch-threads", type=int, default=1, help="torch CPU threads")
     parser.add_argument("--no-progress-bar", action="store_true", help="no tqdm progress bar")

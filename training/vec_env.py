@@ -10,7 +10,7 @@ and ``TimeLimit.truncated``, and the returned observation is the new episode's f
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
 import numpy as np
@@ -128,13 +128,18 @@ class TransformedVecEnv(VecEnvWrapper):
 
 
 def native_training_env(
-    n_envs: int, seed: int | None, env_kwargs: dict[str, Any], wrapper: type[Any] | None = None
+    n_envs: int,
+    seed: int | None,
+    env_kwargs: dict[str, Any],
+    wrapper: type[Any] | None = None,
+    make_base: Callable[..., NativeVecEnv] = NativeVecEnv,
 ) -> VecEnv:
     """The training envs as one :class:`NativeVecEnv` of ``n_envs`` sub-envs, monitored (episode returns and
     lengths for SB3's logs), behind ``wrapper``'s transform when given.
 
     ``env_kwargs`` are ``Underactuated2R-v0``'s arguments; ``max_episode_steps`` among them sets the time
-    limit (default the registered one).
+    limit (default the registered one). ``make_base`` builds the native env (a subclass, such as
+    :class:`training.reverse_curriculum.PooledStartsVecEnv`), called as ``NativeVecEnv`` is.
     """
     from stable_baselines3.common.vec_env import VecMonitor
 
@@ -142,7 +147,7 @@ def native_training_env(
 
     kwargs = dict(env_kwargs)
     steps = kwargs.pop("max_episode_steps", MAX_EPISODE_STEPS)
-    venv: VecEnv = VecMonitor(NativeVecEnv(n_envs, seed=seed, max_episode_steps=steps, **kwargs))
+    venv: VecEnv = VecMonitor(make_base(n_envs, seed=seed, max_episode_steps=steps, **kwargs))
     if wrapper is not None:
         venv = TransformedVecEnv(venv, wrapper, Underactuated2REnv(**kwargs))
     return venv
