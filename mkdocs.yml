@@ -21,6 +21,7 @@ nav:
   - Minimum-time steering: optimal-control.md
   - Performance: performance.md
   - RL baselines: rl-baselines.md
+  - Reverse curriculum: reverse-curriculum.md
   - Robustness: robustness.md
   - Evaluation harness: evaluation.md
 exclude_docs: |
