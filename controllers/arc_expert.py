@@ -33,7 +33,7 @@ from underactuated_env.task import obs_to_state
 
 FloatArray = NDArray[np.float64]
 
-__all__ = ["ArcExpert", "ExpertConfig", "goal_frame"]
+__all__ = ["ArcExpert", "ExpertConfig", "flown_states", "goal_frame"]
 
 
 @dataclass(frozen=True)
@@ -170,3 +170,27 @@ class ArcExpert:
         start = np.zeros(len(x), dtype=bool) if episode_start is None else np.asarray(episode_start, bool).reshape(-1)
         a = (self.inputs(x, goal2, start) / self.u_max).astype(np.float32).reshape(-1, 1)
         return (a[0] if single else a), state
+
+
+def flown_states(
+    expert: ArcExpert, state: FloatArray, goal2: FloatArray, steps: int
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Fly ``expert`` from ``state (B, 4)`` (goal's frame) to elbow goals ``goal2 (B,)`` for ``steps`` periods
+    on the env's integrator; every state it met while flying (not holding), with the maneuver it was flying
+    from there: ``(states (M, 4), goal2 (M,), sign (M,), durations (M, arcs))``."""
+    from underactuated_env import integrator
+
+    x = np.array(state, dtype=np.float64)
+    start = np.ones(len(x), dtype=bool)
+    rows: list[tuple[FloatArray, ...]] = []
+    for _ in range(steps):
+        u = expert.inputs(x, goal2, start)
+        start[:] = False
+        assert expert.plan is not None
+        sign, d = expert.plan
+        flying = d.sum(-1) > 0
+        rows.append((x[flying], goal2[flying], sign[flying], d[flying]))
+        x = integrator.step(x, u, np.full(len(x), expert.K), expert.dt)
+        x[:, :2] = wrap_angle(x[:, :2])
+    a, b, c, d_ = (np.concatenate([r[i] for r in rows]) for i in range(4))
+    return a, b, c, d_

@@ -41,7 +41,7 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from controllers.arc_expert import ArcExpert, goal_frame
+from controllers.arc_expert import ArcExpert, flown_states, goal_frame
 from controllers.arcs import ArcConfig, first_input, polish, solve
 from underactuated_env import integrator
 from underactuated_env.dynamics import wrap_angle
@@ -159,17 +159,7 @@ def demonstrations(cfg: PlanNetConfig, rng: np.random.Generator) -> tuple[FloatA
     """States, goals, signs and durations of the maneuvers the stateful expert flew (holding rows left out)."""
     x, g2 = _draw(rng, cfg.episodes, cfg.near_fraction)
     expert = ArcExpert(K_DEFAULT, DT, U_MAX, seed=cfg.seed)
-    rows: list[tuple[FloatArray, ...]] = []
-    start = np.ones(len(x), dtype=bool)
-    for _ in range(round(cfg.horizon / DT)):
-        u = expert.inputs(x, g2, start)
-        start[:] = False
-        assert expert.plan is not None
-        sign, d = expert.plan
-        flying = d.sum(-1) > 0
-        rows.append((x[flying], g2[flying], sign[flying], d[flying]))
-        x = _step(x, u)
-    return tuple(np.concatenate([r[i] for r in rows]) for i in range(4))
+    return flown_states(expert, x, g2, round(cfg.horizon / DT))
 
 
 def relabel(

@@ -37,9 +37,8 @@ from numpy.typing import NDArray
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
-from controllers.arc_expert import ArcExpert
+from controllers.arc_expert import ArcExpert, flown_states
 from training.vec_env import NativeVecEnv
-from underactuated_env import integrator
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.io import atomic_path
 
@@ -72,18 +71,8 @@ def collect_starts(
     base: Any = env.unwrapped
     expert = ArcExpert.from_env(env, seed=seed)
     x, g2 = draw_problems(np.random.default_rng(seed), episodes)
-    start = np.ones(episodes, dtype=bool)
-    rows: list[tuple[FloatArray, ...]] = []
-    for _ in range(round(horizon / base.dt)):
-        u = expert.inputs(x, g2, start)
-        start[:] = False
-        assert expert.plan is not None
-        sign, d = expert.plan
-        flying = d.sum(-1) > 0
-        rows.append((x[flying], g2[flying], sign[flying], d[flying]))
-        x = integrator.step(x, u, np.full(episodes, base.K), base.dt)
-        x[:, :2] = wrap_angle(x[:, :2])
-    out = {name: np.concatenate([r[i] for r in rows]) for i, name in enumerate(FIELDS[:4])}
+    flown = flown_states(expert, x, g2, round(horizon / base.dt))
+    out = dict(zip(FIELDS[:4], flown, strict=True))
     out["remaining"] = out["durations"].sum(-1)
     return out
 
