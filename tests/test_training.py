@@ -248,13 +248,13 @@ def test_native_training_env_transforms_every_observation_and_monitors_episodes(
     venv = native_training_env(4, 7, kwargs, GoalRelativeObservation)
     plain = NativeVecEnv(4, seed=7, max_episode_steps=3, init_velocity_range=0.1)
     assert venv.observation_space.shape == (9,) and kwargs == {"max_episode_steps": 3, "init_velocity_range": 0.1}
-    np.testing.assert_array_equal(venv.reset(), goal_relative(plain.reset()))
+    np.testing.assert_array_equal(venv.reset(), goal_relative(np.asarray(plain.reset())))
     actions = np.random.default_rng(0).uniform(-1, 1, (3, 4, 1)).astype(np.float32)
     for k, a in enumerate(actions):
         obs, rewards, dones, infos = venv.step(a)
         p_obs, p_rewards, p_dones, p_infos = plain.step(a)
         np.testing.assert_array_equal(dones, p_dones)
-        np.testing.assert_array_equal(obs, goal_relative(p_obs))
+        np.testing.assert_array_equal(obs, goal_relative(np.asarray(p_obs)))
         np.testing.assert_array_equal(rewards, p_rewards)
         if k == 2:  # the time limit: every sub-env ends, with its episode's return and length
             assert dones.all()
