@@ -127,6 +127,7 @@ def objective(trial: Any, args: argparse.Namespace, fixed: dict[str, Any]) -> fl
                 residual=None,
                 init_from=None,
                 disturbance_mix=None,
+                start_curriculum=None,
                 torch_threads=1,
             )
         )
