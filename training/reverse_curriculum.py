@@ -112,6 +112,13 @@ class PooledStartsVecEnv(NativeVecEnv):
         super().__init__(num_envs, seed=seed, max_episode_steps=self.full_steps, **kw)
         self.venv.max_episode_steps = self._steps_for(self.lead)
         self._rng = np.random.default_rng(None if seed is None else seed + 7919)
+        self._eligible = self._within(self.lead)
+
+    def _within(self, lead: float) -> NDArray[np.intp]:
+        """Rows of the file with at most ``lead`` [s] to go (the shortest maneuvers if none is that short)."""
+        remaining = self.starts["remaining"]
+        rows = np.flatnonzero(remaining <= lead)
+        return rows if len(rows) else np.flatnonzero(remaining <= remaining.min())
 
     def _steps_for(self, lead: float) -> int:
         return math.ceil(lead / self.venv.dt) + HOLD_STEPS
@@ -125,6 +132,7 @@ class PooledStartsVecEnv(NativeVecEnv):
         """One step of the curriculum: ``lead`` x1.3 until it covers the file, then 10% more own draws."""
         if self.lead < self.longest:
             self.lead *= GROWTH
+            self._eligible = self._within(self.lead)
         else:
             self.own_share = min(1.0, round(self.own_share + 0.1, 10))
         self.venv.max_episode_steps = self.full_steps if self.own_share >= 1.0 else self._steps_for(self.lead)
@@ -133,10 +141,7 @@ class PooledStartsVecEnv(NativeVecEnv):
         rows = rows[self._rng.random(len(rows)) >= self.own_share]
         if len(rows) == 0:
             return
-        eligible = np.flatnonzero(self.starts["remaining"] <= self.lead)
-        if len(eligible) == 0:  # lead shorter than every maneuver: the shortest ones
-            eligible = np.flatnonzero(self.starts["remaining"] <= self.starts["remaining"].min())
-        pick = eligible[self._rng.integers(0, len(eligible), len(rows))]
+        pick = self._eligible[self._rng.integers(0, len(self._eligible), len(rows))]
         g1 = self._rng.uniform(-math.pi, math.pi, len(rows))
         v = self.venv
         s = self.starts["state"][pick]
