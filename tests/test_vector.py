@@ -23,10 +23,10 @@ def make_vec(n: int, **kwargs: Any) -> Any:
 @pytest.mark.parametrize("env_kwargs", [{}, {"angle_tolerance": 0.3, "velocity_tolerance": 0.5}, {"max_velocity": 1.0}])
 def test_identical_to_single_envs_with_autoreset(env_kwargs: dict[str, Any]) -> None:
     """Sub-env i with seed + i follows the single env bit for bit, through terminations, truncations
-    and NEXT_STEP autoresets."""
+    and NEXT_STEP autoresets, over more resets than the vector env draws ahead."""
     n, seed = 8, 11
-    venv = make_vec(n, max_episode_steps=60, **env_kwargs)
-    singles = [gym.make("Underactuated2R-v0", max_episode_steps=60, **env_kwargs) for _ in range(n)]
+    venv = make_vec(n, max_episode_steps=30, **env_kwargs)
+    singles = [gym.make("Underactuated2R-v0", max_episode_steps=30, **env_kwargs) for _ in range(n)]
     obs_v, _ = venv.reset(seed=seed)
     obs_s = np.stack([env.reset(seed=seed + i)[0] for i, env in enumerate(singles)])
     np.testing.assert_array_equal(obs_v, obs_s)
@@ -47,7 +47,23 @@ def test_identical_to_single_envs_with_autoreset(env_kwargs: dict[str, Any]) -> 
                 ends += int(term or trunc)
             np.testing.assert_array_equal(obs_v[i], obs)
             assert rew_v[i] == rew and term_v[i] == term and trunc_v[i] == trunc
-    assert ends > n  # the comparison went through episode ends
+    assert ends > n * (venv.unwrapped._pooled + 1)  # the comparison went through refills of the pool
+
+
+def test_reseeding_drops_the_draws_made_ahead() -> None:
+    """``reset(seed=...)`` mid-pool starts each sub-env's draws afresh, as reseeding the single env does;
+    ``reset()`` without a seed continues each sub-env's own stream."""
+    n = 4
+    venv = make_vec(n)
+    singles = [gym.make("Underactuated2R-v0") for _ in range(n)]
+    venv.reset(seed=1)
+    venv.reset()  # a second reset from the draws made ahead
+    for seed in (1, 7):
+        obs_v, _ = venv.reset(seed=seed)
+        np.testing.assert_array_equal(obs_v, np.stack([env.reset(seed=seed + i)[0] for i, env in enumerate(singles)]))
+        for _ in range(3):
+            obs_v, _ = venv.reset()
+            np.testing.assert_array_equal(obs_v, np.stack([env.reset()[0] for env in singles]))
 
 
 def test_vector_env_contract() -> None:

@@ -216,10 +216,13 @@ def linearizing_torque_scalar(
 
 
 def wrap_angle_scalar(angle: float) -> float:
-    """:func:`wrap_angle` for one float, bit for bit (up to the sign of a zero)."""
-    if -math.pi <= angle < math.pi:
-        return angle
-    r = angle - TWO_PI if angle >= math.pi else angle + TWO_PI
+    """:func:`wrap_angle` for one float, bit for bit (up to the sign of a zero).
+
+    The one-turn move is arithmetic on the comparisons, as in :func:`wrap_angle`, not a branch: the
+    vector env's compiled loop (:mod:`underactuated_env.vector_kernel`) wraps errors whose sign is
+    random, where a branch is mispredicted half the time.
+    """
+    r = (angle - TWO_PI * (angle >= math.pi)) + TWO_PI * (angle < -math.pi)
     if -math.pi <= r < math.pi:
         return r
     return (angle + math.pi) % TWO_PI - math.pi

@@ -41,6 +41,7 @@ __all__ = [
     "Task",
     "clip_action",
     "encode_one",
+    "goal_to_obs",
     "obs_to_state",
     "reward_rule",
     "scale_start_and_goal",
@@ -65,8 +66,6 @@ def state_to_obs(state: ArrayLike, goal: ArrayLike, max_velocity: float | None =
     obs = np.empty((*shape, OBS_DIM), dtype=np.float32)
     s1, c1 = sincos(s[..., 0])
     s2, c2 = sincos(s[..., 1])
-    g1s, g1c = sincos(g[..., 0])
-    g2s, g2c = sincos(g[..., 1])
     obs[..., 0] = c1
     obs[..., 1] = s1
     obs[..., 2] = c2
@@ -74,11 +73,23 @@ def state_to_obs(state: ArrayLike, goal: ArrayLike, max_velocity: float | None =
     # clipped before the cast to float32 (which would overflow beyond 3.4e38); rounding is monotone, so the
     # float32 value stays within float32(max_velocity), the observation space's bound
     obs[..., 4:6] = s[..., 2:4] if max_velocity is None else np.clip(s[..., 2:4], -max_velocity, max_velocity)
-    obs[..., 6] = g1c
-    obs[..., 7] = g1s
-    obs[..., 8] = g2c
-    obs[..., 9] = g2s
+    obs[..., 6:] = goal_to_obs(g)
     return obs
+
+
+def goal_to_obs(goal: ArrayLike) -> NDArray[np.float32]:
+    """The goal's columns 6-9 of the observation, ``(..., 4)`` float32: cos g1, sin g1, cos g2, sin g2.
+
+    ``goal (..., 2)``: q1, q2 [rad]. Fixed over an episode, so the vector env keeps them.
+    """
+    g = np.asarray(goal, dtype=np.float64)
+    sn, cs = sincos(g)
+    out = np.empty((*g.shape[:-1], 4), dtype=np.float32)
+    out[..., 0] = cs[..., 0]
+    out[..., 1] = sn[..., 0]
+    out[..., 2] = cs[..., 1]
+    out[..., 3] = sn[..., 1]
+    return out
 
 
 def encode_one(

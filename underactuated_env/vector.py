@@ -27,10 +27,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env import dynamics, integrator, vector_kernel
 from underactuated_env.env import Underactuated2REnv
-from underactuated_env.task import clip_action, state_to_obs
+from underactuated_env.task import clip_action, goal_to_obs, state_to_obs
 from underactuated_env.validation import action_array, check_seed, nonnegative_int
 
 __all__ = ["Underactuated2RVectorEnv"]
+
+POOL_DRAWS = 1 << 20
+"""Uniform draws the vector env keeps ahead over all its sub-envs (8 MB at most; see ``_draw``)."""
+MAX_POOLED_RESETS = 8
+"""Resets a sub-env draws ahead at most."""
 
 
 class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32], NDArray[Any]]):
@@ -78,23 +83,35 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self.steps = np.zeros(num_envs, dtype=np.int64)
         self._needs_reset = np.zeros(num_envs, dtype=bool)
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
+        self._pooled = int(np.clip(POOL_DRAWS // (num_envs * t.draws_per_reset), 1, MAX_POOLED_RESETS))
+        self._pool = np.empty((num_envs, self._pooled * t.draws_per_reset))
+        self._used = np.full(num_envs, self._pooled)  # resets taken from each row of the pool: all, none left
         self.task = t.task
 
     # ------------------------------------------------------------------ helpers
     def _draw(self, indices: NDArray[np.intp]) -> None:
-        """Reset the sub-envs ``indices``, each from its own generator, drawing exactly what the single env draws."""
+        """Reset the sub-envs ``indices``, each from its own generator, drawing exactly what the single env draws.
+
+        A generator's ``random(j k)`` gives the numbers of ``j`` calls of ``random(k)``, in order, so each
+        sub-env draws several resets ahead in one call (its row of ``_pool``) and later resets take the
+        next ``k`` of them: one call per sub-env every few resets instead of one per reset, the same starts.
+        """
         if len(indices) == 0:
             return
         t = self._template
         k = t.draws_per_reset
-        r = np.array([self._rngs[i].random(k) for i in indices]).reshape(len(indices), k)
+        for i in indices[self._used[indices] == self._pooled]:
+            self._pool[i] = self._rngs[i].random(self._pool.shape[1])
+            self._used[i] = 0
+        columns = self._used[indices, None] * k + np.arange(k)
+        r = self._pool[indices[:, None], columns]
+        self._used[indices] += 1
         q1, q2, dq1, dq2, g1, g2 = t.scale_draws(*r.T)  # the single env's arithmetic, on columns
-        self.state[indices, 0] = dynamics.wrap_angle(q1)
-        self.state[indices, 1] = dynamics.wrap_angle(q2)
-        self.state[indices, 2] = dq1
-        self.state[indices, 3] = dq2
-        self.goal[indices, 0] = dynamics.wrap_angle(g1)
-        self.goal[indices, 1] = dynamics.wrap_angle(g2)
+        drawn = np.empty((len(indices), 6))
+        drawn[:, 0], drawn[:, 1], drawn[:, 2], drawn[:, 3], drawn[:, 4], drawn[:, 5] = q1, q2, g1, g2, dq1, dq2
+        drawn[:, :4] = dynamics.wrap_angle(drawn[:, :4])  # the four angles in one call
+        self.state[indices] = drawn[:, [0, 1, 4, 5]]
+        self.goal[indices] = drawn[:, 2:4]
         self.steps[indices] = 0
         self._goal_changed(indices)
 
@@ -112,8 +129,9 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
 
     def _goal_changed(self, rows: NDArray[np.intp] | slice = slice(None)) -> None:
         """Refresh the goal's observation columns (6-9, fixed over an episode) of the sub-envs ``rows``."""
-        self._goal_obs[rows] = state_to_obs(self.state[rows], self.goal[rows])[:, 6:]
-        self._goal_seen[rows] = self.goal[rows]
+        goal = self.goal[rows]
+        self._goal_obs[rows] = goal_to_obs(goal)
+        self._goal_seen[rows] = goal
 
     def _errors(self, rows: NDArray[np.intp] | slice = slice(None)) -> NDArray[np.float64]:
         """Errors ``(len(rows), 4)``: wrapped angle errors and velocities of the sub-envs ``rows``."""
@@ -141,6 +159,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         seeds = self._reset_seeds(seed)
         if seeds is not None:
             self._rngs = [seeding.np_random(s)[0] for s in seeds]
+            self._used[:] = self._pooled  # draws made ahead came from the old generators
         self._draw(np.arange(self.num_envs))
         if "state" in values:
             self.state[:] = values["state"]
