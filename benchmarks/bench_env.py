@@ -5,7 +5,8 @@
 Each row runs the project's case and its peer alternately in the same process, ``repeats``
 times, and reports medians and the ratio. Single envs use ``gym.make`` with its default
 wrappers and pre-sampled actions; vector envs use ``gym.make_vec(...,
-vectorization_mode="vector_entry_point")``. Also reported: the reference controller's
+vectorization_mode="vector_entry_point")``, timed from the reset and, in one row, after 200 steps
+(among autoresets, as in training). Also reported: the reference controller's
 ``predict`` cost per step against an env step, and tracemalloc's peak of one vector step.
 """
 
@@ -53,11 +54,15 @@ def single_env_rate(env_id: str, steps: int) -> float:
     return steps / (time.perf_counter() - start)
 
 
-def vector_env_rate(env_id: str, num_envs: int, steps: int) -> float:
+def vector_env_rate(env_id: str, num_envs: int, steps: int, warmup: int = 0) -> float:
+    """Env-steps/s of ``steps`` steps of random actions, after ``warmup`` untimed ones from the reset (with
+    a warm-up the timed steps run among the autoresets and the spread of speeds training sees)."""
     envs = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point")
     envs.reset(seed=0)
     envs.action_space.seed(0)
     actions = [envs.action_space.sample() for _ in range(16)]
+    for i in range(warmup):
+        envs.step(actions[i % 16])
     start = time.perf_counter()
     for i in range(steps):
         envs.step(actions[i % 16])
@@ -206,6 +211,15 @@ def main() -> None:
             args.repeats,
         )
         print(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
+    ours, peer = paired(
+        partial(vector_env_rate, "Underactuated2R-v0", 16384, 40, warmup=200),
+        partial(vector_env_rate, "CartPole-v1", 16384, 40, warmup=200),
+        args.repeats,
+    )
+    print(
+        f"| vector env N=16384 after 200 steps, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} "
+        f"| {ours / peer:.2f} |"
+    )
     step_s, integrate_s, cartpole_s = medians(partial(vector_step_parts, 16384, 40), args.repeats)
 
     t_predict, t_step, t_fast, t_replan, replan_rate = medians(partial(predict_cost_single, 3, 60.0), args.repeats)

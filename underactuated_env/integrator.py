@@ -140,10 +140,13 @@ def substeps_for(
     [rad/s^2] and ``K`` the coupling constant. The fastest phase rate of the elbow dynamics is
     bounded by ``omega = max(1, K) speed + 2 sqrt(K |u|)`` [rad/s] (the linearized elbow
     oscillates at ``sqrt(K |u|)`` at most; the coupling ``K sin(q2) dq1^2`` sweeps q2 faster
-    for large K), and each substep advances it by at most ``phase_step`` rad; the default 0.125
-    keeps the per-step error under 1e-9 rad (tested against DOP853 up to 10 rad/s,
-    ``|u| <= 10`` rad/s^2, dt = 0.025 s and K from 0.1 to 10). A coarser ``phase_step`` trades
-    accuracy for speed (the controller's planners use 0.4).
+    for large K), and each substep advances it by at most ``phase_step`` rad. With the default 0.125
+    the tests hold a step to 1e-9 rad against DOP853 at dt = 0.025 s (speeds up to 10 rad/s,
+    ``|u| <= 10`` rad/s^2, K from 0.1 to 10). Not everywhere: ``python -m benchmarks.audit_integrator``
+    finds up to 2e-9 at K = 1 and dt = 0.025 s where both joints turn at 8-9 rad/s (``speed`` takes the
+    faster one only), and up to 2e-8 at dt = 0.1 s (the error per substep is bounded, so a longer period
+    sums more of it); see the performance page. A coarser ``phase_step`` trades accuracy for speed (the
+    controller's planners use 0.4).
     """
     K_arr = np.asarray(K, dtype=np.float64)
     omega = np.maximum(1.0, K_arr) * np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(
