@@ -3,10 +3,11 @@
     python -m benchmarks.bench_backends [--states 16384] [--repeats 20]
 
 Each backend integrates the same random states (speeds up to 2 rad/s, |u| <= 10 rad/s^2) for one
-control period of 0.025 s on one thread, and the single-state call (the single env's path) is timed
-too. The numba variant (run only if numba is installed: ``pip install numba``) is the same
-Richardson-extrapolated RKN substep as ``integrator.elbow_substep``, compiled with ``@njit`` on libm's
-``sin``/``cos``; it exists here only to compare, the package does not use it.
+control period of 0.025 s on one thread (the compiled kernel also on the threads it takes by default),
+and the single-state call (the single env's path) is timed too. The numba variant (run only if numba
+is installed: ``pip install numba``) is the same Richardson-extrapolated RKN substep as
+``integrator.elbow_substep``, compiled with ``@njit`` on libm's ``sin``/``cos``; it exists here only to
+compare, the package does not use it.
 """
 
 from __future__ import annotations
@@ -83,6 +84,14 @@ def main() -> None:
         t_batch = rate(lambda: integrator.step(s, u, K, DT), args.repeats)
         t_one = rate(lambda: integrator.step_scalar(0.1, 0.2, 0.3, 0.4, 1.0, K, DT), 20000 * args.repeats // 20)
         rows.append((integrator.backend(), n / t_batch, t_one))
+        threads = integrator._default_threads()
+        if threads > 1:  # what the env gets by default on this machine, against the one thread above
+            integrator.set_num_threads(threads)
+            t_threads = rate(lambda: integrator.step(s, u, K, DT), args.repeats)
+            integrator.set_num_threads(1)
+            rows.append(
+                (f"{integrator.backend()}, {threads} threads ({t_batch / t_threads:.2f}x one)", n / t_threads, t_one)
+            )
     kernels = _numba_kernels()
     if kernels is not None:
         one, batch = kernels
