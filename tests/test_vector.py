@@ -184,3 +184,25 @@ def test_compiled_observation_equals_state_to_obs() -> None:
     venv.state[:] = rng.uniform(-3.0, 3.0, (50, 4))  # velocities beyond the bound of 1
     venv._draw(np.arange(0, 50, 7))  # new goals for some rows
     np.testing.assert_array_equal(venv._obs(), state_to_obs(venv.state, venv.goal, 1.0))
+
+
+def test_a_cached_loop_is_dropped_when_a_rule_file_changes(tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    """numba checks a cache against the loop's own file; ``drop_stale_cache`` also against the rules' files."""
+    numba = pytest.importorskip("numba")  # part of the dev extra; only the kernels' use of it can be turned off
+    (tmp_path / "loopmod.py").write_text("def loop(x):\n    return x + 1.0\n")
+    rule = tmp_path / "rule.py"
+    rule.write_text("# a rule the loop inlines\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    import loopmod
+
+    dispatcher = numba.njit(cache=True)(loopmod.loop)
+    assert not vector_kernel.drop_stale_cache(dispatcher, (str(rule),))  # nothing cached yet
+    assert dispatcher(1.0) == 2.0  # compiles and writes the cache
+    index = dispatcher._cache._cache_file._index_path
+    written = os.stat(index).st_mtime
+    os.utime(rule, (written - 10, written - 10))
+    assert not vector_kernel.drop_stale_cache(dispatcher, (str(rule),))  # the rule is older: kept
+    os.utime(rule, (written + 10, written + 10))
+    assert vector_kernel.drop_stale_cache(dispatcher, (str(rule),))  # the rule changed since: dropped
+    fresh = numba.njit(cache=True)(loopmod.loop)
+    assert fresh(1.0) == 2.0 and fresh.stats.cache_misses  # compiled anew, not loaded

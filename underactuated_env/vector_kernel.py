@@ -13,7 +13,8 @@ bit for bit (tested, as is the numpy path the vector env takes without numba).
 numba is optional (``pip install "underactuated-env[fast]"``; the ``rl`` and ``dev`` extras include it);
 :data:`AVAILABLE` tells whether it is in use. ``UNDERACTUATED_ENV_NO_KERNELS=1`` before the import
 turns it off together with the compiled integrator. Compiled code is cached next to this file (or in
-numba's user cache when that is read-only), so only the first import on a machine pays the compile.
+numba's user cache when that is read-only), so only the first import on a machine pays the compile, and
+again after the rules' own files change (:func:`drop_stale_cache`).
 """
 
 from __future__ import annotations
@@ -25,10 +26,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from underactuated_env import dynamics as _dynamics_module
+from underactuated_env import task as _task_module
 from underactuated_env.dynamics import wrap_angle_scalar
 from underactuated_env.task import reward_rule, success_rule, terminated_rule, velocity_limit_rule
 
-__all__ = ["AVAILABLE", "advance", "angles", "encode"]
+__all__ = ["AVAILABLE", "advance", "angles", "drop_stale_cache", "encode"]
 
 _numba: Any
 try:
@@ -122,6 +125,25 @@ def _angles(state: NDArray[np.float64], out: NDArray[np.float64]) -> None:
         out[n + i] = state[i, 1]
 
 
+def drop_stale_cache(dispatcher: Any, sources: tuple[str, ...]) -> bool:
+    """Empty ``dispatcher``'s on-disk cache if a file in ``sources`` changed after it was written; True if so.
+
+    numba checks a cached loop against its own file only (here ``vector_kernel.py``), but :func:`advance`
+    inlines rules from ``task.py`` and ``dynamics.py``: after an edit there (an editable install, a new
+    reward), the cache would keep the old rule and the vector env would part from the single env. Uses
+    numba's ``Cache.flush``; where its cache does not look as expected, nothing is done.
+    """
+    try:
+        index = dispatcher._cache._cache_file._index_path
+        written = os.stat(index).st_mtime
+    except (AttributeError, OSError):  # nothing cached yet, or another numba layout
+        return False
+    if max(os.stat(path).st_mtime for path in sources) <= written:
+        return False
+    dispatcher._cache.flush()
+    return True
+
+
 if _numba is not None:
     _inline = _numba.njit(inline="always", cache=True)
     _wrap = _inline(wrap_angle_scalar)
@@ -130,6 +152,7 @@ if _numba is not None:
     _reward = _inline(reward_rule)
     _terminated = _inline(terminated_rule)
     advance = _numba.njit(cache=True, nogil=True)(_advance)
+    drop_stale_cache(advance, (_task_module.__file__, _dynamics_module.__file__))
     encode = _numba.njit(cache=True, nogil=True)(_encode)
     angles = _numba.njit(cache=True, nogil=True)(_angles)
 else:  # the vector env takes its numpy path; these names stay importable for the docs
