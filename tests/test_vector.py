@@ -206,3 +206,14 @@ def test_a_cached_loop_is_dropped_when_a_rule_file_changes(tmp_path: Any, monkey
     assert vector_kernel.drop_stale_cache(dispatcher, (str(rule),))  # the rule changed since: dropped
     fresh = numba.njit(cache=True)(loopmod.loop)
     assert fresh(1.0) == 2.0 and fresh.stats.cache_misses  # compiled anew, not loaded
+    # a cache it may read but not rewrite (a read-only install): the loop compiles without any cache
+    again = numba.njit(cache=True)(loopmod.loop)
+    assert again(1.0) == 2.0
+
+    def refuse() -> None:
+        raise PermissionError("read-only cache")
+
+    os.utime(rule, (written + 20, written + 20))
+    monkeypatch.setattr(again._cache, "flush", refuse)
+    assert vector_kernel.drop_stale_cache(again, (str(rule),))
+    assert type(again._cache).__name__ == "NullCache"

@@ -140,7 +140,12 @@ def drop_stale_cache(dispatcher: Any, sources: tuple[str, ...]) -> bool:
         return False
     if max(os.stat(path).st_mtime for path in sources) <= written:
         return False
-    dispatcher._cache.flush()
+    try:
+        dispatcher._cache.flush()
+    except OSError:  # a cache it may read but not rewrite: compile without any cache
+        from numba.core.caching import NullCache
+
+        dispatcher._cache = NullCache()
     return True
 
 
