@@ -272,3 +272,73 @@ def test_native_vector_env_refuses_what_it_cannot_simulate(tmp_path: Path, capsy
     assert main([*base, "--disturbance-mix", "robustness"]) == 2
     assert "--disturbance-mix" in capsys.readouterr().err
     assert not (tmp_path / "x").exists()
+
+
+def test_clock_wrapper_counts_time_the_same_on_single_and_native_envs() -> None:
+    """The clock reads 2 pi t / period from each reset: on a single env, and on the native training env through
+    terminations, time limits and SB3's resets (a sub-env ends at 3 steps, its next episode starts at 0)."""
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from training.vec_env import native_training_env
+    from underactuated_env.wrappers import CLOCK_PERIOD, GoalRelativeClockObservation
+
+    env = GoalRelativeClockObservation(gym.make("Underactuated2R-v0"))
+    assert env.observation_space.shape == (11,) and env.observation_space.contains(env.reset(seed=0)[0])
+    for k in range(1, 5):
+        obs = env.step(np.array([0.3], dtype=np.float32))[0]
+        phase = 2 * np.pi * k * env.dt / CLOCK_PERIOD
+        np.testing.assert_allclose(obs[-2:], [np.sin(phase), np.cos(phase)], atol=1e-7)
+    np.testing.assert_allclose(env.reset(seed=1)[0][-2:], [0.0, 1.0])
+
+    kwargs = {"max_episode_steps": 3, "max_velocity": 1.0}  # some sub-envs also end on the velocity limit
+    venv = native_training_env(6, 5, kwargs, GoalRelativeClockObservation)
+
+    def single(i: int) -> Any:
+        return lambda: GoalRelativeClockObservation(gym.make("Underactuated2R-v0", **kwargs))
+
+    ref = DummyVecEnv([single(i) for i in range(6)])
+    ref.seed(5)
+    np.testing.assert_array_equal(venv.reset(), ref.reset())
+    actions = np.random.default_rng(1).uniform(-1, 1, (10, 6, 1)).astype(np.float32)
+    ended = 0
+    for a in actions:
+        obs, _, dones, infos = venv.step(a)
+        r_obs, _, r_dones, r_infos = ref.step(a)
+        np.testing.assert_array_equal(dones, r_dones)
+        np.testing.assert_allclose(obs, r_obs, atol=1e-6)
+        for info, r_info in zip(infos, r_infos, strict=True):
+            if "terminal_observation" in r_info:
+                np.testing.assert_allclose(info["terminal_observation"], r_info["terminal_observation"], atol=1e-6)
+                ended += 1
+    assert ended >= 12
+
+
+def test_a_clocked_agent_acts_through_the_harness_with_the_time_it_trained_with(tmp_path: Path) -> None:
+    """Trained behind the clock, the model is loaded by the harness, which counts each episode's steps in the
+    policy state: its actions equal the model's own on the wrapper's observations, step by step."""
+    from underactuated_env.wrappers import GoalRelativeClockObservation
+
+    out = tmp_path / "clock"
+    args = ["--algo", "ppo", "--total-timesteps", "512", "--seed", "2", "--n-envs", "8", "--vec-env", "native"]
+    args += ["--out", str(out), "--eval-freq", "256", "--eval-episodes", "1", "--no-progress-bar"]
+    args += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeClockObservation"]
+    args += ["--env-kwargs", "max_episode_steps=20", "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
+    assert main(args) == 0
+    model = PPO.load(out / "model.zip", device="cpu")
+    assert model.observation_space.shape == (11,)
+    policy = load_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
+    plain = gym.make("Underactuated2R-v0")
+    wrapped = GoalRelativeClockObservation(gym.make("Underactuated2R-v0"))
+    norm = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: wrapped]))
+    obs, seen = plain.reset(seed=3)[0], wrapped.reset(seed=3)[0]
+    state, start = None, np.ones(1, dtype=bool)
+    for _ in range(30):
+        action, state = policy.predict(obs[None], state=state, episode_start=start, deterministic=True)
+        expected, _ = model.predict(norm.normalize_obs(seen[None]), deterministic=True)
+        np.testing.assert_allclose(action, expected, rtol=0, atol=1e-6)
+        start = np.zeros(1, dtype=bool)
+        obs, seen = plain.step(action[0])[0], wrapped.step(action[0])[0]
+    # a new episode: the harness flags its start and the clock starts again from zero
+    obs, seen = plain.reset(seed=4)[0], wrapped.reset(seed=4)[0]
+    action, state = policy.predict(obs[None], state=state, episode_start=np.ones(1, dtype=bool), deterministic=True)
+    np.testing.assert_allclose(action, model.predict(norm.normalize_obs(seen[None]), deterministic=True)[0], atol=1e-6)

@@ -32,6 +32,7 @@ __all__ = [
     "MODEL_BASED",
     "SB3_ALGOS",
     "ActionScaledPolicy",
+    "ClockedPolicy",
     "ConstantPolicy",
     "NormalizedPolicy",
     "RandomPolicy",
@@ -129,7 +130,10 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
         except Exception as err:
             raise ValueError(f"could not load the normalization statistics {stats}: {err}") from err
         model = NormalizedPolicy(model, norm)
-    if wrapper is not None:
+    if wrapper is not None and getattr(wrapper, "uses_steps", False):
+        clocked = wrapper.transform
+        model = ClockedPolicy(model, lambda obs, steps: clocked(obs, env, steps))
+    elif wrapper is not None:
         transform = wrapper.transform
         model = TransformedPolicy(model, lambda obs: transform(obs, env))
     trained_u_max = (config.get("env_kwargs") or {}).get("u_max")
@@ -222,6 +226,31 @@ class TransformedPolicy:
         return self.policy.predict(
             self.transform(observation), state=state, episode_start=episode_start, deterministic=deterministic
         )
+
+
+class ClockedPolicy:
+    """A policy trained behind a wrapper with a clock (``uses_steps``), fed the plain env's observations.
+
+    It counts each env's steps since its episode started in the SB3 ``state`` it returns (``(n_envs,)`` int64,
+    zeroed where ``episode_start`` is true, or on the first call), so the harness's usual loop, which hands
+    the state back and flags episode starts, gives it the time the wrapper counted in training.
+    """
+
+    def __init__(self, policy: Any, transform: Callable[[Any, Any], NDArray[np.float32]]) -> None:
+        self.policy = policy
+        self.transform = transform
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = np.asarray(observation, dtype=np.float32)
+        n = 1 if obs.ndim == 1 else obs.shape[0]
+        steps = np.zeros(n, dtype=np.int64) if state is None else np.array(state, dtype=np.int64).reshape(n)
+        if episode_start is not None:
+            steps[np.asarray(episode_start, dtype=bool).reshape(n)] = 0
+        seen = self.transform(obs, steps[0] if obs.ndim == 1 else steps)
+        action, _ = self.policy.predict(seen, deterministic=deterministic)
+        return action, steps + 1
 
 
 class NormalizedPolicy:

@@ -105,25 +105,34 @@ class TransformedVecEnv(VecEnvWrapper):
     :class:`underactuated_env.wrappers.GoalRelativeObservation`, applied to the whole batch at once.
 
     ``template`` is a single env of the same arguments; the wrapper around it gives the observation space.
+    A wrapper whose ``uses_steps`` is true (a clock) gets each sub-env's steps since its reset as well,
+    counted here as the wrapper counts them on a single env.
     """
 
     def __init__(self, venv: VecEnv, wrapper: type[Any], template: Any) -> None:
         if not callable(getattr(wrapper, "transform", None)):
             raise ValueError(f"{wrapper.__name__} has no transform(observation, env): the native vector env needs one")
         self.wrapper, self.template = wrapper, template
+        self.uses_steps = bool(getattr(wrapper, "uses_steps", False))
+        self.steps = np.zeros(venv.num_envs, dtype=np.int64)
         super().__init__(venv, observation_space=wrapper(template).observation_space)
 
-    def _show(self, obs: Any) -> NDArray[np.float32]:
+    def _show(self, obs: Any, steps: Any = None) -> NDArray[np.float32]:
+        if self.uses_steps:
+            return np.asarray(self.wrapper.transform(obs, self.template, self.steps if steps is None else steps))
         return np.asarray(self.wrapper.transform(obs, self.template), dtype=np.float32)
 
     def reset(self) -> VecEnvObs:
+        self.steps[:] = 0
         return self._show(self.venv.reset())
 
     def step_wait(self) -> VecEnvStepReturn:
         obs, rewards, dones, infos = self.venv.step_wait()
-        for info in infos:
+        self.steps += 1
+        for i, info in enumerate(infos):
             if "terminal_observation" in info:
-                info["terminal_observation"] = self._show(info["terminal_observation"])
+                info["terminal_observation"] = self._show(info["terminal_observation"], self.steps[i])
+        self.steps[np.asarray(dones, dtype=bool)] = 0  # SB3 hands back the next episode's first observation
         return self._show(obs), rewards, dones, infos
 
 

@@ -1,6 +1,7 @@
 """Observation transforms for learned agents.
 
-:class:`GoalRelativeObservation` re-expresses the env's observation in the frame of the goal.
+:class:`GoalRelativeObservation` re-expresses the env's observation in the frame of the goal;
+:class:`GoalRelativeClockObservation` adds a clock (time since the reset) to it.
 The dynamics do not depend on ``q1`` (rotating the whole arm changes nothing), so a policy
 only needs the base joint's error; the elbow's absolute angle does matter (the coupling
 ``K sin q2``, ``K cos q2``). The transform is a pure function of the observation
@@ -20,7 +21,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env.task import obs_to_state
 
-__all__ = ["RELATIVE_OBS_DIM", "GoalRelativeObservation", "goal_relative", "load_wrapper"]
+__all__ = [
+    "CLOCK_PERIOD",
+    "RELATIVE_OBS_DIM",
+    "GoalRelativeClockObservation",
+    "GoalRelativeObservation",
+    "clock_features",
+    "goal_relative",
+    "load_wrapper",
+]
 
 RELATIVE_OBS_DIM = 9
 
@@ -76,6 +85,63 @@ class GoalRelativeObservation(gym.ObservationWrapper[NDArray[np.float32], NDArra
     def transform(observation: ArrayLike, env: gym.Env[Any, Any]) -> NDArray[np.float32]:
         """What the wrapper shows for a (batch of) observation(s) of ``env``: for policies on the plain env."""
         return goal_relative(observation, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
+
+
+CLOCK_PERIOD = 1.0
+"""Period [s] of :class:`GoalRelativeClockObservation`'s clock (the paper's cycles last 1 s)."""
+
+
+def clock_features(steps: ArrayLike, dt: float, period: float = CLOCK_PERIOD) -> NDArray[np.float32]:
+    """``(..., 2)`` float32: ``sin, cos`` of ``2 pi t / period`` at ``t = steps dt`` [s] since the reset."""
+    phase = (2.0 * np.pi / period) * (np.asarray(steps, dtype=np.float64) * dt)
+    return np.stack([np.sin(phase), np.cos(phase)], axis=-1).astype(np.float32)
+
+
+class GoalRelativeClockObservation(GoalRelativeObservation):
+    """:func:`goal_relative` observations plus a clock, ``(11,)``: ``sin, cos`` of ``2 pi t / CLOCK_PERIOD``.
+
+    ``t`` [s] is the time since the episode's reset. With it a policy is a time-varying feedback
+    ``u(x, t)``. The reason: the arm is not smoothly stabilizable (Brockett's condition fails), so no
+    continuous static feedback ``u(x)``, an MLP of the observation among them, drives it to a goal and
+    holds it there. Periodic time-varying feedback is the classical way around that obstruction.
+
+    The clock is not a function of the observation: :meth:`transform` takes the steps since each
+    reset, which the vector envs (``training.vec_env``) and the harness's policy loader
+    (``training.policies``) count themselves.
+    """
+
+    uses_steps = True
+    """:meth:`transform` takes ``steps`` (time since the reset, in env steps) besides the observation."""
+
+    def __init__(self, env: gym.Env[NDArray[np.float32], NDArray[np.float32]]) -> None:
+        super().__init__(env)
+        self.dt = float(env.unwrapped.dt)  # type: ignore[attr-defined]
+        box = self.observation_space
+        assert isinstance(box, spaces.Box)
+        self.observation_space = spaces.Box(
+            np.append(box.low, [-1.0, -1.0]).astype(np.float32),
+            np.append(box.high, [1.0, 1.0]).astype(np.float32),
+            dtype=np.float32,
+        )
+        self._steps = 0
+
+    def reset(self, **kwargs: Any) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        self._steps = 0
+        return super().reset(**kwargs)
+
+    def step(self, action: Any) -> tuple[NDArray[np.float32], Any, bool, bool, dict[str, Any]]:
+        self._steps += 1
+        return super().step(action)
+
+    def observation(self, observation: NDArray[np.float32]) -> NDArray[np.float32]:
+        return self.transform(observation, self.env, self._steps)
+
+    @staticmethod
+    def transform(observation: ArrayLike, env: gym.Env[Any, Any], steps: ArrayLike = 0) -> NDArray[np.float32]:
+        """What the wrapper shows for (a batch of) observation(s) of ``env`` ``steps`` env steps after the reset."""
+        relative = goal_relative(observation, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
+        clock = clock_features(np.broadcast_to(steps, relative.shape[:-1]), float(env.unwrapped.dt))  # type: ignore[attr-defined]
+        return np.concatenate([relative, clock], axis=-1)
 
 
 def load_wrapper(path: str) -> type[gym.Wrapper[Any, Any, Any, Any]]:
