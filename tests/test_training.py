@@ -290,7 +290,7 @@ def test_clock_wrapper_counts_time_the_same_on_single_and_native_envs() -> None:
         np.testing.assert_allclose(obs[-2:], [np.sin(phase), np.cos(phase)], atol=1e-7)
     np.testing.assert_allclose(env.reset(seed=1)[0][-2:], [0.0, 1.0])
 
-    kwargs = {"max_episode_steps": 3, "max_velocity": 1.0}  # some sub-envs also end on the velocity limit
+    kwargs: dict[str, Any] = {"max_episode_steps": 3, "max_velocity": 1.0}  # some also end on the velocity limit
     venv = native_training_env(6, 5, kwargs, GoalRelativeClockObservation)
 
     def single(i: int) -> Any:
@@ -298,14 +298,14 @@ def test_clock_wrapper_counts_time_the_same_on_single_and_native_envs() -> None:
 
     ref = DummyVecEnv([single(i) for i in range(6)])
     ref.seed(5)
-    np.testing.assert_array_equal(venv.reset(), ref.reset())
+    np.testing.assert_array_equal(np.asarray(venv.reset()), np.asarray(ref.reset()))
     actions = np.random.default_rng(1).uniform(-1, 1, (10, 6, 1)).astype(np.float32)
     ended = 0
     for a in actions:
-        obs, _, dones, infos = venv.step(a)
+        v_obs, _, dones, infos = venv.step(a)
         r_obs, _, r_dones, r_infos = ref.step(a)
         np.testing.assert_array_equal(dones, r_dones)
-        np.testing.assert_allclose(obs, r_obs, atol=1e-6)
+        np.testing.assert_allclose(np.asarray(v_obs), np.asarray(r_obs), atol=1e-6)
         for info, r_info in zip(infos, r_infos, strict=True):
             if "terminal_observation" in r_info:
                 np.testing.assert_allclose(info["terminal_observation"], r_info["terminal_observation"], atol=1e-6)
