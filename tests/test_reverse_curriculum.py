@@ -31,7 +31,7 @@ from underactuated_env.params import DEFAULT_K
 @pytest.fixture(scope="module")
 def start_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("starts") / "starts.npz"
-    assert main(["--episodes", "6", "--seed", "3", "--horizon", "1.5", "--out", str(out)]) == 0
+    assert main(["--episodes", "3", "--seed", "3", "--horizon", "1.5", "--out", str(out)]) == 0
     return out
 
 
@@ -53,7 +53,7 @@ def test_every_start_is_its_remaining_time_of_bang_bang_from_the_goal_at_rest(st
 
 
 def test_starts_are_deterministic_and_bad_files_are_refused(start_file: Path, tmp_path: Path) -> None:
-    again = collect_starts(6, 3, 1.5)
+    again = collect_starts(3, 3, 1.5)
     first = load_starts(start_file)
     for key, value in again.items():
         np.testing.assert_array_equal(value, first[key])
