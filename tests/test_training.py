@@ -217,17 +217,22 @@ def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_p
     assert main([*args, "--seeds", "1", "1"]) == 2  # repeated seeds are refused
 
 
+def tiny_native_run(out: Path, wrapper: str, steps: int, seed: int, n_envs: int) -> int:
+    """``training.train`` of a tiny PPO on the native vector env behind ``underactuated_env.wrappers.<wrapper>``."""
+    args = ["--algo", "ppo", "--total-timesteps", str(steps), "--seed", str(seed), "--n-envs", str(n_envs)]
+    args += ["--vec-env", "native", "--out", str(out), "--eval-freq", str(steps // 2), "--eval-episodes", "1"]
+    args += ["--no-progress-bar", "--env-wrapper", f"underactuated_env.wrappers.{wrapper}"]
+    args += ["--env-kwargs", "max_episode_steps=20", "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
+    return main(args)
+
+
 def test_native_vector_env_training_shows_the_wrapper_and_reloads(tmp_path: Path) -> None:
     """``--vec-env native``: one native vector env behind the wrapper's transform; the saved model then acts
     through the harness on plain single envs as SB3's own load of it does."""
     from underactuated_env.wrappers import GoalRelativeObservation, goal_relative
 
     out = tmp_path / "native"
-    args = ["--algo", "ppo", "--total-timesteps", "1024", "--seed", "1", "--n-envs", "16", "--vec-env", "native"]
-    args += ["--out", str(out), "--eval-freq", "512", "--eval-episodes", "1", "--no-progress-bar"]
-    args += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeObservation"]
-    args += ["--env-kwargs", "max_episode_steps=20", "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
-    assert main(args) == 0
+    assert tiny_native_run(out, "GoalRelativeObservation", steps=1024, seed=1, n_envs=16) == 0
     config = yaml.safe_load((out / "config.yaml").read_text())
     assert config["vec_env"] == "native" and config["n_envs"] == 16
     model = PPO.load(out / "model.zip", device="cpu")
@@ -319,11 +324,7 @@ def test_a_clocked_agent_acts_through_the_harness_with_the_time_it_trained_with(
     from underactuated_env.wrappers import GoalRelativeClockObservation
 
     out = tmp_path / "clock"
-    args = ["--algo", "ppo", "--total-timesteps", "512", "--seed", "2", "--n-envs", "8", "--vec-env", "native"]
-    args += ["--out", str(out), "--eval-freq", "256", "--eval-episodes", "1", "--no-progress-bar"]
-    args += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeClockObservation"]
-    args += ["--env-kwargs", "max_episode_steps=20", "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
-    assert main(args) == 0
+    assert tiny_native_run(out, "GoalRelativeClockObservation", steps=512, seed=2, n_envs=8) == 0
     model = PPO.load(out / "model.zip", device="cpu")
     assert model.observation_space.shape == (11,)
     policy = load_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
