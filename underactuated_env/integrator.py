@@ -34,6 +34,7 @@ __all__ = [
     "elbow_substep",
     "get_num_threads",
     "kernels_available",
+    "phase_rate",
     "set_num_threads",
     "sincos",
     "sincos_scalar",
@@ -131,6 +132,16 @@ def sincos_scalar(x: float) -> tuple[float, float]:
     return result
 
 
+def phase_rate(speed: ArrayLike, u_abs: ArrayLike, K: ArrayLike = 1.0) -> Any:
+    """``omega = max(1, K) speed + 2 sqrt(K |u|)`` [rad/s]: the bound on the elbow dynamics' phase rate
+    that :func:`substeps_for` divides a period by (``speed`` [rad/s], ``u_abs`` [rad/s^2]; elementwise).
+    ``underactuated_env.validation`` bounds a setting's substeps with it too."""
+    K_arr = np.asarray(K, dtype=np.float64)
+    return np.maximum(1.0, K_arr) * np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(
+        K_arr * np.asarray(u_abs, dtype=np.float64)
+    )
+
+
 def substeps_for(
     speed: ArrayLike, u_abs: ArrayLike, dt: float, K: ArrayLike = 1.0, phase_step: float = PHASE_STEP
 ) -> Any:
@@ -148,11 +159,7 @@ def substeps_for(
     sums more of it); see the performance page. A coarser ``phase_step`` trades accuracy for speed (the
     controller's planners use 0.4).
     """
-    K_arr = np.asarray(K, dtype=np.float64)
-    omega = np.maximum(1.0, K_arr) * np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(
-        K_arr * np.asarray(u_abs, dtype=np.float64)
-    )
-    n = np.ceil(dt * omega / phase_step)
+    n = np.ceil(dt * phase_rate(speed, u_abs, K) / phase_step)
     n = np.where((n > 1.0) & (n < 9.0e18), n, 1.0).astype(np.int64)  # a non-finite state: one substep
     return int(n) if n.ndim == 0 else n
 

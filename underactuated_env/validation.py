@@ -116,8 +116,9 @@ def check_step_bounds(K: float, dt: float, u_max: float, max_velocity: float, d:
     speed = max_velocity + u_max * dt + d.impulse_count * d.impulse_magnitude
     u_abs = u_max + 10.0 * d.actuator_noise  # the noise's far tail
     K_max = max(K, d.plant_K_range[1] if d.plant_K_range else K)
-    omega = max(1.0, K_max) * speed + 2.0 * math.sqrt(K_max * u_abs)  # integrator.substeps_for's rate
-    n = max(dt * omega / integrator.PHASE_STEP, d.elbow_friction * dt / 0.125)
+    n = max(
+        dt * float(integrator.phase_rate(speed, u_abs, K_max)) / integrator.PHASE_STEP, d.elbow_friction * dt / 0.125
+    )
     if not n <= MAX_SUBSTEPS:
         raise ValueError(
             f"K={K}, dt={dt}, u_max={u_max}, max_velocity={max_velocity} (and the disturbances) would need "
