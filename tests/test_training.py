@@ -291,7 +291,7 @@ def test_clock_wrapper_counts_time_the_same_on_single_and_native_envs() -> None:
     assert env.observation_space.shape == (11,) and env.observation_space.contains(env.reset(seed=0)[0])
     for k in range(1, 5):
         obs = env.step(np.array([0.3], dtype=np.float32))[0]
-        phase = 2 * np.pi * k * env.dt / CLOCK_PERIOD
+        phase = 2 * np.pi * k * env.unwrapped.dt / CLOCK_PERIOD  # type: ignore[attr-defined]
         np.testing.assert_allclose(obs[-2:], [np.sin(phase), np.cos(phase)], atol=1e-7)
     np.testing.assert_allclose(env.reset(seed=1)[0][-2:], [0.0, 1.0])
 

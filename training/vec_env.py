@@ -118,9 +118,8 @@ class TransformedVecEnv(VecEnvWrapper):
         super().__init__(venv, observation_space=wrapper(template).observation_space)
 
     def _show(self, obs: Any, steps: Any = None) -> NDArray[np.float32]:
-        if self.uses_steps:
-            return np.asarray(self.wrapper.transform(obs, self.template, self.steps if steps is None else steps))
-        return np.asarray(self.wrapper.transform(obs, self.template), dtype=np.float32)
+        clock = (self.steps if steps is None else steps,) if self.uses_steps else ()
+        return np.asarray(self.wrapper.transform(obs, self.template, *clock), dtype=np.float32)
 
     def reset(self) -> VecEnvObs:
         self.steps[:] = 0

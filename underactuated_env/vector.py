@@ -107,11 +107,11 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         r = self._pool[indices[:, None], columns]
         self._used[indices] += 1
         q1, q2, dq1, dq2, g1, g2 = t.scale_draws(*r.T)  # the single env's arithmetic, on columns
-        drawn = np.empty((len(indices), 6))
-        drawn[:, 0], drawn[:, 1], drawn[:, 2], drawn[:, 3], drawn[:, 4], drawn[:, 5] = q1, q2, g1, g2, dq1, dq2
-        drawn[:, :4] = dynamics.wrap_angle(drawn[:, :4])  # the four angles in one call
-        self.state[indices] = drawn[:, [0, 1, 4, 5]]
-        self.goal[indices] = drawn[:, 2:4]
+        angles = dynamics.wrap_angle(np.column_stack(np.broadcast_arrays(q1, q2, g1, g2)))  # one call for all four
+        self.state[indices, :2] = angles[:, :2]
+        self.state[indices, 2] = dq1
+        self.state[indices, 3] = dq2
+        self.goal[indices] = angles[:, 2:]
         self.steps[indices] = 0
         self._goal_changed(indices)
 

@@ -115,7 +115,6 @@ class GoalRelativeClockObservation(GoalRelativeObservation):
 
     def __init__(self, env: gym.Env[NDArray[np.float32], NDArray[np.float32]]) -> None:
         super().__init__(env)
-        self.dt = float(env.unwrapped.dt)  # type: ignore[attr-defined]
         box = self.observation_space
         assert isinstance(box, spaces.Box)
         self.observation_space = spaces.Box(
