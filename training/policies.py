@@ -26,7 +26,7 @@ from controllers.estimation import estimate
 from controllers.latency import compensate
 from controllers.paper_case import PAPER_CONFIG
 from training.algorithms import ALGORITHMS, algorithm_class, saved_algorithm
-from underactuated_env.wrappers import load_wrapper
+from underactuated_env.wrappers import load_wrapper, primitive_coefficients, primitive_inputs, primitive_steps
 
 __all__ = [
     "MODEL_BASED",
@@ -115,8 +115,8 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
             f"the env gives {seen.observation_space.shape}"
             + ("" if wrapper is None else f" through {wrapper.__name__}")
         )
-    if model.action_space.shape != env.action_space.shape:
-        raise ValueError(f"model {path} acts in {model.action_space}, the env expects {env.action_space}")
+    if model.action_space.shape != seen.action_space.shape:
+        raise ValueError(f"model {path} acts in {model.action_space}, the env expects {seen.action_space}")
     stats = path.with_name("vecnormalize.pkl")
     if config.get("normalize") and not stats.is_file():
         raise ValueError(
@@ -130,7 +130,10 @@ def _load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
         except Exception as err:
             raise ValueError(f"could not load the normalization statistics {stats}: {err}") from err
         model = NormalizedPolicy(model, norm)
-    if wrapper is not None and getattr(wrapper, "uses_steps", False):
+    if wrapper is not None and getattr(wrapper, "acts_per_cycle", False):
+        primitive = wrapper.transform
+        model = PrimitivePolicy(model, lambda obs: primitive(obs, env), env)
+    elif wrapper is not None and getattr(wrapper, "uses_steps", False):
         clocked = wrapper.transform
         model = ClockedPolicy(model, lambda obs, steps: clocked(obs, env, steps))
     elif wrapper is not None:
@@ -251,6 +254,45 @@ class ClockedPolicy:
         seen = self.transform(obs, steps[0] if obs.ndim == 1 else steps)
         action, _ = self.policy.predict(seen, deterministic=deterministic)
         return action, steps + 1
+
+
+class PrimitivePolicy:
+    """A policy trained behind :class:`underactuated_env.wrappers.CyclePrimitive`, run step by step on the plain env.
+
+    At each primitive's start (every ``steps`` env steps from the episode's start) it asks the model for a
+    primitive from the wrapper's view of the observation, then plays that primitive's inputs
+    (:func:`~underactuated_env.wrappers.primitive_inputs`), as the wrapper did in training. Its SB3
+    ``state`` is ``(k (n_envs,) int64, coefficients (n_envs, 4))``: the step within the episode and the
+    profile being played (:func:`~underactuated_env.wrappers.primitive_coefficients`), reset where
+    ``episode_start`` is true (or on the first call).
+    """
+
+    def __init__(self, policy: Any, transform: Callable[[Any], NDArray[np.float32]], env: gym.Env[Any, Any]) -> None:
+        self.policy = policy
+        self.transform = transform
+        self.env = env
+        self.steps = primitive_steps(env)
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = np.asarray(observation, dtype=np.float32)
+        batch = obs.reshape(-1, obs.shape[-1])
+        n = len(batch)
+        if state is None:
+            k, coefficients = np.zeros(n, dtype=np.int64), np.zeros((n, 4))
+        else:
+            k = np.array(state[0], dtype=np.int64).reshape(n)
+            coefficients = np.array(state[1], dtype=np.float64).reshape(n, 4)
+        if episode_start is not None:
+            k[np.asarray(episode_start, dtype=bool).reshape(n)] = 0
+        new = k % self.steps == 0
+        if np.any(new):
+            chosen, _ = self.policy.predict(self.transform(batch[new]), deterministic=deterministic)
+            params = np.asarray(chosen, dtype=np.float64).reshape(-1, 3)
+            coefficients[new] = primitive_coefficients(params, batch[new], self.env)
+        action = primitive_inputs(coefficients, k % self.steps, self.steps)
+        return (action[0] if obs.ndim == 1 else action), (k + 1, coefficients)
 
 
 class NormalizedPolicy:

@@ -1,7 +1,8 @@
-"""Observation transforms for learned agents.
+"""Observation transforms and an action primitive for learned agents.
 
 :class:`GoalRelativeObservation` re-expresses the env's observation in the frame of the goal;
-:class:`GoalRelativeClockObservation` adds a clock (time since the reset) to it.
+:class:`GoalRelativeClockObservation` adds a clock (time since the reset) to it;
+:class:`CyclePrimitive` lets an agent choose one periodic input profile per cycle instead of one input per step.
 The dynamics do not depend on ``q1`` (rotating the whole arm changes nothing), so a policy
 only needs the base joint's error; the elbow's absolute angle does matter (the coupling
 ``K sin q2``, ``K cos q2``). The transform is a pure function of the observation
@@ -23,12 +24,17 @@ from underactuated_env.task import obs_to_state
 
 __all__ = [
     "CLOCK_PERIOD",
+    "PRIMITIVE_PERIOD",
     "RELATIVE_OBS_DIM",
+    "CyclePrimitive",
     "GoalRelativeClockObservation",
     "GoalRelativeObservation",
     "clock_features",
     "goal_relative",
     "load_wrapper",
+    "primitive_coefficients",
+    "primitive_inputs",
+    "primitive_steps",
 ]
 
 RELATIVE_OBS_DIM = 9
@@ -141,6 +147,104 @@ class GoalRelativeClockObservation(GoalRelativeObservation):
         relative = goal_relative(observation, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
         clock = clock_features(np.broadcast_to(steps, relative.shape[:-1]), float(env.unwrapped.dt))  # type: ignore[attr-defined]
         return np.concatenate([relative, clock], axis=-1)
+
+
+PRIMITIVE_PERIOD = 1.0
+"""Length [s] of one :class:`CyclePrimitive` action (the paper's cycles last 1 s)."""
+
+
+def primitive_steps(env: gym.Env[Any, Any], period: float = PRIMITIVE_PERIOD) -> int:
+    """Env steps in one primitive of ``period`` [s] on ``env``.
+
+    Raises:
+        ValueError: unless ``period`` is a whole number (>= 1) of the env's control periods.
+    """
+    dt = float(env.unwrapped.dt)  # type: ignore[attr-defined]
+    m = round(period / dt)
+    if m < 1 or abs(m * dt - period) > 1e-9 * period:
+        raise ValueError(f"a primitive of {period} s is not a whole number of the env's {dt} s periods")
+    return int(m)
+
+
+def primitive_coefficients(params: ArrayLike, observation: ArrayLike, env: gym.Env[Any, Any]) -> NDArray[np.float64]:
+    """The profile ``(..., 4)``, ``b, d, c1, c2``, of primitives ``params (..., 3)`` begun at observations (..., 10).
+
+    ``d, c1, c2`` are the params clipped to [-1, 1]; ``b = -dq1 / (u_max PRIMITIVE_PERIOD)`` (``dq1`` as the
+    observation shows it) is the constant input that brings the base to rest by the primitive's end.
+    """
+    p = np.clip(np.asarray(params, dtype=np.float64), -1.0, 1.0)
+    obs = np.asarray(observation, dtype=np.float32)
+    u_max = float(env.unwrapped.u_max)  # type: ignore[attr-defined]
+    b = -obs[..., 4].astype(np.float64) / (u_max * PRIMITIVE_PERIOD)
+    return np.concatenate([b[..., None], p], axis=-1)
+
+
+def primitive_inputs(coefficients: ArrayLike, k: ArrayLike, m: int) -> NDArray[np.float32]:
+    """Normalized inputs at steps ``k (...)`` of ``m`` of primitives with :func:`primitive_coefficients` ``(..., 4)``.
+
+    ``a_k = clip(b + d sin(2 pi k / m) + c1 cos(2 pi k / m) + c2 cos(4 pi k / m), -1, 1)``, float32 ``(..., 1)``
+    (the env's input is ``u = a u_max``). Over a whole primitive the sines and cosines sum to zero, so unless
+    the inputs clip the base ends at rest; ``d`` moves it (by about ``d u_max T^2 / (2 pi)`` rad) and the two
+    cosines are cycles of the base, which move the elbow in the directions no single input reaches.
+    """
+    c = np.asarray(coefficients, dtype=np.float64)
+    phase = (2.0 * np.pi / m) * np.asarray(k, dtype=np.float64)
+    a = c[..., 0] + c[..., 1] * np.sin(phase) + c[..., 2] * np.cos(phase) + c[..., 3] * np.cos(2.0 * phase)
+    return np.clip(a, -1.0, 1.0).astype(np.float32)[..., None]
+
+
+class CyclePrimitive(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], NDArray[np.float32], NDArray[np.float32]]):
+    """One action = one primitive: :func:`primitive_inputs` over :data:`PRIMITIVE_PERIOD` (40 env steps at 25 ms).
+
+    Action ``(3,)`` in [-1, 1]: ``d, c1, c2``; observation: :func:`goal_relative` ``(9,)`` after the
+    primitive. The reward is the sum of the env's rewards over the primitive's steps; an episode that
+    ends inside a primitive ends the step there (``info["primitive_steps"]`` tells how many were taken).
+    The agent decides once a cycle, so a time-varying feedback of period 1 s is the only kind it can
+    express, and its exploration noise, held over a cycle, is a cycle of the base (the motion a
+    continuous static feedback cannot make use of: the arm is not smoothly stabilizable).
+
+    The harness runs an agent trained behind it on the plain env, step by step, with the same inputs
+    (``training.policies.PrimitivePolicy``): :meth:`transform` is what it shows the agent.
+    """
+
+    acts_per_cycle = True
+    """An action of this wrapper lasts :func:`primitive_steps` env steps (``training.policies`` reads it)."""
+
+    def __init__(self, env: gym.Env[NDArray[np.float32], NDArray[np.float32]]) -> None:
+        super().__init__(env)
+        self.steps_per_action = primitive_steps(env)
+        self.max_velocity = float(env.unwrapped.max_velocity)  # type: ignore[attr-defined]
+        self.observation_space = GoalRelativeObservation(env).observation_space
+        self.action_space = spaces.Box(-1.0, 1.0, (3,), dtype=np.float32)
+        self._start: NDArray[np.float32] | None = None  # the env's observation where the next primitive starts
+
+    def reset(self, **kwargs: Any) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        obs, info = self.env.reset(**kwargs)
+        self._start = obs
+        return goal_relative(obs, self.max_velocity), info
+
+    def step(self, action: Any) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
+        params = np.asarray(action, dtype=np.float64)
+        if params.shape != (3,) or not np.all(np.isfinite(params)):
+            raise ValueError(f"a primitive is 3 finite numbers (d, c1, c2), got {action!r}")
+        if self._start is None:
+            raise ValueError("reset the env before the first step")
+        m = self.steps_per_action
+        inputs = primitive_inputs(primitive_coefficients(params, self._start, self.env), np.arange(m), m)
+        total = 0.0
+        for k in range(m):
+            obs, reward, terminated, truncated, info = self.env.step(inputs[k])
+            total += float(reward)
+            if terminated or truncated:
+                break
+        self._start = obs
+        info = dict(info, primitive_steps=k + 1)
+        return goal_relative(obs, self.max_velocity), total, terminated, truncated, info
+
+    @staticmethod
+    def transform(observation: ArrayLike, env: gym.Env[Any, Any]) -> NDArray[np.float32]:
+        """What the wrapper shows for (a batch of) observation(s) of ``env`` at a primitive's start."""
+        return goal_relative(observation, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
 
 
 def load_wrapper(path: str) -> type[gym.Wrapper[Any, Any, Any, Any]]:
