@@ -22,7 +22,7 @@ nav:
   - Performance: performance.md
   - RL baselines: rl-baselines.md
   - Reverse curriculum: reverse-curriculum.md
-  - A clock in the observation: time-varying-feedback.md
+  - Time-varying feedback: time-varying-feedback.md
   - Robustness: robustness.md
   - Evaluation harness: evaluation.md
 exclude_docs: |
