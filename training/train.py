@@ -126,8 +126,10 @@ def resolve(args: argparse.Namespace) -> TrainConfig:
     _check_hyperparams(hyper)
     wrapper = args.env_wrapper if args.env_wrapper is not None else defaults.get("env_wrapper")
     wrapper = None if wrapper in (None, "", "none") else str(wrapper)
-    if wrapper is not None and getattr(load_wrapper(wrapper), "acts_per_cycle", False) and args.vec_env == "native":
-        raise ValueError(f"{wrapper} turns each action into many env steps: use --vec-env dummy or subproc")
+    if wrapper is not None:
+        wrapper_class = load_wrapper(wrapper)  # fails early on a bad path
+        if getattr(wrapper_class, "acts_per_cycle", False) and args.vec_env == "native":
+            raise ValueError(f"{wrapper} turns each action into many env steps: use --vec-env dummy or subproc")
     curriculum = args.goal_curriculum if args.goal_curriculum is not None else defaults.get("goal_curriculum")
     curriculum = None if curriculum in (None, "", "none") else parse_curriculum(curriculum)
     residual = None if args.residual is None else parse_residual(args.residual)

@@ -153,16 +153,16 @@ PRIMITIVE_PERIOD = 1.0
 """Length [s] of one :class:`CyclePrimitive` action (the paper's cycles last 1 s)."""
 
 
-def primitive_steps(env: gym.Env[Any, Any], period: float = PRIMITIVE_PERIOD) -> int:
-    """Env steps in one primitive of ``period`` [s] on ``env``.
+def primitive_steps(env: gym.Env[Any, Any]) -> int:
+    """Env steps in one primitive (:data:`PRIMITIVE_PERIOD`) on ``env``.
 
     Raises:
-        ValueError: unless ``period`` is a whole number (>= 1) of the env's control periods.
+        ValueError: unless :data:`PRIMITIVE_PERIOD` is a whole number (>= 1) of the env's control periods.
     """
     dt = float(env.unwrapped.dt)  # type: ignore[attr-defined]
-    m = round(period / dt)
-    if m < 1 or abs(m * dt - period) > 1e-9 * period:
-        raise ValueError(f"a primitive of {period} s is not a whole number of the env's {dt} s periods")
+    m = round(PRIMITIVE_PERIOD / dt)
+    if m < 1 or abs(m * dt - PRIMITIVE_PERIOD) > 1e-9 * PRIMITIVE_PERIOD:
+        raise ValueError(f"a primitive of {PRIMITIVE_PERIOD} s is not a whole number of the env's {dt} s periods")
     return int(m)
 
 
@@ -241,10 +241,8 @@ class CyclePrimitive(gym.Wrapper[NDArray[np.float32], NDArray[np.float32], NDArr
         info = dict(info, primitive_steps=k + 1)
         return goal_relative(obs, self.max_velocity), total, terminated, truncated, info
 
-    @staticmethod
-    def transform(observation: ArrayLike, env: gym.Env[Any, Any]) -> NDArray[np.float32]:
-        """What the wrapper shows for (a batch of) observation(s) of ``env`` at a primitive's start."""
-        return goal_relative(observation, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
+    transform = staticmethod(GoalRelativeObservation.transform)
+    """What the wrapper shows for (a batch of) observation(s) of ``env`` at a primitive's start."""
 
 
 def load_wrapper(path: str) -> type[gym.Wrapper[Any, Any, Any, Any]]:
