@@ -4,7 +4,8 @@ Spec strings: ``reference`` (the three-phase controller, improved planner), ``pa
 paper's design: eqs. 7 and 9, constant T2 = 1 s), ``optimal`` (minimum-time maneuvers tracked by
 TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` extra), ``arcs``
 (short bang-bang maneuvers by batched shooting, :class:`controllers.arc_expert.ArcExpert`),
-``plannet:PATH`` (a network that names a maneuver from the state, :mod:`training.plan_net`), ``zero``
+``plannet:PATH`` (a network that names a maneuver from the state, :mod:`training.plan_net`), ``chunk:PATH``
+(a network that names the reference's next open-loop segment, :mod:`training.chunking`), ``zero``
 (u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
 ``a2c``, ``ddpg``) or sb3-contrib one (``tqc``, ``crossq``, ``recurrentppo``).
 """
@@ -360,6 +361,10 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         from training.plan_net import load
 
         return load(Path(spec.partition(":")[2]), env)
+    if spec.startswith("chunk:"):
+        from training.chunking import load as load_chunking
+
+        return load_chunking(Path(spec.partition(":")[2]), env)
     if spec == "zero":
         return ConstantPolicy(0.0)
     if spec == "random":
@@ -368,6 +373,6 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
     if sep and algo.lower() in SB3_ALGOS and path:
         return _load_sb3(algo.lower(), Path(path), env)
     raise ValueError(
-        f"unknown policy {spec!r}: expected reference, paper, optimal, arcs, plannet:PATH, zero, random "
+        f"unknown policy {spec!r}: expected reference, paper, optimal, arcs, plannet:PATH, chunk:PATH, zero, random "
         f"or ALGO:PATH with ALGO in {SB3_ALGOS}"
     )

@@ -1,0 +1,498 @@
+"""Action chunking: a network that names the reference's next open-loop segment from the state.
+
+    python -m training.chunking --out agents/chunk/seed-0 --seed 0 [--episodes 1500] [--rounds 3] [--threads 2]
+    python -m training.evaluate --policy chunk:agents/chunk/seed-0/model.pt --episodes 50 --seed 7000 --horizon 200
+    python -m training.chunking --out unused --consistency 600 --episodes 400 --horizon 100 --expert-noise 0
+
+The reference plans one open-loop segment at every decision point and plays it out. Its memory between
+segments (:class:`~controllers.three_phase.transition.EpisodeMemory`) can be wiped at every decision
+point (:class:`SegmentExpert`) and it still settles, so **its next segment is a function of the state
+where the segment starts**, though its next action is not a function of the current state. That is what
+a chunking policy needs (:class:`ChunkPolicy`): at a decision point the network names the whole segment,
+the policy plays it out and asks again when it has run out; no expert, solver or model at run time, only
+the network (``model.pt``, with ``config.yaml`` beside it).
+
+The reference's segments are piecewise constant (coasts, bang-bang alignments, the eight-segment cycles of
+Fig. 2), so the network names a segment as up to ``RUNS`` runs of equal actions: their durations [steps,
+fractional] and their values over the segment's amplitude (its largest ``|action|``), that amplitude by
+regression on its logarithm (an error relative at every scale: near the goal the cycles are small), and
+whether the segment is a hold (all zeros) by a logit.
+
+Training is DAgger on segments: the expert flies ``--episodes`` episodes (round 0), then in each of
+``--rounds`` rounds the network flies ``--round-episodes`` and the expert labels every decision point it
+reached with the segment it would plan from there; the network is fitted again on all labels so far.
+``--expert-noise`` gives the expert the tolerances of its noise settings for that actuator-noise level
+(:func:`controllers.three_phase.policy.noise_settings`; 0: the exact end game).
+
+``--consistency STATES`` measures why this does not work (the docs' time-varying feedback page has the
+figures): the segment is a function of the state, but not one a network can fit, since a change of the
+state by 0.1% of its own scale already changes the segment beyond 10% at most decision points
+(:func:`consistency`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shlex
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+
+from controllers.arc_expert import goal_frame
+from controllers.three_phase import ControllerConfig, ThreePhaseController
+from controllers.three_phase.policy import noise_settings
+from controllers.three_phase.transition import EpisodeMemory
+from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step
+from training.plan_net import features as plan_features
+from underactuated_env.dynamics import wrap_angle
+from underactuated_env.io import atomic_path, atomic_write_text
+
+FloatArray = NDArray[np.float64]
+
+__all__ = ["ChunkConfig", "ChunkPolicy", "features", "load", "main", "train"]
+
+_FLOOR = 1e-7
+"""Amplitude [action units] below which a segment counts as all zeros (a hold)."""
+RUNS = 8
+"""Runs of equal actions the network names per segment (the reference's segments have at most 8)."""
+
+
+@dataclass(frozen=True)
+class ChunkConfig:
+    """A training run (``config.yaml``)."""
+
+    out: str
+    seed: int = 0
+    episodes: int = 1500
+    """Expert episodes of round 0."""
+    horizon: float = 100.0
+    """Length of expert and learner episodes [s]."""
+    rounds: int = 3
+    round_episodes: int = 200
+    epochs: int = 60
+    """Epochs of the first fit; each round trains ``epochs // 2`` more on everything so far."""
+    net: tuple[int, ...] = (512, 512, 512)
+    learning_rate: float = 1e-3
+    batch_size: int = 1024
+    near_fraction: float = 0.25
+    max_len: int = 160
+    """Longest segment [steps]; longer expert segments are cut (the policy then plans again earlier)."""
+    expert_noise: float = 0.0
+    """Actuator-noise level [rad/s^2] whose tolerances the expert uses (see the module docstring)."""
+
+
+def features(state: FloatArray, goal2: FloatArray) -> FloatArray:
+    """Network input ``(B, 17)`` from states in the goal's frame ``(B, 4)`` and elbow goals ``(B,)``.
+
+    :func:`training.plan_net.features` (12) and the state under the dilation that leaves the nilpotent
+    approximation unchanged: with ``rho = sqrt(e1^2 + dq1^2 + |e2| + |dq2|)``, the values
+    ``e1 / rho, dq1 / rho, e2 / rho^2, dq2 / rho^2`` and ``log10 rho`` [rad, rad/s].
+    """
+    e1, e2 = wrap_angle(state[:, 0]), wrap_angle(state[:, 1] - goal2)
+    w, v = state[:, 2], state[:, 3]
+    rho = np.maximum(np.sqrt(e1**2 + w**2 + np.abs(e2) + np.abs(v)), 1e-9)
+    extra = np.stack([e1 / rho, w / rho, e2 / rho**2, v / rho**2, np.log10(rho)], -1)
+    return np.concatenate([plan_features(state, goal2), extra], -1)
+
+
+def _network(cfg: ChunkConfig) -> Any:
+    import torch
+
+    layers: list[Any] = []
+    width = 17
+    for w in cfg.net:
+        layers += [torch.nn.Linear(width, w), torch.nn.SiLU()]
+        width = w
+    layers.append(torch.nn.Linear(width, 2 * RUNS + 2))  # hold logit, log amplitude, run durations, run values
+    return torch.nn.Sequential(*layers)
+
+
+def _heads(net: Any, x: Any) -> tuple[Any, Any, Any, Any]:
+    """``(hold logit (B,), log amplitude (B,), run durations (B, RUNS) [steps], run values (B, RUNS))``."""
+    import torch
+
+    out = net(x)
+    return out[:, 0], out[:, 1], 10.0 * torch.nn.functional.softplus(out[:, 2 : 2 + RUNS]), out[:, 2 + RUNS :]
+
+
+def expand(durations: FloatArray, values: FloatArray, max_len: int) -> NDArray[np.float32]:
+    """The actions of runs ``durations (R,)`` [steps, fractional] of ``values (R,)``, at most ``max_len`` steps.
+
+    A step that a run boundary cuts gets the mean of the runs' values over it (the same integral, so the
+    same change of dq1, as switching inside the step), and the last step is kept when more than half of it
+    is covered; at least one step.
+    """
+    edges = np.concatenate([[0.0], np.cumsum(np.maximum(durations, 0.0))])
+    n = int(np.clip(round(edges[-1]), 1, max_len))
+    lo = np.arange(n, dtype=np.float64)
+    overlap = np.clip(np.minimum(edges[1:], lo[:, None] + 1.0) - np.maximum(edges[:-1], lo[:, None]), 0.0, 1.0)
+    return np.clip(overlap @ values, -1.0, 1.0).astype(np.float32)
+
+
+def predict_segments(net: Any, state: FloatArray, goal2: FloatArray, max_len: int) -> list[NDArray[np.float32]]:
+    """The network's segments (actions in [-1, 1], one array per row) from ``state (B, 4)``, ``goal2 (B,)``."""
+    import torch
+
+    with torch.no_grad():
+        hold, log_amp, dur, val = _heads(net, torch.as_tensor(features(state, goal2), dtype=torch.float32))
+    amp = np.minimum(np.exp(log_amp.numpy().astype(np.float64)), 1.0)
+    amp[hold.numpy() > 0.0] = 0.0
+    values = amp[:, None] * val.numpy().astype(np.float64)
+    return [expand(d, v, max_len) for d, v in zip(dur.numpy().astype(np.float64), values, strict=True)]
+
+
+class SegmentExpert:
+    """The reference's segment from a state with a fresh memory: the label of a decision point."""
+
+    def __init__(self, cfg: ChunkConfig) -> None:
+        settings: dict[str, Any] = dict(noise_settings(cfg.expert_noise, 0.0, DT))
+        config = ControllerConfig(**settings)
+        self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, config)
+        self.max_len = cfg.max_len
+
+    def __call__(self, state: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
+        """Segments (actions, one array per row) from ``state (B, 4)`` in the goal's frame and ``goal2 (B,)``."""
+        out = []
+        for x, g in zip(state, goal2, strict=True):
+            _, _, inputs = self.controller.steering.plan(x.copy(), np.array([0.0, g]), EpisodeMemory())
+            out.append(np.clip(inputs[: self.max_len] / U_MAX, -1.0, 1.0).astype(np.float32))
+        return out
+
+
+Planner = Callable[[FloatArray, FloatArray], list[NDArray[np.float32]]]
+
+
+def fly(
+    planner: Planner, state: FloatArray, goal2: FloatArray, steps: int
+) -> tuple[FloatArray, FloatArray, list[NDArray[np.float32]], float]:
+    """Play ``planner``'s segments from ``state (B, 4)`` for ``steps``: its decision points and the share in 0.05.
+
+    Returns ``(states (M, 4), goals (M,), segments, share)``: every state where a segment was planned,
+    the segment planned there (a row's decision points stop being recorded after 40 steps of holds and
+    one-step segments in a row: 1 s of holding), and the share of rows ending within 0.05 of the goal at rest.
+    """
+    x = state.copy()
+    n = len(x)
+    plans: list[NDArray[np.float32]] = [np.zeros(0, np.float32)] * n
+    cursor = np.zeros(n, dtype=np.int64)
+    quiet = np.zeros(n, dtype=np.int64)  # steps since the last segment neither a hold (zeros) nor one step
+    seen_x, seen_g, seen_s = [], [], []
+    for _ in range(steps):
+        due = np.flatnonzero(cursor >= np.array([len(p) for p in plans]))
+        if len(due):
+            new = planner(x[due], goal2[due])
+            for j, seg in zip(due.tolist(), new, strict=True):
+                if quiet[j] < 40:
+                    seen_x.append(x[j].copy())
+                    seen_g.append(goal2[j])
+                    seen_s.append(seg)
+                quiet[j] = quiet[j] + max(1, len(seg)) if len(seg) <= 1 or not np.any(seg) else 0
+                plans[j] = seg if len(seg) else np.zeros(1, np.float32)
+                cursor[j] = 0
+        u = np.array([plans[j][cursor[j]] for j in range(n)], dtype=np.float64) * U_MAX
+        cursor += 1
+        x = _step(x, u)
+        x[:, 2:] = np.clip(x[:, 2:], -10.0, 10.0)  # the env would end the episode there
+    e = np.abs(np.stack([x[:, 0], wrap_angle(x[:, 1] - goal2), x[:, 2], x[:, 3]], -1)).max(-1)
+    return np.array(seen_x), np.array(seen_g), seen_s, float(np.mean(e < 0.05))
+
+
+def consistency(
+    expert: Planner, state: FloatArray, goal2: FloatArray, scales: Sequence[float], seed: int = 0
+) -> dict[float, float]:
+    """How often the expert's segment survives a small change of the state: ``{scale: share}``.
+
+    Each state ``(M, 4)`` in the goal's frame is moved by ``scale`` times a standard normal draw in the
+    homogeneous scale of the state (``rho`` of :func:`features` on the base's error and speed, ``rho^2`` on
+    the elbow's) and labelled again; the share is that of states whose new segment has the same length and
+    lies within 10% of the old one's amplitude at every step. A learner's segment is always off by some
+    such amount: where the share is small, the label is not a function it can fit.
+    """
+    rng = np.random.default_rng(seed)
+    base = expert(state, goal2)
+    e2 = wrap_angle(state[:, 1] - goal2)
+    rho = np.sqrt(state[:, 0] ** 2 + state[:, 2] ** 2 + np.abs(e2) + np.abs(state[:, 3]))
+    spread = np.stack([rho, rho**2, rho, rho**2], -1)
+    out = {}
+    for scale in scales:
+        moved = expert(state + scale * spread * rng.standard_normal(state.shape), goal2)
+        same = [
+            len(a) == len(b)
+            and float(np.abs(a - b).max(initial=0.0)) <= 0.1 * max(float(np.abs(b).max(initial=0.0)), 1e-9)
+            for a, b in zip(moved, base, strict=True)
+        ]
+        out[float(scale)] = float(np.mean(same))
+    return out
+
+
+def runs_of(segment: NDArray[np.float32]) -> tuple[FloatArray, FloatArray]:
+    """The segment as runs of equal actions: ``(durations (r,) [steps], values (r,))``."""
+    if len(segment) == 0:
+        return np.ones(1), np.zeros(1)
+    cuts = np.flatnonzero(segment[1:] != segment[:-1]) + 1
+    bounds = np.concatenate([[0], cuts, [len(segment)]])
+    return np.diff(bounds).astype(np.float64), segment[bounds[:-1]].astype(np.float64)
+
+
+def _targets(segments: list[NDArray[np.float32]]) -> tuple[FloatArray, ...]:
+    """Log amplitudes ``(M,)`` (the floor's for a hold), run durations and values over the amplitude
+    ``(M, RUNS)`` (zero-length runs after the last) and which runs exist ``(M, RUNS)``."""
+    m = len(segments)
+    amp, dur, val, mask = np.full(m, _FLOOR), np.zeros((m, RUNS)), np.zeros((m, RUNS)), np.zeros((m, RUNS))
+    for j, s in enumerate(segments):
+        d, v = runs_of(s)
+        if len(d) > RUNS:  # more runs than the network names: the segment is cut after the last it can
+            d, v = d[:RUNS], v[:RUNS]
+        a = float(np.max(np.abs(v)))
+        dur[j, : len(d)] = d
+        mask[j, : len(d)] = 1.0
+        if a > _FLOOR:
+            amp[j] = a
+            val[j, : len(d)] = v / a
+    return np.log(amp), dur, val, mask
+
+
+def _fit(
+    net: Any, x: FloatArray, g: FloatArray, segs: list[NDArray[np.float32]], cfg: ChunkConfig, epochs: int, seed: int
+) -> float:
+    """Fit ``net`` to the segments of the states ``x (M, 4)``, goals ``g (M,)``: the last epoch's mean loss."""
+    import torch
+
+    log_amp, dur, val, mask = (torch.as_tensor(a, dtype=torch.float32) for a in _targets(segs))
+    feats = torch.as_tensor(features(x, g), dtype=torch.float32)
+    moving = (log_amp > math.log(_FLOOR) + 1e-3).float()  # not a hold: amplitude and values are fitted
+    opt = torch.optim.Adam(net.parameters(), lr=cfg.learning_rate)
+    gen = torch.Generator().manual_seed(seed)
+    mean = 0.0
+    for epoch in range(epochs):
+        for group in opt.param_groups:  # cosine decay over the fit
+            group["lr"] = cfg.learning_rate * 0.5 * (1.0 + math.cos(math.pi * epoch / epochs))
+        order = torch.randperm(len(feats), generator=gen)
+        total = 0.0
+        for k in range(0, len(order), cfg.batch_size):
+            i = order[k : k + cfg.batch_size]
+            hold, la, d, v = _heads(net, feats[i])
+            # every decision point counts once: whether it holds, its runs' durations, amplitude and values
+            mv = moving[i]
+            loss = torch.nn.functional.binary_cross_entropy_with_logits(hold, 1.0 - mv)
+            loss = loss + torch.nn.functional.smooth_l1_loss(d, dur[i]) * RUNS  # [steps], per segment
+            per_run = (((v - val[i]) ** 2) * mask[i]).sum(-1) / mask[i].sum(-1)
+            loss = loss + (((la - log_amp[i]) ** 2 + per_run) * mv).sum() / mv.sum().clamp(min=1.0)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total += loss.item() * len(i)
+        mean = total / len(order)
+    return mean
+
+
+def train(
+    cfg: ChunkConfig,
+    log: Callable[[str], None] | None = print,
+    after_round: Callable[[Any, list[dict[str, float]]], None] | None = None,
+) -> tuple[Any, list[dict[str, float]]]:
+    """The expert's episodes, a first fit, then ``cfg.rounds`` rounds of DAgger: ``(network, history)``.
+
+    ``after_round(network, history)`` is called after every fit (``main`` saves the run there).
+    """
+    import torch
+
+    torch.manual_seed(cfg.seed)
+    rng = np.random.default_rng(cfg.seed)
+    expert = SegmentExpert(cfg)
+    steps = round(cfg.horizon / DT)
+    t0 = time.perf_counter()
+    x0, g0 = _draw(rng, cfg.episodes, cfg.near_fraction)
+    xs, gs, segs, share = fly(expert, x0, g0, steps)
+    net = _network(cfg)
+    history: list[dict[str, float]] = []
+    for r in range(cfg.rounds + 1):
+        if r > 0:
+            x0, g0 = _draw(rng, cfg.round_episodes, cfg.near_fraction)
+            fx, fg, _, share = fly(lambda s, g: predict_segments(net, s, g, cfg.max_len), x0, g0, steps)
+            xs, gs = np.concatenate([xs, fx]), np.concatenate([gs, fg])
+            segs = segs + expert(fx, fg)
+        loss = _fit(net, xs, gs, segs, cfg, cfg.epochs if r == 0 else max(1, cfg.epochs // 2), cfg.seed + r)
+        row = {"round": float(r), "labels": float(len(xs)), "loss": loss, "seconds": time.perf_counter() - t0}
+        row["within_0.05_after_flight" if r else "expert_within_0.05"] = share
+        history.append(row)
+        if log is not None:
+            log("  ".join(f"{k} {v:.4g}" for k, v in row.items()))
+        if after_round is not None:
+            after_round(net, history)
+    return net, history
+
+
+class ChunkPolicy:
+    """SB3-style ``predict`` on env observations: the network's segment, played out, then the next.
+
+    The recurrent ``state`` SB3 passes is not used: the policy keeps one segment and cursor per row itself
+    (as the reference does), dropped where ``episode_start`` is True or when the batch size changes.
+    """
+
+    def __init__(self, net: Any, max_len: int) -> None:
+        self.net, self.max_len = net, max_len
+        self._plans: list[NDArray[np.float32]] = []
+        self._cursor = np.zeros(0, dtype=np.int64)
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = np.asarray(observation, dtype=np.float64)
+        if obs.shape[-1:] != (10,) or obs.ndim not in (1, 2) or not np.isfinite(obs).all():
+            raise ValueError(f"observation must be finite, of shape (10,) or (n_envs, 10), got {obs.shape}")
+        x, goal2 = goal_frame(obs)
+        n = len(x)
+        if len(self._plans) != n:
+            self._plans, self._cursor = [np.zeros(0, np.float32)] * n, np.zeros(n, dtype=np.int64)
+        if episode_start is not None:
+            for i in np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)[:n]).tolist():
+                self._plans[i] = np.zeros(0, np.float32)
+                self._cursor[i] = 0
+        due = np.flatnonzero(self._cursor >= np.array([len(p) for p in self._plans]))
+        if len(due):
+            segments = predict_segments(self.net, x[due], goal2[due], self.max_len)
+            for j, seg in zip(due.tolist(), segments, strict=True):
+                self._plans[j] = seg
+                self._cursor[j] = 0
+        a = np.array([self._plans[j][self._cursor[j]] for j in range(n)], dtype=np.float32).reshape(n, 1)
+        self._cursor += 1
+        return (a[0] if obs.ndim == 1 else a), state
+
+
+def load(path: Path, env: Any) -> ChunkPolicy:
+    """The policy saved in ``path`` (``model.pt`` with ``config.yaml`` beside it), for ``env``'s arm.
+
+    Raises:
+        ValueError: a missing or unreadable file, or an env other than the one it was trained for.
+    """
+    import torch
+
+    config_path = path.parent / "config.yaml"
+    if not path.is_file() or not config_path.is_file():
+        raise ValueError(f"no chunking model at {path} (needs model.pt and config.yaml beside it)")
+    base = env.unwrapped
+    if (base.K, base.dt, base.u_max) != (K_DEFAULT, DT, U_MAX):
+        raise ValueError(
+            f"a chunking policy is trained for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; "
+            f"the env has {base.K}, {base.dt}, {base.u_max}"
+        )
+    try:
+        run: dict[str, Any] = dict(yaml.safe_load(config_path.read_text())["run"])
+        cfg = ChunkConfig(**(run | {"net": tuple(run["net"])}))
+        net = _network(cfg)
+        net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    except Exception as err:  # a corrupt or foreign file
+        raise ValueError(f"cannot load the chunking model {path}: {err}") from None
+    net.eval()
+    return ChunkPolicy(net, cfg.max_len)
+
+
+def _print_consistency(states: int, episodes: int, horizon: float, seed: int, expert_noise: float) -> int:
+    expert = SegmentExpert(ChunkConfig(out="", expert_noise=expert_noise))
+    rng = np.random.default_rng(seed)
+    x0, g0 = _draw(rng, episodes, ChunkConfig.near_fraction)
+    xs, gs, _, share = fly(expert, x0, g0, round(horizon / DT))
+    print(f"the expert, planning every segment with a fresh memory: {share:.1%} of {episodes} episodes end")
+    print(f"within 0.05 of the goal at rest after {horizon:g} s (expert noise level {expert_noise})")
+    rows = rng.choice(len(xs), size=min(states, len(xs)), replace=False)
+    figures = consistency(expert, xs[rows], gs[rows], (1e-3, 1e-2, 1e-1), seed=seed)
+    print(f"{len(rows)} of its decision points labelled again after a change of the state:")
+    for scale, share in figures.items():
+        print(f"  relative change {scale:g}: the same segment (within 10%) at {share:.1%}")
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from training import cli
+
+    parser = argparse.ArgumentParser(
+        prog="python -m training.chunking", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--out", type=Path, required=True, help="run folder (model.pt, config.yaml)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--episodes", type=int, default=ChunkConfig.episodes)
+    parser.add_argument("--rounds", type=int, default=ChunkConfig.rounds)
+    parser.add_argument("--round-episodes", type=int, default=ChunkConfig.round_episodes)
+    parser.add_argument("--epochs", type=int, default=ChunkConfig.epochs)
+    parser.add_argument("--horizon", type=float, default=ChunkConfig.horizon, help="episode length [s]")
+    parser.add_argument("--net", type=int, nargs="+", default=list(ChunkConfig.net), help="hidden layer widths")
+    parser.add_argument(
+        "--expert-noise", type=float, default=ChunkConfig.expert_noise, help="the expert's tolerances [rad/s^2]"
+    )
+    parser.add_argument("--threads", type=int, default=1, help="torch threads")
+    parser.add_argument(
+        "--consistency",
+        type=int,
+        default=0,
+        metavar="STATES",
+        help="instead of training: label STATES decision points of --episodes expert episodes again after "
+        "relative changes of 1e-3, 1e-2 and 0.1 (consistency()) and print the shares; --out is not written",
+    )
+    args = parser.parse_args(argv)
+    try:
+        import torch
+
+        cli.seed("--seed", args.seed)
+        cli.count("--episodes", args.episodes, 10**6)
+        cli.count("--round-episodes", args.round_episodes, 10**6)
+        cli.count("--epochs", args.epochs, 10**5)
+        cli.positive("--horizon", args.horizon)
+        cli.count("--threads", args.threads, 256)
+        if not 0 <= args.consistency <= 10**6:
+            raise ValueError(f"--consistency must be an int in [0, 1000000], got {args.consistency}")
+        if not (math.isfinite(args.expert_noise) and 0.0 <= args.expert_noise <= 1.0):
+            raise ValueError(f"--expert-noise must be in [0, 1] rad/s^2, got {args.expert_noise}")
+        for width in args.net:
+            cli.count("--net", width, 65536)
+        if not 0 <= args.rounds <= 1000:
+            raise ValueError(f"--rounds must be an int in [0, 1000], got {args.rounds}")
+        cli.writable_folder("--out", args.out)
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    torch.set_num_threads(args.threads)
+    if args.consistency:
+        return _print_consistency(args.consistency, args.episodes, args.horizon, args.seed, args.expert_noise)
+    cfg = ChunkConfig(
+        out=str(args.out),
+        seed=args.seed,
+        episodes=args.episodes,
+        rounds=args.rounds,
+        round_episodes=args.round_episodes,
+        epochs=args.epochs,
+        horizon=args.horizon,
+        net=tuple(args.net),
+        expert_noise=args.expert_noise,
+    )
+    t0 = time.perf_counter()
+    command = "python -m training.chunking " + shlex.join(sys.argv[1:] if argv is None else list(argv))
+
+    def save(net: Any, history: list[dict[str, float]]) -> None:  # after every round: a stopped run is usable
+        args.out.mkdir(parents=True, exist_ok=True)
+        with atomic_path(args.out / "model.pt") as tmp:
+            torch.save(net.state_dict(), tmp)
+        record = {
+            "run": asdict(cfg) | {"net": list(cfg.net)},
+            "command": command,
+            "rounds_done": len(history) - 1,
+            "wall_time_s": round(time.perf_counter() - t0, 1),
+            "history": history,
+        }
+        atomic_write_text(args.out / "config.yaml", yaml.safe_dump(record, sort_keys=False))
+
+    train(cfg, after_round=save)
+    print(f"wrote {args.out / 'model.pt'} and config.yaml")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
