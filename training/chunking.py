@@ -50,7 +50,7 @@ from controllers.arc_expert import goal_frame
 from controllers.three_phase import ControllerConfig, ThreePhaseController
 from controllers.three_phase.policy import noise_settings
 from controllers.three_phase.transition import EpisodeMemory
-from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step
+from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step, load_run, mlp
 from training.plan_net import features as plan_features
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.io import atomic_path, atomic_write_text
@@ -104,15 +104,7 @@ def features(state: FloatArray, goal2: FloatArray) -> FloatArray:
 
 
 def _network(cfg: ChunkConfig) -> Any:
-    import torch
-
-    layers: list[Any] = []
-    width = 17
-    for w in cfg.net:
-        layers += [torch.nn.Linear(width, w), torch.nn.SiLU()]
-        width = w
-    layers.append(torch.nn.Linear(width, 2 * RUNS + 2))  # hold logit, log amplitude, run durations, run values
-    return torch.nn.Sequential(*layers)
+    return mlp(17, cfg.net, 2 * RUNS + 2)  # hold logit, log amplitude, run durations, run values
 
 
 def _heads(net: Any, x: Any) -> tuple[Any, Any, Any, Any]:
@@ -369,30 +361,13 @@ class ChunkPolicy:
 
 
 def load(path: Path, env: Any) -> ChunkPolicy:
-    """The policy saved in ``path`` (``model.pt`` with ``config.yaml`` beside it), for ``env``'s arm.
+    """The chunking policy saved in ``path`` for ``env``'s arm (refused: see :func:`~training.plan_net.load_run`)."""
 
-    Raises:
-        ValueError: a missing or unreadable file, or an env other than the one it was trained for.
-    """
-    import torch
+    def build(run: dict[str, Any]) -> tuple[ChunkConfig, Any]:
+        cfg = ChunkConfig(**run)
+        return cfg, _network(cfg)
 
-    config_path = path.parent / "config.yaml"
-    if not path.is_file() or not config_path.is_file():
-        raise ValueError(f"no chunking model at {path} (needs model.pt and config.yaml beside it)")
-    base = env.unwrapped
-    if (base.K, base.dt, base.u_max) != (K_DEFAULT, DT, U_MAX):
-        raise ValueError(
-            f"a chunking policy is trained for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; "
-            f"the env has {base.K}, {base.dt}, {base.u_max}"
-        )
-    try:
-        run: dict[str, Any] = dict(yaml.safe_load(config_path.read_text())["run"])
-        cfg = ChunkConfig(**(run | {"net": tuple(run["net"])}))
-        net = _network(cfg)
-        net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
-    except Exception as err:  # a corrupt or foreign file
-        raise ValueError(f"cannot load the chunking model {path}: {err}") from None
-    net.eval()
+    cfg, net = load_run(path, env, "chunking", build)
     return ChunkPolicy(net, cfg.max_len)
 
 

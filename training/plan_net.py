@@ -92,16 +92,21 @@ def features(state: FloatArray, goal2: FloatArray) -> FloatArray:
     return np.stack(cols, -1)
 
 
-def _network(cfg: PlanNetConfig, arcs: int) -> Any:
+def mlp(inputs: int, hidden: Sequence[int], outputs: int) -> Any:
+    """A torch MLP ``inputs -> hidden... -> outputs`` with SiLU between layers (the learned planners' network)."""
     import torch
 
     layers: list[Any] = []
-    width = 12
-    for w in cfg.net:
+    width = inputs
+    for w in hidden:
         layers += [torch.nn.Linear(width, w), torch.nn.SiLU()]
         width = w
-    layers.append(torch.nn.Linear(width, 1 + 2 * arcs))  # sign logit, durations if +, durations if -
+    layers.append(torch.nn.Linear(width, outputs))
     return torch.nn.Sequential(*layers)
+
+
+def _network(cfg: PlanNetConfig, arcs: int) -> Any:
+    return mlp(12, cfg.net, 1 + 2 * arcs)  # sign logit, durations if +, durations if -
 
 
 def _heads(net: Any, x: Any, arcs: int) -> tuple[Any, Any]:
@@ -269,32 +274,48 @@ def train(cfg: PlanNetConfig, log: Callable[[str], None] | None = print) -> tupl
     return net, history
 
 
+def load_run(path: Path, env: Any, what: str, build: Callable[[dict[str, Any]], tuple[Any, Any]]) -> tuple[Any, Any]:
+    """``(config, network)`` of a learned planner saved in ``path`` (``model.pt``, ``config.yaml`` beside it).
+
+    ``build(run)`` makes the config and an untrained network from the ``run`` entry of ``config.yaml``;
+    ``what`` names the kind of model in the errors.
+
+    Raises:
+        ValueError: a missing or unreadable file, or an env other than the arm the planners are trained for.
+    """
+    import torch
+
+    config_path = path.parent / "config.yaml"
+    if not path.is_file() or not config_path.is_file():
+        raise ValueError(f"no {what} model at {path} (needs model.pt and config.yaml beside it)")
+    base = env.unwrapped
+    if (base.K, base.dt, base.u_max) != (K_DEFAULT, DT, U_MAX):
+        raise ValueError(
+            f"a {what} model is trained for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; "
+            f"the env has {base.K}, {base.dt}, {base.u_max}"
+        )
+    try:
+        run: dict[str, Any] = dict(yaml.safe_load(config_path.read_text())["run"])
+        cfg, net = build(run | {"net": tuple(run["net"])})
+        net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
+    except Exception as err:  # a corrupt or foreign file
+        raise ValueError(f"cannot load the {what} model {path}: {err}") from None
+    net.eval()
+    return cfg, net
+
+
 def load(path: Path, env: Any) -> PlanNetPolicy:
     """The policy saved in ``path`` (``model.pt`` with ``config.yaml`` beside it), for ``env``'s arm.
 
     Raises:
         ValueError: a missing or unreadable file, or an env other than the one it was trained for.
     """
-    import torch
 
-    config_path = path.parent / "config.yaml"
-    if not path.is_file() or not config_path.is_file():
-        raise ValueError(f"no plan-net model at {path} (needs model.pt and config.yaml beside it)")
-    base = env.unwrapped
-    if (base.K, base.dt, base.u_max) != (K_DEFAULT, DT, U_MAX):
-        raise ValueError(
-            f"a plan net is trained for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; "
-            f"the env has {base.K}, {base.dt}, {base.u_max}"
-        )
-    try:
-        config = yaml.safe_load(config_path.read_text())
-        run: dict[str, Any] = dict(config["run"])
-        cfg = PlanNetConfig(**(run | {"net": tuple(run["net"])}))
-        net = _network(cfg, ArcConfig().arcs)
-        net.load_state_dict(torch.load(path, map_location="cpu", weights_only=True))
-    except Exception as err:  # a corrupt or foreign file
-        raise ValueError(f"cannot load the plan net {path}: {err}") from None
-    net.eval()
+    def build(run: dict[str, Any]) -> tuple[PlanNetConfig, Any]:
+        cfg = PlanNetConfig(**run)
+        return cfg, _network(cfg, ArcConfig().arcs)
+
+    _, net = load_run(path, env, "plan-net", build)
     return PlanNetPolicy(net, ArcConfig(), DT, U_MAX)
 
 
