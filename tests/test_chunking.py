@@ -93,8 +93,8 @@ def test_the_expert_labels_agree_with_themselves_and_not_nearby() -> None:
     x, g2 = _draw(np.random.default_rng(4), 6, 0.25)
     seen, goals, _, _ = chunking.fly(chunking.SegmentExpert(cfg), x, g2, round(20.0 / 0.025))
     figures = chunking.consistency(chunking.SegmentExpert(cfg), seen[:60], goals[:60], (1e-12, 0.1), seed=0)
-    assert figures[1e-12] >= 0.95  # a label is a function of the state
-    assert figures[0.1] < figures[1e-12]  # and a 10% change of the state changes it
+    assert figures[1e-12].mean() >= 0.95  # a label is a function of the state
+    assert figures[0.1].mean() < figures[1e-12].mean()  # and a 10% change of the state changes it
 
 
 @pytest.fixture(scope="module")

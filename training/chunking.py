@@ -149,13 +149,16 @@ class SegmentExpert:
         config = ControllerConfig(**settings)
         self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, config)
         self.max_len = cfg.max_len
+        self.phases: list[str] = []
+        """The phase of each segment of the last call (``alignment``, ``transition``, ``contraction``, ``hold``)."""
 
     def __call__(self, state: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
         """Segments (actions, one array per row) from ``state (B, 4)`` in the goal's frame and ``goal2 (B,)``."""
-        out = []
+        out, self.phases = [], []
         for x, g in zip(state, goal2, strict=True):
-            _, _, inputs = self.controller.steering.plan(x.copy(), np.array([0.0, g]), EpisodeMemory())
+            phase, _, inputs = self.controller.steering.plan(x.copy(), np.array([0.0, g]), EpisodeMemory())
             out.append(np.clip(inputs[: self.max_len] / U_MAX, -1.0, 1.0).astype(np.float32))
+            self.phases.append(phase)
         return out
 
 
@@ -199,13 +202,13 @@ def fly(
 
 def consistency(
     expert: Planner, state: FloatArray, goal2: FloatArray, scales: Sequence[float], seed: int = 0
-) -> dict[float, float]:
-    """How often the expert's segment survives a small change of the state: ``{scale: share}``.
+) -> dict[float, NDArray[np.bool_]]:
+    """Where the expert's segment survives a small change of the state: ``{scale: kept (M,)}``.
 
     Each state ``(M, 4)`` in the goal's frame is moved by ``scale`` times a standard normal draw in the
     homogeneous scale of the state (``rho`` of :func:`features` on the base's error and speed, ``rho^2`` on
-    the elbow's) and labelled again; the share is that of states whose new segment has the same length and
-    lies within 10% of the old one's amplitude at every step. A learner's segment is always off by some
+    the elbow's) and labelled again; a state keeps its segment if the new one has the same length and lies
+    within 10% of the old one's amplitude at every step. A learner's segment is always off by some
     such amount: where the share is small, the label is not a function it can fit.
     """
     rng = np.random.default_rng(seed)
@@ -221,7 +224,7 @@ def consistency(
             and float(np.abs(a - b).max(initial=0.0)) <= 0.1 * max(float(np.abs(b).max(initial=0.0)), 1e-9)
             for a, b in zip(moved, base, strict=True)
         ]
-        out[float(scale)] = float(np.mean(same))
+        out[float(scale)] = np.array(same, dtype=bool)
     return out
 
 
@@ -380,9 +383,12 @@ def _print_consistency(states: int, episodes: int, horizon: float, seed: int, ex
     print(f"within 0.05 of the goal at rest after {horizon:g} s (expert noise level {expert_noise})")
     rows = rng.choice(len(xs), size=min(states, len(xs)), replace=False)
     figures = consistency(expert, xs[rows], gs[rows], (1e-3, 1e-2, 1e-1), seed=seed)
+    expert(xs[rows], gs[rows])
+    phases = np.array(expert.phases)
     print(f"{len(rows)} of its decision points labelled again after a change of the state:")
-    for scale, share in figures.items():
-        print(f"  relative change {scale:g}: the same segment (within 10%) at {share:.1%}")
+    for scale, kept in figures.items():
+        by_phase = ", ".join(f"{p} {kept[phases == p].mean():.0%} of {np.sum(phases == p)}" for p in np.unique(phases))
+        print(f"  relative change {scale:g}: the same segment (within 10%) at {kept.mean():.1%} ({by_phase})")
     return 0
 
 
