@@ -89,16 +89,24 @@ class ChunkConfig:
     """Actuator-noise level [rad/s^2] whose tolerances the expert uses (see the module docstring)."""
 
 
+def homogeneous_norm(state: FloatArray, goal2: FloatArray) -> FloatArray:
+    """``rho = sqrt(e1^2 + dq1^2 + |e2| + |dq2|)`` ``(B,)`` of states in the goal's frame ``(B, 4)``: the norm of
+    degree 1 under the dilation that leaves the nilpotent approximation unchanged (base by ``lambda``, elbow
+    by ``lambda^2``)."""
+    e2 = wrap_angle(state[:, 1] - goal2)
+    return np.sqrt(wrap_angle(state[:, 0]) ** 2 + state[:, 2] ** 2 + np.abs(e2) + np.abs(state[:, 3]))
+
+
 def features(state: FloatArray, goal2: FloatArray) -> FloatArray:
     """Network input ``(B, 17)`` from states in the goal's frame ``(B, 4)`` and elbow goals ``(B,)``.
 
     :func:`training.plan_net.features` (12) and the state under the dilation that leaves the nilpotent
-    approximation unchanged: with ``rho = sqrt(e1^2 + dq1^2 + |e2| + |dq2|)``, the values
+    approximation unchanged: with ``rho`` of :func:`homogeneous_norm`, the values
     ``e1 / rho, dq1 / rho, e2 / rho^2, dq2 / rho^2`` and ``log10 rho`` [rad, rad/s].
     """
     e1, e2 = wrap_angle(state[:, 0]), wrap_angle(state[:, 1] - goal2)
     w, v = state[:, 2], state[:, 3]
-    rho = np.maximum(np.sqrt(e1**2 + w**2 + np.abs(e2) + np.abs(v)), 1e-9)
+    rho = np.maximum(homogeneous_norm(state, goal2), 1e-9)
     extra = np.stack([e1 / rho, w / rho, e2 / rho**2, v / rho**2, np.log10(rho)], -1)
     return np.concatenate([plan_features(state, goal2), extra], -1)
 
@@ -177,11 +185,11 @@ def fly(
     x = state.copy()
     n = len(x)
     plans: list[NDArray[np.float32]] = [np.zeros(0, np.float32)] * n
-    cursor = np.zeros(n, dtype=np.int64)
+    cursor, length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
     quiet = np.zeros(n, dtype=np.int64)  # steps since the last segment neither a hold (zeros) nor one step
     seen_x, seen_g, seen_s = [], [], []
     for _ in range(steps):
-        due = np.flatnonzero(cursor >= np.array([len(p) for p in plans]))
+        due = np.flatnonzero(cursor >= length)
         if len(due):
             new = planner(x[due], goal2[due])
             for j, seg in zip(due.tolist(), new, strict=True):
@@ -191,7 +199,7 @@ def fly(
                     seen_s.append(seg)
                 quiet[j] = quiet[j] + max(1, len(seg)) if len(seg) <= 1 or not np.any(seg) else 0
                 plans[j] = seg if len(seg) else np.zeros(1, np.float32)
-                cursor[j] = 0
+                cursor[j], length[j] = 0, len(plans[j])
         u = np.array([plans[j][cursor[j]] for j in range(n)], dtype=np.float64) * U_MAX
         cursor += 1
         x = _step(x, u)
@@ -201,20 +209,25 @@ def fly(
 
 
 def consistency(
-    expert: Planner, state: FloatArray, goal2: FloatArray, scales: Sequence[float], seed: int = 0
+    expert: Planner,
+    state: FloatArray,
+    goal2: FloatArray,
+    scales: Sequence[float],
+    seed: int = 0,
+    base: list[NDArray[np.float32]] | None = None,
 ) -> dict[float, NDArray[np.bool_]]:
     """Where the expert's segment survives a small change of the state: ``{scale: kept (M,)}``.
 
     Each state ``(M, 4)`` in the goal's frame is moved by ``scale`` times a standard normal draw in the
-    homogeneous scale of the state (``rho`` of :func:`features` on the base's error and speed, ``rho^2`` on
+    homogeneous scale of the state (:func:`homogeneous_norm` on the base's error and speed, its square on
     the elbow's) and labelled again; a state keeps its segment if the new one has the same length and lies
-    within 10% of the old one's amplitude at every step. A learner's segment is always off by some
+    within 10% of the old one's amplitude at every step. ``base``: the expert's segments of the states, if
+    already made. A learner's segment is always off by some
     such amount: where the share is small, the label is not a function it can fit.
     """
     rng = np.random.default_rng(seed)
-    base = expert(state, goal2)
-    e2 = wrap_angle(state[:, 1] - goal2)
-    rho = np.sqrt(state[:, 0] ** 2 + state[:, 2] ** 2 + np.abs(e2) + np.abs(state[:, 3]))
+    base = expert(state, goal2) if base is None else base
+    rho = homogeneous_norm(state, goal2)
     spread = np.stack([rho, rho**2, rho, rho**2], -1)
     out = {}
     for scale in scales:
@@ -337,6 +350,7 @@ class ChunkPolicy:
         self.net, self.max_len = net, max_len
         self._plans: list[NDArray[np.float32]] = []
         self._cursor = np.zeros(0, dtype=np.int64)
+        self._length = np.zeros(0, dtype=np.int64)  # len(self._plans[j])
 
     def predict(
         self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
@@ -347,17 +361,18 @@ class ChunkPolicy:
         x, goal2 = goal_frame(obs)
         n = len(x)
         if len(self._plans) != n:
-            self._plans, self._cursor = [np.zeros(0, np.float32)] * n, np.zeros(n, dtype=np.int64)
+            self._plans = [np.zeros(0, np.float32)] * n
+            self._cursor, self._length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
         if episode_start is not None:
             for i in np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)[:n]).tolist():
                 self._plans[i] = np.zeros(0, np.float32)
-                self._cursor[i] = 0
-        due = np.flatnonzero(self._cursor >= np.array([len(p) for p in self._plans]))
+                self._cursor[i] = self._length[i] = 0
+        due = np.flatnonzero(self._cursor >= self._length)
         if len(due):
             segments = predict_segments(self.net, x[due], goal2[due], self.max_len)
             for j, seg in zip(due.tolist(), segments, strict=True):
                 self._plans[j] = seg
-                self._cursor[j] = 0
+                self._cursor[j], self._length[j] = 0, len(seg)
         a = np.array([self._plans[j][self._cursor[j]] for j in range(n)], dtype=np.float32).reshape(n, 1)
         self._cursor += 1
         return (a[0] if obs.ndim == 1 else a), state
@@ -382,9 +397,9 @@ def _print_consistency(states: int, episodes: int, horizon: float, seed: int, ex
     print(f"the expert, planning every segment with a fresh memory: {share:.1%} of {episodes} episodes end")
     print(f"within 0.05 of the goal at rest after {horizon:g} s (expert noise level {expert_noise})")
     rows = rng.choice(len(xs), size=min(states, len(xs)), replace=False)
-    figures = consistency(expert, xs[rows], gs[rows], (1e-3, 1e-2, 1e-1), seed=seed)
-    expert(xs[rows], gs[rows])
+    base = expert(xs[rows], gs[rows])
     phases = np.array(expert.phases)
+    figures = consistency(expert, xs[rows], gs[rows], (1e-3, 1e-2, 1e-1), seed=seed, base=base)
     print(f"{len(rows)} of its decision points labelled again after a change of the state:")
     for scale, kept in figures.items():
         by_phase = ", ".join(f"{p} {kept[phases == p].mean():.0%} of {np.sum(phases == p)}" for p in np.unique(phases))
