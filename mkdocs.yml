@@ -23,6 +23,7 @@ nav:
   - RL baselines: rl-baselines.md
   - Reverse curriculum: reverse-curriculum.md
   - Time-varying feedback: time-varying-feedback.md
+  - Learned planners: learned-planners.md
   - Robustness: robustness.md
   - Evaluation harness: evaluation.md
 exclude_docs: |

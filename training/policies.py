@@ -4,7 +4,8 @@ Spec strings: ``reference`` (the three-phase controller, improved planner), ``pa
 paper's design: eqs. 7 and 9, constant T2 = 1 s), ``optimal`` (minimum-time maneuvers tracked by
 TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` extra), ``arcs``
 (short bang-bang maneuvers by batched shooting, :class:`controllers.arc_expert.ArcExpert`),
-``plannet:PATH`` (a network that names a maneuver from the state, :mod:`training.plan_net`), ``chunk:PATH``
+``plannet:PATH`` (a network that names a maneuver from the state, :mod:`training.plan_net`), ``plantrack:PATH``
+(that network plus a second one that keeps the maneuver in memory landing, :mod:`training.plan_track`), ``chunk:PATH``
 (a network that names the reference's next open-loop segment, :mod:`training.chunking`), ``zero``
 (u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
 ``a2c``, ``ddpg``) or sb3-contrib one (``tqc``, ``crossq``, ``recurrentppo``).
@@ -361,6 +362,10 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         from training.plan_net import load
 
         return load(Path(spec.partition(":")[2]), env)
+    if spec.startswith("plantrack:"):
+        from training.plan_track import load as load_plan_track
+
+        return load_plan_track(Path(spec.partition(":")[2]), env)
     if spec.startswith("chunk:"):
         from training.chunking import load as load_chunking
 
@@ -373,6 +378,6 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
     if sep and algo.lower() in SB3_ALGOS and path:
         return _load_sb3(algo.lower(), Path(path), env)
     raise ValueError(
-        f"unknown policy {spec!r}: expected reference, paper, optimal, arcs, plannet:PATH, chunk:PATH, zero, random "
-        f"or ALGO:PATH with ALGO in {SB3_ALGOS}"
+        f"unknown policy {spec!r}: expected reference, paper, optimal, arcs, plannet:PATH, plantrack:PATH, "
+        f"chunk:PATH, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
     )
