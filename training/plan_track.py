@@ -331,7 +331,7 @@ def _planner(path: str) -> Any:
     return load_run(Path(path), _Arm(), "plan-net", build)[1]
 
 
-def precision(tracker: Tracker, data: tuple[FloatArray, ...]) -> dict[str, float]:
+def precision(tracker: Tracker, data: tuple[NDArray[Any], ...]) -> dict[str, float]:
     """How well ``tracker`` does on labelled rows it was not fitted on: the median correction the labels make
     [ms], the median error of the tracker's corrected durations [ms] (largest over the arcs; both where the
     label keeps the maneuver) and the share of rows where it agrees with the label on giving up."""
