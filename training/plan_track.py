@@ -3,14 +3,13 @@
     python -m training.plan_track --out agents/plantrack/seed-0 --seed 0 [--rounds 4]
     python -m training.evaluate --policy plantrack:agents/plantrack/seed-0/model.pt --episodes 50 --seed 7000
 
-:mod:`training.plan_net` asks its network for a maneuver at every step and flies only its first period,
-so each step names another maneuver and the arm never finishes one. The bang-bang expert
-(:class:`controllers.arc_expert.ArcExpert`) does otherwise: it keeps the maneuver it is flying and, every
-step, re-fits the rest of it to the state reached (:func:`controllers.arcs.polish`, a feedback on the
-switching times). :class:`PlanTrackPolicy` does the same with two networks and no model at run time:
+:mod:`training.plan_net` names a new maneuver at every step and never finishes one. The bang-bang expert
+(:class:`controllers.arc_expert.ArcExpert`) keeps its maneuver and re-fits the rest of it to the state
+reached every step (:func:`controllers.arcs.polish`). :class:`PlanTrackPolicy` does the same with two
+networks and no model at run time:
 
-* the **planner** (a :mod:`training.plan_net` network, trained there) names a maneuver (a first sign and
-  six arc durations) from the state, when no maneuver is under way;
+* the **planner** (a :mod:`training.plan_net` network, re-fitted on starts by :func:`fit_planner`) names
+  a maneuver (a first sign and six arc durations) from the state, when no maneuver is under way;
 * the **tracker** (an MLP) maps the state and the rest of the maneuver in memory to the corrected rest of
   it, and to a logit for giving it up (then the planner names another one);
 * inside the expert's hold radius it holds the base with the same deadbeat on the actuated joint,
@@ -303,16 +302,9 @@ def fit_planner(
         planner.train()
         loss = plan_net._fit(planner, data, pcfg, 10, arcs.arcs, seed + r)
         planner.eval()
-        history.append(
-            {
-                "planner_round": float(r),
-                "own_lands": float(np.mean((own_err < 1e-4) & (own_peak < arcs.speed_limit))),
-                "landed": float(ok.mean()),
-                "rows": float(len(data[0])),
-                "loss": loss,
-                "seconds": time.perf_counter() - t0,
-            }
-        )
+        lands = float(np.mean((own_err < 1e-4) & (own_peak < arcs.speed_limit)))
+        entry = {"planner_round": float(r), "own_lands": lands, "landed": float(ok.mean()), "rows": float(len(data[0]))}
+        history.append(entry | {"loss": loss, "seconds": time.perf_counter() - t0})
         if log is not None:
             log("  ".join(f"{k} {v:.4g}" for k, v in history[-1].items()))
     return history
