@@ -97,6 +97,13 @@ class ArcExpert:
         # no maneuver found: an empty plan (the expert holds, and tries again next step)
         return arcs.sign, np.where(arcs.ok[:, None], arcs.durations, 0.0)
 
+    def _track(self, state: FloatArray, goal2: FloatArray, sign: FloatArray, d: FloatArray) -> FloatArray:
+        """The rest of each maneuver ``d (B, arcs)`` re-fitted to ``state`` as the env applies it, emptied
+        (all zero) where the re-fit lands worse than ``replan_error``."""
+        c = self.config
+        d_fit, err, _ = polish(state, goal2, sign, d, self.K, c.arcs, c.polish_iterations, dt=self.dt)
+        return np.where((err < c.replan_error)[:, None], d_fit, 0.0)
+
     def _hold(self, state: FloatArray) -> FloatArray:
         """:func:`controllers.alignment.hold_input` on every row ``(B,)`` [rad/s^2]."""
         c = self.config
@@ -130,17 +137,7 @@ class ArcExpert:
         near = inside & (still | (self._refly >= self.config.max_refly))
         flying = d.sum(-1) > 0  # a maneuver under way is flown to its end, even through the hold radius
         if flying.any():
-            d_fit, err, _ = polish(
-                state[flying],
-                goal2[flying],
-                sign[flying],
-                d[flying],
-                self.K,
-                self.config.arcs,
-                self.config.polish_iterations,
-                dt=self.dt,
-            )
-            d[flying] = np.where((err < self.config.replan_error)[:, None], d_fit, 0.0)
+            d[flying] = self._track(state[flying], goal2[flying], sign[flying], d[flying])
         need = (d.sum(-1) <= 0) & ~near
         if need.any():
             sign[need], d[need] = self._fresh(state[need], goal2[need])

@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 import underactuated_env  # noqa: F401  (registers the envs)
-from controllers.arc_expert import ExpertConfig, goal_frame
+from controllers.arc_expert import goal_frame
 from controllers.arcs import ArcConfig, final_state, sampled_inputs
 from training import plan_track
-from training.plan_net import DT, K_DEFAULT, U_MAX, PlanNetConfig, _draw, _network, predict_plan
+from training.plan_net import DT, K_DEFAULT, PlanNetConfig, _draw, _network, predict_plan
 from training.policies import load_policy
 
 ARCS = ArcConfig()
@@ -51,13 +51,12 @@ def test_with_no_correction_the_flight_plays_the_planners_maneuver_open_loop() -
     sign, d = predict_plan(planner, x, g2, ARCS.arcs)
     steps = 30
     expected = sampled_inputs(sign, d, ARCS.level, DT, steps)
-    flight = plan_track.Flight(planner, ARCS, ExpertConfig(), DT, U_MAX)
-    flight.reset(len(x))
+    flight = plan_track.Flight(planner)
     tracker = _still_tracker()
     state = x.copy()
     got = []
-    for _ in range(steps):
-        got.append(flight.step(state, g2, tracker))
+    for k in range(steps):
+        got.append(flight.step(state, g2, tracker, np.full(len(x), k == 0)))
         state = plan_track._step(state, got[-1])
     flown = np.stack(got, -1)
     # the memory keeps the maneuver: each period applies the plan's average input over that period
@@ -75,18 +74,18 @@ def test_a_tracker_that_gives_up_makes_the_planner_plan_again() -> None:
     with torch.no_grad():
         tracker.net[-1].bias[-1] = 5.0  # the give-up logit
     x, g2 = _draw(np.random.default_rng(6), 4, 0.0)
-    flight = plan_track.Flight(planner, ARCS, ExpertConfig(), DT, U_MAX)
-    flight.reset(len(x))
-    flight.step(x, g2, tracker)
-    moved = plan_track._step(x, flight.step(x, g2, tracker))
-    u = flight.step(moved, g2, tracker)
+    flight = plan_track.Flight(planner)
+    later = np.zeros(len(x), dtype=bool)
+    flight.step(x, g2, tracker, ~later)
+    moved = plan_track._step(x, flight.step(x, g2, tracker, later))
+    u = flight.step(moved, g2, tracker, later)
     sign, d = predict_plan(planner, moved, g2, ARCS.arcs)
     assert np.allclose(u, sampled_inputs(sign, d, ARCS.level, DT, 1)[:, 0])
 
 
 def test_the_first_rounds_labels_are_the_experts_refits_of_the_memory() -> None:
     cfg = plan_track.TrackConfig(out="unused", episodes=3, horizon=0.5, noise=0.0)
-    flight = plan_track.Flight(_planner(3), ARCS, ExpertConfig(), DT, U_MAX)
+    flight = plan_track.Flight(_planner(3))
     data, shares = plan_track.fly(flight, cfg, np.random.default_rng(0), None)
     x, g2, sign, d, fixed, give_up = data
     assert len(x) == len(g2) == len(fixed) == len(give_up) > 20

@@ -304,8 +304,8 @@ def load_run(path: Path, env: Any, what: str, build: Callable[[dict[str, Any]], 
     return cfg, net
 
 
-def load(path: Path, env: Any) -> PlanNetPolicy:
-    """The policy saved in ``path`` (``model.pt`` with ``config.yaml`` beside it), for ``env``'s arm.
+def load_network(path: Path, env: Any) -> Any:
+    """The network saved in ``path`` (``model.pt`` with ``config.yaml`` beside it), for ``env``'s arm.
 
     Raises:
         ValueError: a missing or unreadable file, or an env other than the one it was trained for.
@@ -315,8 +315,12 @@ def load(path: Path, env: Any) -> PlanNetPolicy:
         cfg = PlanNetConfig(**run)
         return cfg, _network(cfg, ArcConfig().arcs)
 
-    _, net = load_run(path, env, "plan-net", build)
-    return PlanNetPolicy(net, ArcConfig(), DT, U_MAX)
+    return load_run(path, env, "plan-net", build)[1]
+
+
+def load(path: Path, env: Any) -> PlanNetPolicy:
+    """The policy saved in ``path``, for ``env``'s arm (raises as :func:`load_network`)."""
+    return PlanNetPolicy(load_network(path, env), ArcConfig(), DT, U_MAX)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

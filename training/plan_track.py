@@ -39,8 +39,8 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 
-from controllers.arc_expert import ExpertConfig, goal_frame
-from controllers.arcs import ArcConfig, advance, first_input, polish
+from controllers.arc_expert import ArcExpert, goal_frame
+from controllers.arcs import ArcConfig, polish
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step, features, load_run, mlp, predict_plan
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.io import atomic_path, atomic_write_text
@@ -108,58 +108,31 @@ class Tracker:
         return fixed, out[:, self.arcs] > 0.0
 
 
-class Flight:
-    """The shared step of the learner and of its training flights, batched over rows, with the memory.
+Track = Callable[[FloatArray, FloatArray, FloatArray, FloatArray], tuple[Any, ...]]
+"""``(x, g2, sign, d) -> (d_fixed, give_up)``: the tracker, or, for labels, the expert's re-fit."""
 
-    ``track(x, g2, sign, d) -> (d_fixed, give_up)`` is the tracker (or, for labels, the expert's re-fit).
-    """
 
-    def __init__(self, planner: Any, arcs: ArcConfig, expert: ExpertConfig, dt: float, u_max: float) -> None:
-        self.planner, self.arcs, self.expert, self.dt, self.u_max = planner, arcs, expert, dt, u_max
-        self.sign = np.ones(0)
-        self.d = np.zeros((0, arcs.arcs))
-        self.refly = np.zeros(0, dtype=np.int64)
+class Flight(ArcExpert):
+    """The expert's flight (:meth:`ArcExpert.inputs`: the memory, the hold, flying again) with its two
+    model-based parts replaced: new maneuvers come from the planner network, re-fits from a ``track``."""
 
-    def reset(self, rows: int | NDArray[np.bool_]) -> None:
-        if isinstance(rows, int):
-            self.sign, self.d = np.ones(rows), np.zeros((rows, self.arcs.arcs))
-            self.refly = np.zeros(rows, dtype=np.int64)
-            return
-        self.d[rows] = 0.0
-        self.refly[rows] = 0
+    def __init__(self, planner: Any) -> None:
+        super().__init__(K_DEFAULT, DT, U_MAX)
+        self.planner = planner
+        self.track: Track | None = None
 
-    def _hold(self, x: FloatArray) -> FloatArray:
-        from controllers.alignment import hold_input
+    def _fresh(self, state: FloatArray, goal2: FloatArray) -> tuple[FloatArray, FloatArray]:
+        return predict_plan(self.planner, state, goal2, self.config.arcs.arcs)
 
-        c = self.expert
-        return np.array(
-            [hold_input(e, v, self.dt, self.u_max, c.hold_gain, c.hold_settle_time) for e, v in x[:, [0, 2]]]
-        )
+    def _track(self, state: FloatArray, goal2: FloatArray, sign: FloatArray, d: FloatArray) -> FloatArray:
+        assert self.track is not None
+        fixed, give_up = self.track(state, goal2, sign, d)
+        return np.where(give_up[:, None], 0.0, fixed)
 
-    def step(
-        self,
-        x: FloatArray,
-        g2: FloatArray,
-        track: Callable[[FloatArray, FloatArray, FloatArray, FloatArray], tuple[Any, ...]],
-    ) -> FloatArray:
-        """This period's input ``(B,)`` [rad/s^2]; the memory moves on by one period."""
-        c = self.expert
-        e = np.abs(np.stack([x[:, 0], wrap_angle(x[:, 1] - g2), x[:, 2], x[:, 3]], -1)).max(-1)
-        inside = e < c.hold_radius
-        still = np.abs((1.0 + K_DEFAULT * np.cos(x[:, 1])) * x[:, 2] + x[:, 3]) < c.hold_drift
-        near = inside & (still | (self.refly >= c.max_refly))
-        sign, d = self.sign.copy(), self.d.copy()
-        flying = d.sum(-1) > 0
-        if flying.any():
-            fixed, give_up = track(x[flying], g2[flying], sign[flying], d[flying])
-            d[flying] = np.where(give_up[:, None], 0.0, fixed)
-        need = (d.sum(-1) <= 0) & ~near
-        if need.any():
-            sign[need], d[need] = predict_plan(self.planner, x[need], g2[need], self.arcs.arcs)
-        self.refly = np.where(need, np.where(inside, self.refly + 1, 0), self.refly)
-        u = np.where(d.sum(-1) > 0, first_input(sign, d, self.arcs.level, self.dt), self._hold(x))
-        self.sign, self.d = advance(sign, d, self.dt)
-        return u
+    def step(self, x: FloatArray, g2: FloatArray, track: Track, start: NDArray[np.bool_]) -> FloatArray:
+        """This period's input ``(B,)`` [rad/s^2]; ``start`` rows forget their maneuver."""
+        self.track = track
+        return self.inputs(x, g2, start)
 
 
 def expert_track(arcs: ArcConfig, cfg: TrackConfig) -> Callable[..., tuple[Any, ...]]:
@@ -183,10 +156,9 @@ def fly(
     The learner's tracker flies when given, else the expert's re-fit of the perturbed memory. Returns
     ``(x, g2, sign, d, fixed, give_up)`` rows and the shares of episodes within 0.05 and 1e-3 at the end.
     """
-    arcs = flight.arcs
     x, g2 = _draw(rng, cfg.episodes, cfg.near_fraction)
-    flight.reset(len(x))
-    expert = expert_track(arcs, cfg)
+    start = np.ones(len(x), dtype=bool)
+    expert = expert_track(flight.config.arcs, cfg)
     rows: list[tuple[Any, ...]] = []
     steps = round(cfg.horizon / DT)
 
@@ -198,7 +170,8 @@ def fly(
         return (fixed, give_up) if learner is None else learner(xs, gs, s, d)
 
     for _ in range(steps):
-        u = flight.step(x, g2, labelled)
+        u = flight.step(x, g2, labelled, start)
+        start[:] = False
         x = _step(x, u)
         x[:, 2:] = np.clip(x[:, 2:], -10.0, 10.0)  # the env would end the episode there
     e = np.abs(np.stack([x[:, 0], wrap_angle(x[:, 1] - g2), x[:, 2], x[:, 3]], -1)).max(-1)
@@ -311,16 +284,12 @@ def fit_planner(
 
 
 def _planner(path: str) -> Any:
-    from training import plan_net
+    """The plan-net network in ``path`` (checked against the arm it was trained for, the one here)."""
+    from types import SimpleNamespace
 
-    class _Arm:  # load_run checks the env's arm: the planner's own
-        unwrapped = type("E", (), {"K": K_DEFAULT, "dt": DT, "u_max": U_MAX})()
+    from training.plan_net import load_network
 
-    def build(run: dict[str, Any]) -> tuple[Any, Any]:
-        pcfg = plan_net.PlanNetConfig(**run)
-        return pcfg, plan_net._network(pcfg, ArcConfig().arcs)
-
-    return load_run(Path(path), _Arm(), "plan-net", build)[1]
+    return load_network(Path(path), SimpleNamespace(unwrapped=SimpleNamespace(K=K_DEFAULT, dt=DT, u_max=U_MAX)))
 
 
 def precision(tracker: Tracker, data: tuple[NDArray[Any], ...]) -> dict[str, float]:
@@ -353,7 +322,7 @@ def train(cfg: TrackConfig, log: Callable[[str], None] | None = print) -> tuple[
     t0 = time.perf_counter()
     history = fit_planner(planner, cfg.planner_states, cfg.planner_rounds, cfg.seed, log) if cfg.planner_rounds else []
     net = Tracker.build(cfg.net, arcs.arcs)
-    flight = Flight(planner, arcs, ExpertConfig(), DT, U_MAX)
+    flight = Flight(planner)
     pool: tuple[FloatArray, ...] | None = None
     for r in range(cfg.rounds + 1):
         tracker = Tracker(net.eval(), arcs.arcs)
@@ -379,20 +348,16 @@ class PlanTrackPolicy:
     maneuver in memory per row (dropped where ``episode_start`` is True)."""
 
     def __init__(self, planner: Any, tracker: Any) -> None:
-        arcs = ArcConfig()
-        self.tracker = Tracker(tracker, arcs.arcs)
-        self.flight = Flight(planner, arcs, ExpertConfig(), DT, U_MAX)
+        self.tracker = Tracker(tracker, ArcConfig().arcs)
+        self.flight = Flight(planner)
 
     def predict(
         self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
     ) -> tuple[NDArray[np.float32], Any]:
         obs = np.asarray(observation, dtype=np.float64)
         x, g2 = goal_frame(obs)
-        if len(self.flight.sign) != len(x):
-            self.flight.reset(len(x))
-        elif episode_start is not None:
-            self.flight.reset(np.asarray(episode_start, dtype=bool).reshape(-1))
-        u = self.flight.step(x, g2, self.tracker)
+        start = np.zeros(len(x), dtype=bool) if episode_start is None else np.asarray(episode_start, bool).reshape(-1)
+        u = self.flight.step(x, g2, self.tracker, start)
         a = (u / U_MAX).astype(np.float32).reshape(-1, 1)
         return (a[0] if obs.ndim == 1 else a), state
 
