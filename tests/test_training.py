@@ -133,7 +133,12 @@ def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
     run(tmp_path / "ppo" / "curriculum", "Underactuated2R-v0")  # one run
     for k in range(2):
         run(tmp_path / "ppo" / "pair" / f"seed-{k}", "Underactuated2R-v0")  # two seeds
-    assert len(committed_agents(tmp_path)) == 9
+    for k in range(3):  # a learned planner of the default arm (model.pt): on every suite
+        (tmp_path / "cycleclone" / "paper" / f"seed-{k}").mkdir(parents=True)
+        (tmp_path / "cycleclone" / "paper" / f"seed-{k}" / "model.pt").write_bytes(b"")
+    (tmp_path / "chunk" / "seed-0").mkdir(parents=True)  # a single run of one: not looked for
+    (tmp_path / "chunk" / "seed-0" / "model.pt").write_bytes(b"")
+    assert len(committed_agents(tmp_path)) == 12
     assert single_runs(tmp_path) == [tmp_path / "ppo" / "curriculum", tmp_path / "ppo" / "pair"]
     by_suite = {suite.name: suite_policies(suite, tmp_path) for suite in SUITES}
     random_goals = dict(by_suite["random goals"])
@@ -142,6 +147,8 @@ def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
     assert random_goals[f"sac:{tmp_path}/sac/her/seed-0/model.zip"] == "Underactuated2RGoal-v0"
     assert not any("curriculum" in spec or "pair" in spec for spec in random_goals)
     assert f"td3:{tmp_path}/td3/Underactuated2RPaper-v0/seed-1/model.zip" in dict(by_suite["paper goal"])
+    for suite in SUITES:
+        assert dict(by_suite[suite.name])[f"cycleclone:{tmp_path}/cycleclone/paper/seed-2/model.pt"] == suite.env_id
     assert len(by_suite["near goals"]) == len(by_suite["random goals"])
 
 

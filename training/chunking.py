@@ -38,22 +38,20 @@ import shlex
 import sys
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 from numpy.typing import NDArray
 
-from controllers.arc_expert import goal_frame
 from controllers.three_phase import ControllerConfig, ThreePhaseController
 from controllers.three_phase.policy import noise_settings
 from controllers.three_phase.transition import EpisodeMemory
-from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step, load_run, mlp
+from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
 from training.plan_net import features as plan_features
+from training.segments import Planner, SegmentPolicy, fly, save_run
 from underactuated_env.dynamics import wrap_angle
-from underactuated_env.io import atomic_path, atomic_write_text
 
 FloatArray = NDArray[np.float64]
 
@@ -168,44 +166,6 @@ class SegmentExpert:
             out.append(np.clip(inputs[: self.max_len] / U_MAX, -1.0, 1.0).astype(np.float32))
             self.phases.append(phase)
         return out
-
-
-Planner = Callable[[FloatArray, FloatArray], list[NDArray[np.float32]]]
-
-
-def fly(
-    planner: Planner, state: FloatArray, goal2: FloatArray, steps: int
-) -> tuple[FloatArray, FloatArray, list[NDArray[np.float32]], float]:
-    """Play ``planner``'s segments from ``state (B, 4)`` for ``steps``: its decision points and the share in 0.05.
-
-    Returns ``(states (M, 4), goals (M,), segments, share)``: every state where a segment was planned,
-    the segment planned there (a row's decision points stop being recorded after 40 steps of holds and
-    one-step segments in a row: 1 s of holding), and the share of rows ending within 0.05 of the goal at rest.
-    """
-    x = state.copy()
-    n = len(x)
-    plans: list[NDArray[np.float32]] = [np.zeros(0, np.float32)] * n
-    cursor, length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
-    quiet = np.zeros(n, dtype=np.int64)  # steps since the last segment neither a hold (zeros) nor one step
-    seen_x, seen_g, seen_s = [], [], []
-    for _ in range(steps):
-        due = np.flatnonzero(cursor >= length)
-        if len(due):
-            new = planner(x[due], goal2[due])
-            for j, seg in zip(due.tolist(), new, strict=True):
-                if quiet[j] < 40:
-                    seen_x.append(x[j].copy())
-                    seen_g.append(goal2[j])
-                    seen_s.append(seg)
-                quiet[j] = quiet[j] + max(1, len(seg)) if len(seg) <= 1 or not np.any(seg) else 0
-                plans[j] = seg if len(seg) else np.zeros(1, np.float32)
-                cursor[j], length[j] = 0, len(plans[j])
-        u = np.array([plans[j][cursor[j]] for j in range(n)], dtype=np.float64) * U_MAX
-        cursor += 1
-        x = _step(x, u)
-        x[:, 2:] = np.clip(x[:, 2:], -10.0, 10.0)  # the env would end the episode there
-    e = np.abs(np.stack([x[:, 0], wrap_angle(x[:, 1] - goal2), x[:, 2], x[:, 3]], -1)).max(-1)
-    return np.array(seen_x), np.array(seen_g), seen_s, float(np.mean(e < 0.05))
 
 
 def consistency(
@@ -339,43 +299,13 @@ def train(
     return net, history
 
 
-class ChunkPolicy:
-    """SB3-style ``predict`` on env observations: the network's segment, played out, then the next.
-
-    The recurrent ``state`` SB3 passes is not used: the policy keeps one segment and cursor per row itself
-    (as the reference does), dropped where ``episode_start`` is True or when the batch size changes.
-    """
+class ChunkPolicy(SegmentPolicy):
+    """SB3-style ``predict`` on env observations: the network's segment, played out, then the next
+    (:class:`~training.segments.SegmentPolicy` over :func:`predict_segments`)."""
 
     def __init__(self, net: Any, max_len: int) -> None:
         self.net, self.max_len = net, max_len
-        self._plans: list[NDArray[np.float32]] = []
-        self._cursor = np.zeros(0, dtype=np.int64)
-        self._length = np.zeros(0, dtype=np.int64)  # len(self._plans[j])
-
-    def predict(
-        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
-    ) -> tuple[NDArray[np.float32], Any]:
-        obs = np.asarray(observation, dtype=np.float64)
-        if obs.shape[-1:] != (10,) or obs.ndim not in (1, 2) or not np.isfinite(obs).all():
-            raise ValueError(f"observation must be finite, of shape (10,) or (n_envs, 10), got {obs.shape}")
-        x, goal2 = goal_frame(obs)
-        n = len(x)
-        if len(self._plans) != n:
-            self._plans = [np.zeros(0, np.float32)] * n
-            self._cursor, self._length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
-        if episode_start is not None:
-            for i in np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)[:n]).tolist():
-                self._plans[i] = np.zeros(0, np.float32)
-                self._cursor[i] = self._length[i] = 0
-        due = np.flatnonzero(self._cursor >= self._length)
-        if len(due):
-            segments = predict_segments(self.net, x[due], goal2[due], self.max_len)
-            for j, seg in zip(due.tolist(), segments, strict=True):
-                self._plans[j] = seg
-                self._cursor[j], self._length[j] = 0, len(seg)
-        a = np.array([self._plans[j][self._cursor[j]] for j in range(n)], dtype=np.float32).reshape(n, 1)
-        self._cursor += 1
-        return (a[0] if obs.ndim == 1 else a), state
+        super().__init__(lambda x, goal2: predict_segments(net, x, goal2, max_len))
 
 
 def load(path: Path, env: Any) -> ChunkPolicy:
@@ -471,21 +401,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     t0 = time.perf_counter()
     command = "python -m training.chunking " + shlex.join(sys.argv[1:] if argv is None else list(argv))
-
-    def save(net: Any, history: list[dict[str, float]]) -> None:  # after every round: a stopped run is usable
-        args.out.mkdir(parents=True, exist_ok=True)
-        with atomic_path(args.out / "model.pt") as tmp:
-            torch.save(net.state_dict(), tmp)
-        record = {
-            "run": asdict(cfg) | {"net": list(cfg.net)},
-            "command": command,
-            "rounds_done": len(history) - 1,
-            "wall_time_s": round(time.perf_counter() - t0, 1),
-            "history": history,
-        }
-        atomic_write_text(args.out / "config.yaml", yaml.safe_dump(record, sort_keys=False))
-
-    train(cfg, after_round=save)
+    train(cfg, after_round=lambda net, history: save_run(args.out, net, cfg, command, history, t0))
     print(f"wrote {args.out / 'model.pt'} and config.yaml")
     return 0
 

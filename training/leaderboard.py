@@ -44,6 +44,9 @@ MIN_SEEDS = 3
 """Training seeds a configuration needs to be on the leaderboard (its IQM and interval are over seeds)."""
 
 BASELINES = ("reference", "optimal", "arcs", "paper", "zero", "random")
+ARM_AGENTS = ("cycleclone",)
+"""Learned policies trained for the default arm rather than on one env (``<algo>/<run>/seed-<k>/model.pt``,
+loaded as ``<algo>:PATH``): they run on every suite, as the model-based baselines do."""
 GOAL_ENV_ID = "Underactuated2RGoal-v0"
 
 
@@ -71,14 +74,17 @@ of a start at rest), the easy end of the curriculum, where learned agents can sh
 
 
 def _runs(root: Path) -> list[tuple[str, str, Path]]:
-    """``(algo, env_id, model path)`` of every ``<algo>/<run>/model.zip`` and ``<algo>/<run>/seed-<k>/model.zip``.
+    """``(algo, env_id, model path)`` of every ``<algo>/<run>/model.zip`` and ``<algo>/<run>/seed-<k>/model.zip``,
+    and of every seed of an :data:`ARM_AGENTS` run (``model.pt``, env id ``Underactuated2R-v0``).
 
     The algorithm is the top folder's name; the env id comes from the run's ``config.yaml``
     (``training.train`` writes it), else from the run folder's name.
     """
     import yaml
 
-    found = []
+    found = [
+        (algo, "Underactuated2R-v0", path) for algo in ARM_AGENTS for path in root.glob(f"{algo}/*/seed-*/model.pt")
+    ]
     for path in [*root.glob("*/*/model.zip"), *root.glob("*/*/seed-*/model.zip")]:
         config = path.with_name("config.yaml")
         run = path.parent.parent if path.parent.name.startswith("seed-") else path.parent
@@ -114,8 +120,8 @@ def suite_policies(suite: Suite, agents: Path) -> list[tuple[str, str]]:
     """
     out = [(spec, suite.env_id) for spec in BASELINES if spec != "optimal" or _has_casadi()]
     for algo, env_id, path in committed_agents(agents):
-        if env_id == suite.env_id:
-            out.append((f"{algo}:{path}", env_id))
+        if env_id == suite.env_id or algo in ARM_AGENTS:
+            out.append((f"{algo}:{path}", suite.env_id if algo in ARM_AGENTS else env_id))
         elif env_id == GOAL_ENV_ID and suite.env_id == "Underactuated2R-v0":
             out.append((f"{algo}:{path}", GOAL_ENV_ID))
     return out

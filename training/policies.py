@@ -6,7 +6,8 @@ TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` e
 (short bang-bang maneuvers by batched shooting, :class:`controllers.arc_expert.ArcExpert`),
 ``plannet:PATH`` (a network that names a maneuver from the state, :mod:`training.plan_net`), ``plantrack:PATH``
 (that network plus a second one that keeps the maneuver in memory landing, :mod:`training.plan_track`), ``chunk:PATH``
-(a network that names the reference's next open-loop segment, :mod:`training.chunking`), ``zero``
+(a network that names the reference's next open-loop segment, :mod:`training.chunking`), ``cycleclone:PATH``
+(a network that names the paper design's next coast or cycle, :mod:`training.cycle_clone`), ``zero``
 (u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
 ``a2c``, ``ddpg``) or sb3-contrib one (``tqc``, ``crossq``, ``recurrentppo``).
 """
@@ -370,6 +371,10 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         from training.chunking import load as load_chunking
 
         return load_chunking(Path(spec.partition(":")[2]), env)
+    if spec.startswith("cycleclone:"):
+        from training.cycle_clone import load as load_cycle_clone
+
+        return load_cycle_clone(Path(spec.partition(":")[2]), env)
     if spec == "zero":
         return ConstantPolicy(0.0)
     if spec == "random":
@@ -379,5 +384,5 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         return _load_sb3(algo.lower(), Path(path), env)
     raise ValueError(
         f"unknown policy {spec!r}: expected reference, paper, optimal, arcs, plannet:PATH, plantrack:PATH, "
-        f"chunk:PATH, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
+        f"chunk:PATH, cycleclone:PATH, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
     )

@@ -1,0 +1,141 @@
+"""The cycle clone (training.cycle_clone): its primitives, the expert's labels, the fit and a saved run."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import underactuated_env  # noqa: F401  (registers the envs)
+from controllers.alignment import bang_bang_alignment
+from controllers.arc_expert import goal_frame
+from controllers.nilpotent import delta_dq2_eq9
+from training import cycle_clone
+from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step
+from training.policies import load_policy
+from training.segments import fly
+
+
+def test_a_cycle_brings_the_base_back_and_moves_the_elbow_by_eq9() -> None:
+    for q2, m, amp, sign in ((math.pi / 4, 5, 0.05, 1.0), (2.4, 3, 0.02, -1.0), (-0.6, 8, 0.01, 1.0)):
+        seg = cycle_clone.cycle(m, amp, sign)
+        assert len(seg) == 8 * m and seg[0] == np.float32(sign * amp)
+        x = np.array([[0.0, q2, 0.0, 0.0]])
+        for a in seg:
+            x = _step(x, np.array([float(a) * U_MAX]))
+        # the base is a double integrator and the cycle's first three moments vanish: back at rest, where it was
+        assert abs(x[0, 0]) < 1e-12 and abs(x[0, 2]) < 1e-12
+        want = delta_dq2_eq9(K_DEFAULT, q2, amp * U_MAX, 8 * m * DT)
+        assert x[0, 3] == pytest.approx(want, rel=0.05)  # eq. (9) is the small-amplitude limit
+
+
+def test_segments_parse_into_coasts_and_cycles_and_nothing_else() -> None:
+    assert cycle_clone.parse_segment(np.zeros(17, np.float32)) == (0.0, 17.0, 0.0, 1.0)
+    kind, m, amp, sign = cycle_clone.parse_segment(cycle_clone.cycle(4, 0.3, -1.0))  # type: ignore[misc]
+    assert (kind, m, sign) == (1.0, 4.0, -1.0) and amp == pytest.approx(0.3)
+    alignment = (bang_bang_alignment(0.4, 0.1, U_MAX, DT) / U_MAX).astype(np.float32)
+    assert cycle_clone.parse_segment(alignment) is None
+    broken = cycle_clone.cycle(2, 0.5, 1.0)
+    broken[5] = 0.0
+    assert cycle_clone.parse_segment(broken) is None
+
+
+def test_the_expert_settles_from_the_state_alone_in_coasts_and_cycles() -> None:
+    x, g2 = _draw(np.random.default_rng(2), 12, 1.0)  # near goals at rest
+    expert = cycle_clone.CycleExpert()
+    seen, goals, segments, share = fly(expert, x, g2, round(90.0 / DT))
+    assert share >= 0.6  # the paper's design is slow: 87.5% of the README's random-goal episodes in 200 s
+    rows, targets = cycle_clone.labels(seen, goals, segments)
+    on = cycle_clone.aligned(seen)
+    assert len(rows) >= 0.95 * on.sum() > 20  # with the base aligned, the paper's segments are coasts or cycles
+    assert set(np.unique(targets[:, 0])) == {0.0, 1.0}
+    # off the aligned set the label is the fixed alignment, landing the base exactly
+    off = np.flatnonzero(~on)[:5]
+    for i in off:
+        want = (bang_bang_alignment(float(seen[i, 0]), float(seen[i, 2]), U_MAX, DT) / U_MAX).astype(np.float32)
+        assert np.array_equal(segments[i], want)
+
+
+@pytest.mark.slow
+def test_the_fit_recovers_a_known_coast_or_cycle_planner() -> None:
+    import torch
+
+    torch.manual_seed(0)
+    cfg = cycle_clone.CycleCloneConfig(out="unused", net=(64, 64))
+    x, g2 = _draw(np.random.default_rng(0), 3000, 1.0)
+    x[:, 0] = x[:, 2] = 0.0
+
+    # cycles where the elbow is ahead of its goal, of 2 + |dq2| * 20 steps a segment and amplitude 0.2 |e2|;
+    # else coasts of 5 + 100 |e2| steps
+    def targets(x: np.ndarray, g2: np.ndarray) -> np.ndarray:
+        e2, v = np.angle(np.exp(1j * (x[:, 1] - g2))), x[:, 3]
+        ahead = e2 > 0
+        length = np.where(ahead, 2.0 + np.round(np.abs(v) * 20.0), 5.0 + np.round(100.0 * np.abs(e2)))
+        return np.stack([ahead.astype(float), length, 0.2 * np.abs(e2), np.sign(v + 1e-9)], -1)
+
+    net = cycle_clone._network(cfg)
+    cycle_clone.fit(net, x, g2, targets(x, g2), cfg, 150, seed=0)
+    xt, gt = _draw(np.random.default_rng(1), 300, 1.0)
+    xt[:, 0] = xt[:, 2] = 0.0
+    want = targets(xt, gt)
+    got = [cycle_clone.parse_segment(s) for s in cycle_clone.CyclePlanner(net)(xt, gt)]
+    clear = np.abs(np.angle(np.exp(1j * (xt[:, 1] - gt)))) > 0.03  # away from the kind's jump at e2 = 0
+    kinds = np.array([g[0] for g in got])  # type: ignore[index]
+    assert np.mean(kinds[clear] == want[clear, 0]) > 0.95
+    both = clear & (kinds == want[:, 0]) & (want[:, 0] == 1.0)
+    amps = np.array([g[2] for g in got])  # type: ignore[index]
+    assert np.median(np.abs(amps[both] / want[both, 2] - 1.0)) < 0.1
+
+
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("cycleclone") / "run"
+    args = ["--out", str(out), "--episodes", "3", "--rounds", "1", "--round-episodes", "2", "--epochs", "1"]
+    assert cycle_clone.main([*args, "--horizon", "3", "--net", "32"]) == 0
+    return out / "model.pt"
+
+
+def test_a_saved_run_aligns_then_plays_its_segments_through_the_harness(saved: Path) -> None:
+    env = gym.make("Underactuated2R-v0")
+    policy = load_policy(f"cycleclone:{saved}", env)
+    obs = np.stack([env.reset(seed=s)[0] for s in range(3)])
+    x, goal2 = goal_frame(obs)
+    assert not cycle_clone.aligned(x).any()  # random starts: the base is off, so the fixed alignment comes first
+    segs = cycle_clone.CyclePlanner(policy.net)(x, goal2)
+    first, _ = policy.predict(obs, episode_start=np.ones(3, dtype=bool))
+    assert np.array_equal(first[:, 0], [s[0] for s in segs])
+    for j in range(3):
+        want = bang_bang_alignment(float(x[j, 0]), float(x[j, 2]), U_MAX, DT) / U_MAX
+        assert first[j, 0] == np.float32(np.clip(want[0], -1.0, 1.0))
+    later, _ = policy.predict(obs * 0.5)  # within a segment the observation is not read
+    for j, s in enumerate(segs):
+        if len(s) > 1:
+            assert later[j, 0] == s[1]
+    # with the base aligned the network names a coast or a cycle, never anything else
+    aligned_x = x.copy()
+    aligned_x[:, 0] = aligned_x[:, 2] = 0.0
+    assert all(cycle_clone.parse_segment(s) is not None for s in cycle_clone.CyclePlanner(policy.net)(aligned_x, goal2))
+
+
+def test_bad_input_and_foreign_files_are_refused(saved: Path, tmp_path: Path) -> None:
+    env = gym.make("Underactuated2R-v0")
+    policy = load_policy(f"cycleclone:{saved}", env)
+    obs, _ = env.reset(seed=0)
+    policy.predict(obs)
+    cursor = policy._cursor.copy()
+    with pytest.raises(ValueError, match="finite"):
+        policy.predict(np.full(10, np.nan))
+    assert np.array_equal(policy._cursor, cursor)
+    with pytest.raises(ValueError, match="no cycle clone model"):
+        load_policy(f"cycleclone:{tmp_path / 'missing.pt'}", env)
+    (tmp_path / "model.pt").write_bytes(b"not a model")
+    (tmp_path / "config.yaml").write_text(saved.with_name("config.yaml").read_text())
+    with pytest.raises(ValueError, match="cannot load"):
+        load_policy(f"cycleclone:{tmp_path / 'model.pt'}", env)
+    with pytest.raises(ValueError, match="trained for K"):
+        load_policy(f"cycleclone:{saved}", gym.make("Underactuated2R-v0", K=1.0))
+    assert cycle_clone.main(["--out", str(tmp_path / "x"), "--epochs", "0"]) == 2
+    assert not (tmp_path / "x").exists()

@@ -1,0 +1,347 @@
+"""Cloning the paper's design cycle by cycle: a fixed alignment, and a network that names each coast or cycle.
+
+    python -m training.cycle_clone --out agents/cycleclone/seed-0 --seed 0 [--rounds 6] [--threads 1]
+    python -m training.evaluate --policy cycleclone:agents/cycleclone/seed-0/model.pt --episodes 50 --seed 7000 \\
+        --horizon 200
+
+Action chunking of the reference (:mod:`training.chunking`) fails because its segments jump with the state:
+its decision points lie on the base's alignment tolerance (1e-6 rad), where the smallest change of the base
+turns a cycle into an alignment, and its model planner picks among candidates. The paper's design (eqs. 7
+and 9 in closed form, :data:`controllers.paper_case.PAPER_CONFIG`) has no search, and once the base is
+aligned each of its segments is either a **coast** (``u = 0`` for ``n`` steps) or one **Fig. 2 cycle**
+(the eight segments ``+ - - + - + + -`` of ``m`` steps each, amplitude ``A``), whose amplitude follows the
+elbow's state continuously. So this policy (:class:`CycleClonePolicy`, ``--policy cycleclone:PATH``):
+
+* aligns the base itself whenever ``|e1|`` or ``|dq1|`` exceeds the paper design's tolerance: the fewest-steps
+  exact input of the double integrator ``ddq1 = u`` (:func:`controllers.alignment.bang_bang_alignment`), a
+  fixed primitive like the hold of :mod:`training.plan_track`, not learned;
+* otherwise asks the network (:func:`training.chunking.features` of the state, 17 numbers, an MLP) for the
+  segment: a cycle-or-coast logit, ``log n``, ``m``, ``log A`` and the cycle's sign. The cycle is built
+  exactly from ``m``, ``A`` and the sign, so whatever the network's error, the base comes back to where it
+  was at rest and only the elbow's change is off.
+
+No solver, model or expert at run time. The expert (:class:`CycleExpert`) is the paper's design planning
+from the state with a fresh memory and the same alignment, labelling every decision point with the base
+aligned. Training is DAgger: the expert flies ``episodes`` episodes, then for ``rounds`` rounds the network
+flies ``round_episodes`` and the expert labels the decision points it reached; the network is fitted again on
+all labels so far. The clone can be no better than the paper's design, which settles 87.5% of the random-goal
+episodes (the README's table), mostly failing next to the singular lines.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import math
+import shlex
+import sys
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from controllers.alignment import bang_bang_alignment
+from controllers.paper_case import PAPER_CONFIG
+from controllers.three_phase import ControllerConfig, ThreePhaseController
+from controllers.three_phase.transition import EpisodeMemory
+from training.chunking import features
+from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
+from training.segments import SegmentPolicy, fly, save_run
+from underactuated_env.dynamics import wrap_angle
+
+FloatArray = NDArray[np.float64]
+
+__all__ = [
+    "CycleCloneConfig",
+    "CycleClonePolicy",
+    "CycleExpert",
+    "CyclePlanner",
+    "aligned",
+    "expert_config",
+    "load",
+    "main",
+    "parse_segment",
+    "train",
+]
+
+FIG2_SIGNS = np.array([1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0])
+"""Signs of the eight equal segments of a Fig. 2 cycle (:data:`controllers.nilpotent.EIGHT_SEGMENT_SIGNS`)."""
+MAX_COAST = 160
+"""Longest coast [steps] (the paper design's 4 s ``max_coast``); longer ones are cut and planned again."""
+MAX_M = 20
+"""Longest cycle segment [steps] (a cycle of 8 m steps fits in ``MAX_COAST``)."""
+
+
+def expert_config() -> ControllerConfig:
+    """The paper's design with the exact bang-bang alignment that the policy itself uses."""
+    return dataclasses.replace(PAPER_CONFIG, alignment="bang_bang")
+
+
+def aligned(x: FloatArray) -> NDArray[np.bool_]:
+    """Rows of ``x (B, 4)`` (goal frame) with ``|e1|`` and ``|dq1|`` below the paper design's alignment tolerance."""
+    tol = PAPER_CONFIG.align_tolerance
+    return (np.abs(wrap_angle(x[:, 0])) < tol) & (np.abs(x[:, 2]) < tol)
+
+
+def _alignment(row: FloatArray) -> NDArray[np.float32]:
+    inputs = bang_bang_alignment(float(wrap_angle(row[0])), float(row[2]), U_MAX, DT)
+    return np.clip(inputs / U_MAX, -1.0, 1.0).astype(np.float32)
+
+
+def cycle(m: int, amplitude: float, sign: float) -> NDArray[np.float32]:
+    """A Fig. 2 cycle of ``m`` steps a segment, ``8 m`` actions of magnitude ``amplitude``, first segment ``sign``."""
+    return np.repeat(FIG2_SIGNS * (sign * amplitude), m).astype(np.float32)
+
+
+def parse_segment(seg: NDArray[np.float32]) -> tuple[float, float, float, float] | None:
+    """``(cycle 0/1, n or m [steps], amplitude, sign)`` of a coast or a Fig. 2 cycle; None for any other segment."""
+    if not np.any(seg):
+        return 0.0, float(max(len(seg), 1)), 0.0, 1.0
+    m, a = len(seg) // 8, float(seg[0])
+    if len(seg) % 8 == 0 and np.array_equal(cycle(m, abs(a), math.copysign(1.0, a)), seg):
+        return 1.0, float(m), abs(a), math.copysign(1.0, a)
+    return None
+
+
+class CycleExpert:
+    """The paper's design from a fresh memory (:func:`expert_config`), or the fixed alignment where the base is off.
+
+    Called on states in the goal's frame ``(B, 4)`` and elbow goals ``(B,)``: one segment (actions) per row.
+    """
+
+    def __init__(self) -> None:
+        self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, expert_config())
+
+    def __call__(self, x: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
+        out = []
+        for row, g, ok in zip(x, goal2, aligned(x), strict=True):
+            if not ok:
+                out.append(_alignment(row))
+                continue
+            _, _, inputs = self.controller.steering.plan(row.copy(), np.array([0.0, g]), EpisodeMemory())
+            out.append(np.clip(inputs[:MAX_COAST] / U_MAX, -1.0, 1.0).astype(np.float32))
+        return out
+
+
+class CyclePlanner:
+    """The network's segments: the fixed alignment where the base is off, else the coast or cycle it names."""
+
+    def __init__(self, net: Any) -> None:
+        self.net = net
+
+    def heads(self, feats: Any) -> tuple[Any, Any, Any, Any, Any]:
+        """``(cycle logit, log n, m, log amplitude, sign logit)``, each ``(B,)``, from features ``(B, 17)``."""
+        out = self.net(feats)
+        return out[:, 0], out[:, 1], out[:, 2], out[:, 3], out[:, 4]
+
+    def __call__(self, x: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
+        import torch
+
+        ok = aligned(x)
+        out = [_alignment(row) for row in x]
+        rows = np.flatnonzero(ok)
+        if len(rows):
+            with torch.no_grad():
+                feats = torch.as_tensor(features(x[rows], goal2[rows]), dtype=torch.float32)
+                heads = [h.numpy().astype(np.float64) for h in self.heads(feats)]
+            for j, i in enumerate(rows.tolist()):
+                is_cycle, log_n, m, log_a, sign = (h[j] for h in heads)
+                if is_cycle > 0.0:
+                    a = min(math.exp(min(log_a, 0.0)), PAPER_CONFIG.amplitude_fraction)
+                    out[i] = cycle(int(np.clip(round(m), 1, MAX_M)), a, 1.0 if sign > 0.0 else -1.0)
+                else:
+                    out[i] = np.zeros(int(np.clip(round(math.exp(min(log_n, 6.0))), 1, MAX_COAST)), np.float32)
+        return out
+
+
+class CycleClonePolicy(SegmentPolicy):
+    """SB3-style ``predict`` on env observations: a :class:`~training.segments.SegmentPolicy` of a
+    :class:`CyclePlanner`."""
+
+    def __init__(self, net: Any) -> None:
+        self.net = net
+        super().__init__(CyclePlanner(net))
+
+
+@dataclass(frozen=True)
+class CycleCloneConfig:
+    """A training run (``config.yaml``)."""
+
+    out: str
+    seed: int = 0
+    episodes: int = 1500
+    """Expert episodes of round 0."""
+    horizon: float = 100.0
+    """Length of expert and learner episodes [s]."""
+    rounds: int = 6
+    round_episodes: int = 200
+    epochs: int = 40
+    """Epochs of the first fit; each round trains ``epochs // 2`` more on everything so far."""
+    net: tuple[int, ...] = (256, 256, 256)
+    learning_rate: float = 1e-3
+    batch_size: int = 512
+    near_fraction: float = 0.25
+
+
+def labels(
+    x: FloatArray, goal2: FloatArray, segments: list[NDArray[np.float32]]
+) -> tuple[NDArray[np.int64], FloatArray]:
+    """The decision points with the base aligned and a coast or cycle label: ``(rows (M,), targets (M, 4))``."""
+    rows, targets = [], []
+    for i, (ok, seg) in enumerate(zip(aligned(x), segments, strict=True)):
+        parsed = parse_segment(seg) if ok else None
+        if parsed is not None:
+            rows.append(i)
+            targets.append(parsed)
+    return np.array(rows, dtype=np.int64), np.array(targets, dtype=np.float64).reshape(-1, 4)
+
+
+def _network(cfg: CycleCloneConfig) -> Any:
+    return mlp(17, cfg.net, 5)
+
+
+def fit(
+    net: Any, x: FloatArray, goal2: FloatArray, targets: FloatArray, cfg: CycleCloneConfig, epochs: int, seed: int
+) -> float:
+    """Fit ``net`` to the labels ``targets (M, 4)`` of states ``x (M, 4)`` and goals ``(M,)``: the last epoch's
+    mean loss."""
+    import torch
+    from torch.nn.functional import binary_cross_entropy_with_logits as bce
+
+    heads = CyclePlanner(net).heads
+    feats = torch.as_tensor(features(x, goal2), dtype=torch.float32)
+    is_cycle, length, amp, sign = (torch.as_tensor(targets[:, k], dtype=torch.float32) for k in range(4))
+    log_amp = torch.log(amp.clamp(min=1e-12))
+    opt = torch.optim.Adam(net.parameters(), lr=cfg.learning_rate)
+    gen = torch.Generator().manual_seed(seed)
+    mean = 0.0
+    for epoch in range(epochs):
+        for group in opt.param_groups:  # cosine decay over the fit
+            group["lr"] = cfg.learning_rate * 0.5 * (1.0 + math.cos(math.pi * epoch / epochs))
+        order = torch.randperm(len(feats), generator=gen)
+        total = 0.0
+        for k in range(0, len(order), cfg.batch_size):
+            i = order[k : k + cfg.batch_size]
+            c, log_n, m, la, sg = heads(feats[i])
+            cyc = is_cycle[i]
+            coast_loss = ((log_n - torch.log(length[i])) ** 2 * (1.0 - cyc)).sum() / (1.0 - cyc).sum().clamp(min=1.0)
+            per_cycle = (m - length[i]) ** 2 + (la - log_amp[i]) ** 2 + bce(sg, (sign[i] > 0).float(), reduction="none")
+            loss = bce(c, cyc) + coast_loss + (per_cycle * cyc).sum() / cyc.sum().clamp(min=1.0)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total += loss.item() * len(i)
+        mean = total / len(order)
+    return mean
+
+
+def train(
+    cfg: CycleCloneConfig,
+    log: Callable[[str], None] | None = print,
+    after_round: Callable[[Any, list[dict[str, float]]], None] | None = None,
+) -> tuple[Any, list[dict[str, float]]]:
+    """The expert's episodes, a first fit, then ``cfg.rounds`` rounds of DAgger: ``(network, history)``.
+
+    ``after_round(network, history)`` is called after every fit (``main`` saves the run there).
+    """
+    import torch
+
+    torch.manual_seed(cfg.seed)
+    rng = np.random.default_rng(cfg.seed)
+    expert, net = CycleExpert(), _network(cfg)
+    steps = round(cfg.horizon / DT)
+    t0 = time.perf_counter()
+    x0, g0 = _draw(rng, cfg.episodes, cfg.near_fraction)
+    seen, goals, segments, share = fly(expert, x0, g0, steps)
+    rows, targets = labels(seen, goals, segments)
+    xs, gs = seen[rows], goals[rows]
+    history: list[dict[str, float]] = []
+    for r in range(cfg.rounds + 1):
+        if r > 0:
+            x0, g0 = _draw(rng, cfg.round_episodes, cfg.near_fraction)
+            seen, goals, _, share = fly(CyclePlanner(net), x0, g0, steps)
+            rows, new = labels(seen, goals, expert(seen, goals))
+            xs, gs, targets = (
+                np.concatenate([xs, seen[rows]]),
+                np.concatenate([gs, goals[rows]]),
+                np.concatenate([targets, new]),
+            )
+        loss = fit(net, xs, gs, targets, cfg, cfg.epochs if r == 0 else max(1, cfg.epochs // 2), cfg.seed + r)
+        row = {"round": float(r), "labels": float(len(xs)), "loss": loss, "seconds": time.perf_counter() - t0}
+        row["within_0.05_after_flight" if r else "expert_within_0.05"] = share
+        history.append(row)
+        if log is not None:
+            log("  ".join(f"{k} {v:.4g}" for k, v in row.items()))
+        if after_round is not None:
+            after_round(net, history)
+    return net, history
+
+
+def load(path: Path, env: Any) -> CycleClonePolicy:
+    """The cycle clone saved in ``path`` for ``env``'s arm (refused: see :func:`~training.plan_net.load_run`)."""
+
+    def build(run: dict[str, Any]) -> tuple[CycleCloneConfig, Any]:
+        cfg = CycleCloneConfig(**run)
+        return cfg, _network(cfg)
+
+    _, net = load_run(path, env, "cycle clone", build)
+    return CycleClonePolicy(net)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    from training import cli
+
+    parser = argparse.ArgumentParser(
+        prog="python -m training.cycle_clone", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--out", type=Path, required=True, help="run folder (model.pt, config.yaml)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--episodes", type=int, default=CycleCloneConfig.episodes)
+    parser.add_argument("--rounds", type=int, default=CycleCloneConfig.rounds)
+    parser.add_argument("--round-episodes", type=int, default=CycleCloneConfig.round_episodes)
+    parser.add_argument("--epochs", type=int, default=CycleCloneConfig.epochs)
+    parser.add_argument("--horizon", type=float, default=CycleCloneConfig.horizon, help="episode length [s]")
+    parser.add_argument("--net", type=int, nargs="+", default=list(CycleCloneConfig.net), help="hidden layer widths")
+    parser.add_argument("--threads", type=int, default=1, help="torch threads")
+    args = parser.parse_args(argv)
+    try:
+        import torch
+
+        cli.seed("--seed", args.seed)
+        cli.count("--episodes", args.episodes, 10**6)
+        cli.count("--round-episodes", args.round_episodes, 10**6)
+        cli.count("--epochs", args.epochs, 10**5)
+        cli.positive("--horizon", args.horizon)
+        cli.count("--threads", args.threads, 256)
+        for width in args.net:
+            cli.count("--net", width, 65536)
+        if not 0 <= args.rounds <= 1000:
+            raise ValueError(f"--rounds must be an int in [0, 1000], got {args.rounds}")
+        cli.writable_folder("--out", args.out)
+    except ValueError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    torch.set_num_threads(args.threads)
+    cfg = CycleCloneConfig(
+        out=str(args.out),
+        seed=args.seed,
+        episodes=args.episodes,
+        rounds=args.rounds,
+        round_episodes=args.round_episodes,
+        epochs=args.epochs,
+        horizon=args.horizon,
+        net=tuple(args.net),
+    )
+    command = "python -m training.cycle_clone " + shlex.join(sys.argv[1:] if argv is None else list(argv))
+    t0 = time.perf_counter()
+    train(cfg, after_round=lambda net, history: save_run(args.out, net, cfg, command, history, t0))
+    print(f"wrote {args.out / 'model.pt'} and config.yaml")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

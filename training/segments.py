@@ -1,0 +1,129 @@
+"""Policies that plan open-loop segments: flying a segment planner, and the SB3 ``predict`` that plays one.
+
+A *segment planner* maps states in the goal's frame ``(B, 4)`` (e1, q2, dq1, dq2 [rad, rad/s]: the base's
+error, the elbow's angle, both speeds) and elbow goals ``(B,)`` [rad] to one segment per row: an array of
+actions in [-1, 1], played one per env step. The policy asks again when a row's segment has run out. The
+action-chunking learner (:mod:`training.chunking`) and the cycle clone (:mod:`training.cycle_clone`) are
+segment planners, and so are their experts' labels.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+
+from controllers.arc_expert import goal_frame
+from training.plan_net import U_MAX, _step
+from underactuated_env.dynamics import wrap_angle
+from underactuated_env.io import atomic_path, atomic_write_text
+
+FloatArray = NDArray[np.float64]
+Planner = Callable[[FloatArray, FloatArray], list[NDArray[np.float32]]]
+
+__all__ = ["Planner", "SegmentPolicy", "fly", "save_run"]
+
+
+def fly(
+    planner: Planner, state: FloatArray, goal2: FloatArray, steps: int
+) -> tuple[FloatArray, FloatArray, list[NDArray[np.float32]], float]:
+    """Play ``planner``'s segments from ``state (B, 4)`` for ``steps``: its decision points and the share in 0.05.
+
+    Returns ``(states (M, 4), goals (M,), segments, share)``: every state where a segment was planned,
+    the segment planned there (a row's decision points stop being recorded after 40 steps of holds and
+    one-step segments in a row: 1 s of holding), and the share of rows ending within 0.05 of the goal at
+    rest (all four errors). Speeds are clipped to the env's bound (10 rad/s) where the env would end.
+    """
+    x = state.copy()
+    n = len(x)
+    plans: list[NDArray[np.float32]] = [np.zeros(0, np.float32)] * n
+    cursor, length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+    quiet = np.zeros(n, dtype=np.int64)  # steps since the last segment neither a hold (zeros) nor one step
+    seen_x, seen_g, seen_s = [], [], []
+    for _ in range(steps):
+        due = np.flatnonzero(cursor >= length)
+        if len(due):
+            new = planner(x[due], goal2[due])
+            for j, seg in zip(due.tolist(), new, strict=True):
+                if quiet[j] < 40:
+                    seen_x.append(x[j].copy())
+                    seen_g.append(goal2[j])
+                    seen_s.append(seg)
+                quiet[j] = quiet[j] + max(1, len(seg)) if len(seg) <= 1 or not np.any(seg) else 0
+                plans[j] = seg if len(seg) else np.zeros(1, np.float32)
+                cursor[j], length[j] = 0, len(plans[j])
+        u = np.array([plans[j][cursor[j]] for j in range(n)], dtype=np.float64) * U_MAX
+        cursor += 1
+        x = _step(x, u)
+        x[:, 2:] = np.clip(x[:, 2:], -10.0, 10.0)  # the env would end the episode there
+    e = np.abs(np.stack([x[:, 0], wrap_angle(x[:, 1] - goal2), x[:, 2], x[:, 3]], -1)).max(-1)
+    return np.array(seen_x), np.array(seen_g), seen_s, float(np.mean(e < 0.05))
+
+
+class SegmentPolicy:
+    """SB3-style ``predict`` on env observations: the planner's segment, played out, then the next.
+
+    The recurrent ``state`` SB3 passes is not used: the policy keeps one segment and cursor per row itself
+    (as the reference does), dropped where ``episode_start`` is True or when the batch size changes.
+    """
+
+    def __init__(self, planner: Planner) -> None:
+        self.planner = planner
+        self._plans: list[NDArray[np.float32]] = []
+        self._cursor = np.zeros(0, dtype=np.int64)
+        self._length = np.zeros(0, dtype=np.int64)  # len(self._plans[j])
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        """Actions ``(1,)`` or ``(n_envs, 1)`` for observations ``(10,)`` or ``(n_envs, 10)``; ``state`` passes through.
+
+        Raises:
+            ValueError: a non-finite observation or one of another shape (nothing changes).
+        """
+        obs = np.asarray(observation, dtype=np.float64)
+        if obs.shape[-1:] != (10,) or obs.ndim not in (1, 2) or not np.isfinite(obs).all():
+            raise ValueError(f"observation must be finite, of shape (10,) or (n_envs, 10), got {obs.shape}")
+        x, goal2 = goal_frame(obs)
+        n = len(x)
+        if len(self._plans) != n:
+            self._plans = [np.zeros(0, np.float32)] * n
+            self._cursor, self._length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        if episode_start is not None:
+            for i in np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)[:n]).tolist():
+                self._plans[i] = np.zeros(0, np.float32)
+                self._cursor[i] = self._length[i] = 0
+        due = np.flatnonzero(self._cursor >= self._length)
+        if len(due):
+            segments = self.planner(x[due], goal2[due])
+            for j, seg in zip(due.tolist(), segments, strict=True):
+                self._plans[j] = seg if len(seg) else np.zeros(1, np.float32)
+                self._cursor[j], self._length[j] = 0, len(self._plans[j])
+        a = np.array([self._plans[j][self._cursor[j]] for j in range(n)], dtype=np.float32).reshape(n, 1)
+        self._cursor += 1
+        return (a[0] if obs.ndim == 1 else a), state
+
+
+def save_run(out: Path, net: Any, cfg: Any, command: str, history: list[dict[str, float]], t0: float) -> None:
+    """Write ``out/model.pt`` (the network's weights) and ``out/config.yaml`` (the run's dataclass ``cfg`` as
+    ``run``, the command, the rounds done, the wall time since ``perf_counter`` read ``t0`` and ``history``),
+    each atomically: called after every round, so a stopped run is usable."""
+    import torch
+
+    out.mkdir(parents=True, exist_ok=True)
+    with atomic_path(out / "model.pt") as tmp:
+        torch.save(net.state_dict(), tmp)
+    record = {
+        "run": dataclasses.asdict(cfg) | {"net": list(cfg.net)},
+        "command": command,
+        "rounds_done": len(history) - 1,
+        "wall_time_s": round(time.perf_counter() - t0, 1),
+        "history": history,
+    }
+    atomic_write_text(out / "config.yaml", yaml.safe_dump(record, sort_keys=False))
