@@ -76,9 +76,25 @@ MAX_M = 20
 """Longest cycle segment [steps] (a cycle of 8 m steps fits in ``MAX_COAST``)."""
 
 
-def expert_config() -> ControllerConfig:
-    """The paper's design with the exact bang-bang alignment that the policy itself uses."""
-    return dataclasses.replace(PAPER_CONFIG, alignment="bang_bang")
+EXPERTS = ("paper", "model")
+"""The experts a run can clone (:func:`expert_config`)."""
+
+
+def expert_config(expert: str = "paper") -> ControllerConfig:
+    """The expert's tuning, with the exact bang-bang alignment that the policy itself uses.
+
+    ``paper``: the paper's design (:data:`~controllers.paper_case.PAPER_CONFIG`). ``model``: the reference's
+    model planner without the segments this policy cannot name (four-segment cycles, the transition's
+    speed shaping), so that with the base aligned it too plans only coasts and Fig. 2 cycles.
+
+    Raises:
+        ValueError: an unknown expert.
+    """
+    if expert == "paper":
+        return dataclasses.replace(PAPER_CONFIG, alignment="bang_bang")
+    if expert == "model":
+        return ControllerConfig(use_four_segment=False, shape_speed=False)
+    raise ValueError(f"expert must be one of {EXPERTS}, got {expert!r}")
 
 
 def aligned(x: FloatArray) -> NDArray[np.bool_]:
@@ -113,8 +129,8 @@ class CycleExpert:
     Called on states in the goal's frame ``(B, 4)`` and elbow goals ``(B,)``: one segment (actions) per row.
     """
 
-    def __init__(self) -> None:
-        self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, expert_config())
+    def __init__(self, expert: str = "paper") -> None:
+        self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, expert_config(expert))
 
     def __call__(self, x: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
         out = []
@@ -185,6 +201,8 @@ class CycleCloneConfig:
     learning_rate: float = 1e-3
     batch_size: int = 512
     near_fraction: float = 0.25
+    expert: str = "paper"
+    """Which expert is cloned (:data:`EXPERTS`)."""
 
 
 def labels(
@@ -252,7 +270,7 @@ def train(
 
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
-    expert, net = CycleExpert(), _network(cfg)
+    expert, net = CycleExpert(cfg.expert), _network(cfg)
     steps = round(cfg.horizon / DT)
     t0 = time.perf_counter()
     x0, g0 = _draw(rng, cfg.episodes, cfg.near_fraction)
@@ -306,6 +324,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--epochs", type=int, default=CycleCloneConfig.epochs)
     parser.add_argument("--horizon", type=float, default=CycleCloneConfig.horizon, help="episode length [s]")
     parser.add_argument("--net", type=int, nargs="+", default=list(CycleCloneConfig.net), help="hidden layer widths")
+    parser.add_argument("--expert", choices=EXPERTS, default=CycleCloneConfig.expert, help="the expert cloned")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
     args = parser.parse_args(argv)
     try:
@@ -335,6 +354,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         epochs=args.epochs,
         horizon=args.horizon,
         net=tuple(args.net),
+        expert=args.expert,
     )
     command = "python -m training.cycle_clone " + shlex.join(sys.argv[1:] if argv is None else list(argv))
     t0 = time.perf_counter()
