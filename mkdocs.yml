@@ -24,6 +24,7 @@ nav:
   - Reverse curriculum: reverse-curriculum.md
   - Time-varying feedback: time-varying-feedback.md
   - Learned planners: learned-planners.md
+  - Cycle clone: cycle-clone.md
   - Robustness: robustness.md
   - Evaluation harness: evaluation.md
 exclude_docs: |

@@ -1,4 +1,4 @@
-"""The cycle clone (training.cycle_clone): its primitives, the expert's labels, the fit and a saved run."""
+"""The cycle clone (training.cycle_clone): its segments, the experts' labels, the fit and a saved run."""
 
 from __future__ import annotations
 
@@ -32,10 +32,16 @@ def test_a_cycle_brings_the_base_back_and_moves_the_elbow_by_eq9() -> None:
         assert x[0, 3] == pytest.approx(want, rel=0.05)  # eq. (9) is the small-amplitude limit
 
 
-def test_segments_parse_into_coasts_and_cycles_and_nothing_else() -> None:
+def test_segments_parse_into_coasts_cycles_and_pushes_and_nothing_else() -> None:
     assert cycle_clone.parse_segment(np.zeros(17, np.float32)) == (0.0, 17.0, 0.0, 1.0)
     kind, m, amp, sign = cycle_clone.parse_segment(cycle_clone.cycle(4, 0.3, -1.0))  # type: ignore[misc]
     assert (kind, m, sign) == (1.0, 4.0, -1.0) and amp == pytest.approx(0.3)
+    kind, k, amp, sign = cycle_clone.parse_segment(cycle_clone.push(3, 0.8, 1.0))  # type: ignore[misc]
+    assert (kind, k, sign) == (2.0, 3.0, 1.0) and amp == pytest.approx(0.8)
+    x = np.array([[0.0, 1.0, 0.0, 0.0]])
+    for a in cycle_clone.push(3, 0.8, 1.0):
+        x = _step(x, np.array([float(a) * U_MAX]))
+    assert abs(x[0, 2]) < 1e-12 and x[0, 0] > 0.0  # a push ends with the base at rest, moved
     alignment = (bang_bang_alignment(0.4, 0.1, U_MAX, DT) / U_MAX).astype(np.float32)
     assert cycle_clone.parse_segment(alignment) is None
     broken = cycle_clone.cycle(2, 0.5, 1.0)
@@ -43,15 +49,16 @@ def test_segments_parse_into_coasts_and_cycles_and_nothing_else() -> None:
     assert cycle_clone.parse_segment(broken) is None
 
 
-def test_the_expert_settles_from_the_state_alone_in_coasts_and_cycles() -> None:
+@pytest.mark.parametrize("name", cycle_clone.EXPERTS)
+def test_the_expert_settles_from_the_state_alone_in_the_kinds_the_policy_names(name: str) -> None:
     x, g2 = _draw(np.random.default_rng(2), 12, 1.0)  # near goals at rest
-    expert = cycle_clone.CycleExpert()
+    expert = cycle_clone.CycleExpert(name)
     seen, goals, segments, share = fly(expert, x, g2, round(90.0 / DT))
     assert share >= 0.6  # the paper's design is slow: 87.5% of the README's random-goal episodes in 200 s
     rows, targets = cycle_clone.labels(seen, goals, segments)
     on = cycle_clone.aligned(seen)
-    assert len(rows) >= 0.95 * on.sum() > 20  # with the base aligned, the paper's segments are coasts or cycles
-    assert set(np.unique(targets[:, 0])) == {0.0, 1.0}
+    assert len(rows) >= 0.95 * on.sum() > 20  # with the base aligned, the expert plans coasts, cycles, pushes
+    assert {0.0, 1.0} <= set(np.unique(targets[:, 0])) <= {0.0, 1.0, 2.0}
     # off the aligned set the label is the fixed alignment, landing the base exactly
     off = np.flatnonzero(~on)[:5]
     for i in off:
@@ -77,7 +84,7 @@ def test_the_fit_recovers_a_known_coast_or_cycle_planner() -> None:
         return np.stack([ahead.astype(float), length, 0.2 * np.abs(e2), np.sign(v + 1e-9)], -1)
 
     net = cycle_clone._network(cfg)
-    cycle_clone.fit(net, x, g2, targets(x, g2), cfg, 150, seed=0)
+    cycle_clone.fit(net, x, g2, targets(x, g2), cfg, 300, seed=0)
     xt, gt = _draw(np.random.default_rng(1), 300, 1.0)
     xt[:, 0] = xt[:, 2] = 0.0
     want = targets(xt, gt)
@@ -117,7 +124,8 @@ def test_a_saved_run_aligns_then_plays_its_segments_through_the_harness(saved: P
     # with the base aligned the network names a coast or a cycle, never anything else
     aligned_x = x.copy()
     aligned_x[:, 0] = aligned_x[:, 2] = 0.0
-    assert all(cycle_clone.parse_segment(s) is not None for s in cycle_clone.CyclePlanner(policy.net)(aligned_x, goal2))
+    named = cycle_clone.CyclePlanner(policy.net)(aligned_x, goal2)
+    assert all(cycle_clone.parse_segment(s) is not None for s in named)
 
 
 def test_bad_input_and_foreign_files_are_refused(saved: Path, tmp_path: Path) -> None:
@@ -138,4 +146,8 @@ def test_bad_input_and_foreign_files_are_refused(saved: Path, tmp_path: Path) ->
     with pytest.raises(ValueError, match="trained for K"):
         load_policy(f"cycleclone:{saved}", gym.make("Underactuated2R-v0", K=1.0))
     assert cycle_clone.main(["--out", str(tmp_path / "x"), "--epochs", "0"]) == 2
+    with pytest.raises(SystemExit):
+        cycle_clone.main(["--out", str(tmp_path / "x"), "--expert", "oracle"])
     assert not (tmp_path / "x").exists()
+    with pytest.raises(ValueError, match="expert must be one of"):
+        cycle_clone.expert_config("oracle")

@@ -1,31 +1,40 @@
-"""Cloning the paper's design cycle by cycle: a fixed alignment, and a network that names each coast or cycle.
+"""Cloning a cycle-based expert segment by segment: a fixed alignment, and a network that names each coast,
+cycle or push.
 
-    python -m training.cycle_clone --out agents/cycleclone/seed-0 --seed 0 [--rounds 6] [--threads 1]
-    python -m training.evaluate --policy cycleclone:agents/cycleclone/seed-0/model.pt --episodes 50 --seed 7000 \\
-        --horizon 200
+    python -m training.cycle_clone --out agents/cycleclone/paper/seed-0 --seed 0 [--expert model] [--rounds 6]
+    python -m training.evaluate --policy cycleclone:agents/cycleclone/paper/seed-0/model.pt --episodes 50 \
+        --seed 7000 --horizon 200
 
-Action chunking of the reference (:mod:`training.chunking`) fails because its segments jump with the state:
-its decision points lie on the base's alignment tolerance (1e-6 rad), where the smallest change of the base
-turns a cycle into an alignment, and its model planner picks among candidates. The paper's design (eqs. 7
-and 9 in closed form, :data:`controllers.paper_case.PAPER_CONFIG`) has no search, and once the base is
-aligned each of its segments is either a **coast** (``u = 0`` for ``n`` steps) or one **Fig. 2 cycle**
-(the eight segments ``+ - - + - + + -`` of ``m`` steps each, amplitude ``A``), whose amplitude follows the
-elbow's state continuously. So this policy (:class:`CycleClonePolicy`, ``--policy cycleclone:PATH``):
+Action chunking of the reference (:mod:`training.chunking`) fails because its segments jump with the state.
+Its decision points lie on the base's alignment tolerance (1e-6 rad), where the smallest change of the base
+turns a cycle into an alignment. With the base aligned, the paper's design (eqs. 7 and 9 in closed form,
+:data:`controllers.paper_case.PAPER_CONFIG`) plans only two kinds of segment, and the reference's model
+planner without four-segment cycles and speed shaping only three (:func:`expert_config`):
 
-* aligns the base itself whenever ``|e1|`` or ``|dq1|`` exceeds the paper design's tolerance: the fewest-steps
-  exact input of the double integrator ``ddq1 = u`` (:func:`controllers.alignment.bang_bang_alignment`), a
-  fixed primitive like the hold of :mod:`training.plan_track`, not learned;
-* otherwise asks the network (:func:`training.chunking.features` of the state, 17 numbers, an MLP) for the
-  segment: a cycle-or-coast logit, ``log n``, ``m``, ``log A`` and the cycle's sign. The cycle is built
-  exactly from ``m``, ``A`` and the sign, so whatever the network's error, the base comes back to where it
-  was at rest and only the elbow's change is off.
+* a **coast**: ``u = 0`` for ``n`` steps;
+* one **Fig. 2 cycle**: the eight segments ``+ - - + - + + -`` of ``m`` steps each, amplitude ``A``;
+* a **push** of the base (the model planner's only): ``k`` steps of ``+A`` then ``k`` of ``-A``.
 
-No solver, model or expert at run time. The expert (:class:`CycleExpert`) is the paper's design planning
-from the state with a fresh memory and the same alignment, labelling every decision point with the base
-aligned. Training is DAgger: the expert flies ``episodes`` episodes, then for ``rounds`` rounds the network
-flies ``round_episodes`` and the expert labels the decision points it reached; the network is fitted again on
-all labels so far. The clone can be no better than the paper's design, which settles 87.5% of the random-goal
-episodes (the README's table), mostly failing next to the singular lines.
+So this policy (:class:`CycleClonePolicy`, ``--policy cycleclone:PATH``) splits the work:
+
+* It aligns the base itself whenever ``|e1|`` or ``|dq1|`` exceeds that tolerance. It uses the fewest-steps
+  exact input of the double integrator ``ddq1 = u`` (:func:`controllers.alignment.bang_bang_alignment`): a
+  fixed primitive like the hold of :mod:`training.plan_track`, not learned.
+* Otherwise it asks the network for the segment. The network is an MLP on :func:`training.chunking.features`
+  (17 numbers) and outputs the kind's logits, ``log n``, the length ``m`` or ``k``, ``log A`` and the sign.
+* The segment is built exactly from them, so whatever the network's error, the base ends at rest (where it
+  was, after a cycle) and only the elbow's change is off.
+
+No solver, model or expert at run time. The expert (:class:`CycleExpert`) plans from the state with a fresh
+memory and the same alignment, and labels every decision point where the base is aligned. Training is
+DAgger:
+
+* the expert flies ``episodes`` episodes;
+* then, for ``rounds`` rounds, the network flies ``round_episodes`` and the expert labels the decision points
+  it reached;
+* the network is fitted again on all labels so far.
+
+The clone can be no better than its expert.
 """
 
 from __future__ import annotations
@@ -56,6 +65,8 @@ from underactuated_env.dynamics import wrap_angle
 FloatArray = NDArray[np.float64]
 
 __all__ = [
+    "EXPERTS",
+    "KINDS",
     "CycleCloneConfig",
     "CycleClonePolicy",
     "CycleExpert",
@@ -65,6 +76,7 @@ __all__ = [
     "load",
     "main",
     "parse_segment",
+    "push",
     "train",
 ]
 
@@ -85,7 +97,7 @@ def expert_config(expert: str = "paper") -> ControllerConfig:
 
     ``paper``: the paper's design (:data:`~controllers.paper_case.PAPER_CONFIG`). ``model``: the reference's
     model planner without the segments this policy cannot name (four-segment cycles, the transition's
-    speed shaping), so that with the base aligned it too plans only coasts and Fig. 2 cycles.
+    speed shaping), so that with the base aligned it plans only coasts, Fig. 2 cycles and pushes.
 
     Raises:
         ValueError: an unknown expert.
@@ -113,13 +125,27 @@ def cycle(m: int, amplitude: float, sign: float) -> NDArray[np.float32]:
     return np.repeat(FIG2_SIGNS * (sign * amplitude), m).astype(np.float32)
 
 
+def push(k: int, amplitude: float, sign: float) -> NDArray[np.float32]:
+    """A push of the base: ``k`` actions ``sign * amplitude``, then ``k`` of the opposite sign (it ends at rest)."""
+    return np.repeat(np.array([sign * amplitude, -sign * amplitude]), k).astype(np.float32)
+
+
+KINDS = ("coast", "cycle", "push")
+"""The segments the network names, by index (:func:`parse_segment`)."""
+
+
 def parse_segment(seg: NDArray[np.float32]) -> tuple[float, float, float, float] | None:
-    """``(cycle 0/1, n or m [steps], amplitude, sign)`` of a coast or a Fig. 2 cycle; None for any other segment."""
+    """``(kind, length [steps], amplitude, sign)`` of a segment, or None for one of no kind in :data:`KINDS`.
+
+    The length is ``n`` of a coast, ``m`` of a cycle (steps a segment) and ``k`` of a push (steps a half).
+    """
     if not np.any(seg):
         return 0.0, float(max(len(seg), 1)), 0.0, 1.0
-    m, a = len(seg) // 8, float(seg[0])
-    if len(seg) % 8 == 0 and np.array_equal(cycle(m, abs(a), math.copysign(1.0, a)), seg):
-        return 1.0, float(m), abs(a), math.copysign(1.0, a)
+    a = float(seg[0])
+    amp, sign = abs(a), math.copysign(1.0, a)
+    for kind, build, parts in ((1.0, cycle, 8), (2.0, push, 2)):
+        if len(seg) % parts == 0 and np.array_equal(build(len(seg) // parts, amp, sign), seg):
+            return kind, float(len(seg) // parts), amp, sign
     return None
 
 
@@ -144,15 +170,15 @@ class CycleExpert:
 
 
 class CyclePlanner:
-    """The network's segments: the fixed alignment where the base is off, else the coast or cycle it names."""
+    """The network's segments: the fixed alignment where the base is off, else the coast, cycle or push it names."""
 
     def __init__(self, net: Any) -> None:
         self.net = net
 
     def heads(self, feats: Any) -> tuple[Any, Any, Any, Any, Any]:
-        """``(cycle logit, log n, m, log amplitude, sign logit)``, each ``(B,)``, from features ``(B, 17)``."""
+        """``(kind logits (B, 3), log n, length m or k, log amplitude, sign logit)`` from features ``(B, 17)``."""
         out = self.net(feats)
-        return out[:, 0], out[:, 1], out[:, 2], out[:, 3], out[:, 4]
+        return out[:, :3], out[:, 3], out[:, 4], out[:, 5], out[:, 6]
 
     def __call__(self, x: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
         import torch
@@ -164,13 +190,15 @@ class CyclePlanner:
             with torch.no_grad():
                 feats = torch.as_tensor(features(x[rows], goal2[rows]), dtype=torch.float32)
                 heads = [h.numpy().astype(np.float64) for h in self.heads(feats)]
+            kinds = heads[0].argmax(axis=1)
             for j, i in enumerate(rows.tolist()):
-                is_cycle, log_n, m, log_a, sign = (h[j] for h in heads)
-                if is_cycle > 0.0:
-                    a = min(math.exp(min(log_a, 0.0)), PAPER_CONFIG.amplitude_fraction)
-                    out[i] = cycle(int(np.clip(round(m), 1, MAX_M)), a, 1.0 if sign > 0.0 else -1.0)
-                else:
+                log_n, m, log_a, sign = (h[j] for h in heads[1:])
+                if kinds[j] == 0:
                     out[i] = np.zeros(int(np.clip(round(math.exp(min(log_n, 6.0))), 1, MAX_COAST)), np.float32)
+                    continue
+                a = min(math.exp(min(log_a, 0.0)), PAPER_CONFIG.amplitude_fraction)
+                build = cycle if kinds[j] == 1 else push
+                out[i] = build(int(np.clip(round(m), 1, MAX_M)), a, 1.0 if sign > 0.0 else -1.0)
         return out
 
 
@@ -208,7 +236,8 @@ class CycleCloneConfig:
 def labels(
     x: FloatArray, goal2: FloatArray, segments: list[NDArray[np.float32]]
 ) -> tuple[NDArray[np.int64], FloatArray]:
-    """The decision points with the base aligned and a coast or cycle label: ``(rows (M,), targets (M, 4))``."""
+    """The decision points with the base aligned and a label of a kind in :data:`KINDS`: ``(rows (M,), targets (M, 4))``
+    as :func:`parse_segment` gives them."""
     rows, targets = [], []
     for i, (ok, seg) in enumerate(zip(aligned(x), segments, strict=True)):
         parsed = parse_segment(seg) if ok else None
@@ -219,7 +248,7 @@ def labels(
 
 
 def _network(cfg: CycleCloneConfig) -> Any:
-    return mlp(17, cfg.net, 5)
+    return mlp(17, cfg.net, len(KINDS) + 4)
 
 
 def fit(
@@ -229,10 +258,11 @@ def fit(
     mean loss."""
     import torch
     from torch.nn.functional import binary_cross_entropy_with_logits as bce
+    from torch.nn.functional import cross_entropy
 
     heads = CyclePlanner(net).heads
     feats = torch.as_tensor(features(x, goal2), dtype=torch.float32)
-    is_cycle, length, amp, sign = (torch.as_tensor(targets[:, k], dtype=torch.float32) for k in range(4))
+    kind, length, amp, sign = (torch.as_tensor(targets[:, k], dtype=torch.float32) for k in range(4))
     log_amp = torch.log(amp.clamp(min=1e-12))
     opt = torch.optim.Adam(net.parameters(), lr=cfg.learning_rate)
     gen = torch.Generator().manual_seed(seed)
@@ -244,11 +274,13 @@ def fit(
         total = 0.0
         for k in range(0, len(order), cfg.batch_size):
             i = order[k : k + cfg.batch_size]
-            c, log_n, m, la, sg = heads(feats[i])
-            cyc = is_cycle[i]
-            coast_loss = ((log_n - torch.log(length[i])) ** 2 * (1.0 - cyc)).sum() / (1.0 - cyc).sum().clamp(min=1.0)
-            per_cycle = (m - length[i]) ** 2 + (la - log_amp[i]) ** 2 + bce(sg, (sign[i] > 0).float(), reduction="none")
-            loss = bce(c, cyc) + coast_loss + (per_cycle * cyc).sum() / cyc.sum().clamp(min=1.0)
+            logits, log_n, m, la, sg = heads(feats[i])
+            moving = (kind[i] > 0).float()  # a cycle or a push: its length, amplitude and sign are fitted
+            coast = ((log_n - torch.log(length[i])) ** 2 * (1.0 - moving)).sum() / (1.0 - moving).sum().clamp(min=1.0)
+            per_move = (m - length[i]) ** 2 + (la - log_amp[i]) ** 2 + bce(sg, (sign[i] > 0).float(), reduction="none")
+            loss = (
+                cross_entropy(logits, kind[i].long()) + coast + (per_move * moving).sum() / moving.sum().clamp(min=1.0)
+            )
             opt.zero_grad()
             loss.backward()
             opt.step()

@@ -1,5 +1,5 @@
 run:
-  out: /tmp/cc/seed-0
+  out: /tmp/cc/p3-seed-0
   seed: 0
   episodes: 1500
   horizon: 100.0
@@ -13,42 +13,43 @@ run:
   learning_rate: 0.001
   batch_size: 512
   near_fraction: 0.25
-command: python -m training.cycle_clone --out /tmp/cc/seed-0 --seed 0
+  expert: paper
+command: python -m training.cycle_clone --out /tmp/cc/p3-seed-0 --seed 0
 rounds_done: 6
-wall_time_s: 308.5
+wall_time_s: 433.3
 history:
 - round: 0.0
   labels: 61003.0
-  loss: 1.179365459775158
-  seconds: 59.130400008987635
+  loss: 1.1421393154117023
+  seconds: 79.76628094400803
   expert_within_0.05: 0.782
 - round: 1.0
-  labels: 76799.0
-  loss: 0.8202326123289976
-  seconds: 87.50937317599892
-  within_0.05_after_flight: 0.01
+  labels: 71386.0
+  loss: 1.0007205635315064
+  seconds: 125.75602582700958
+  within_0.05_after_flight: 0.3
 - round: 2.0
-  labels: 86665.0
-  loss: 0.7005108259508671
-  seconds: 119.43048046299373
-  within_0.05_after_flight: 0.335
+  labels: 80343.0
+  loss: 0.8255828380779089
+  seconds: 176.52146443699894
+  within_0.05_after_flight: 0.565
 - round: 3.0
-  labels: 95043.0
-  loss: 0.6377265014608602
-  seconds: 159.6313104449946
-  within_0.05_after_flight: 0.66
+  labels: 87793.0
+  loss: 0.703222204912357
+  seconds: 232.04594311700203
+  within_0.05_after_flight: 0.69
 - round: 4.0
-  labels: 103264.0
-  loss: 0.5676791570967552
-  seconds: 216.24773801398987
-  within_0.05_after_flight: 0.71
+  labels: 96163.0
+  loss: 0.6043367101449386
+  seconds: 296.38752555201063
+  within_0.05_after_flight: 0.665
 - round: 5.0
-  labels: 112198.0
-  loss: 0.5206287103438008
-  seconds: 262.1614920229913
-  within_0.05_after_flight: 0.695
+  labels: 105364.0
+  loss: 0.5431927927561082
+  seconds: 362.3823269410059
+  within_0.05_after_flight: 0.7
 - round: 6.0
-  labels: 120440.0
-  loss: 0.48309631702393957
-  seconds: 308.53555185798905
-  within_0.05_after_flight: 0.685
+  labels: 113843.0
+  loss: 0.5110665217870386
+  seconds: 433.28775680800027
+  within_0.05_after_flight: 0.705
