@@ -50,7 +50,7 @@ from controllers.three_phase.policy import noise_settings
 from controllers.three_phase.transition import EpisodeMemory
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
 from training.plan_net import features as plan_features
-from training.segments import Planner, SegmentPolicy, fly, save_run
+from training.segments import Planner, SegmentPolicy, dagger, fly, minibatch_fit, save_run
 from underactuated_env.dynamics import wrap_angle
 
 FloatArray = NDArray[np.float64]
@@ -237,29 +237,17 @@ def _fit(
     log_amp, dur, val, mask = (torch.as_tensor(a, dtype=torch.float32) for a in _targets(segs))
     feats = torch.as_tensor(features(x, g), dtype=torch.float32)
     moving = (log_amp > math.log(_FLOOR) + 1e-3).float()  # not a hold: amplitude and values are fitted
-    opt = torch.optim.Adam(net.parameters(), lr=cfg.learning_rate)
-    gen = torch.Generator().manual_seed(seed)
-    mean = 0.0
-    for epoch in range(epochs):
-        for group in opt.param_groups:  # cosine decay over the fit
-            group["lr"] = cfg.learning_rate * 0.5 * (1.0 + math.cos(math.pi * epoch / epochs))
-        order = torch.randperm(len(feats), generator=gen)
-        total = 0.0
-        for k in range(0, len(order), cfg.batch_size):
-            i = order[k : k + cfg.batch_size]
-            hold, la, d, v = _heads(net, feats[i])
-            # every decision point counts once: whether it holds, its runs' durations, amplitude and values
-            mv = moving[i]
-            loss = torch.nn.functional.binary_cross_entropy_with_logits(hold, 1.0 - mv)
-            loss = loss + torch.nn.functional.smooth_l1_loss(d, dur[i]) * RUNS  # [steps], per segment
-            per_run = (((v - val[i]) ** 2) * mask[i]).sum(-1) / mask[i].sum(-1)
-            loss = loss + (((la - log_amp[i]) ** 2 + per_run) * mv).sum() / mv.sum().clamp(min=1.0)
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            total += loss.item() * len(i)
-        mean = total / len(order)
-    return mean
+
+    def batch_loss(i: Any) -> Any:
+        hold, la, d, v = _heads(net, feats[i])
+        # every decision point counts once: whether it holds, its runs' durations, amplitude and values
+        mv = moving[i]
+        loss = torch.nn.functional.binary_cross_entropy_with_logits(hold, 1.0 - mv)
+        loss = loss + torch.nn.functional.smooth_l1_loss(d, dur[i]) * RUNS  # [steps], per segment
+        per_run = (((v - val[i]) ** 2) * mask[i]).sum(-1) / mask[i].sum(-1)
+        return loss + (((la - log_amp[i]) ** 2 + per_run) * mv).sum() / mv.sum().clamp(min=1.0)
+
+    return minibatch_fit(net.parameters(), len(feats), batch_loss, cfg.learning_rate, cfg.batch_size, epochs, seed)
 
 
 def train(
@@ -267,35 +255,24 @@ def train(
     log: Callable[[str], None] | None = print,
     after_round: Callable[[Any, list[dict[str, float]]], None] | None = None,
 ) -> tuple[Any, list[dict[str, float]]]:
-    """The expert's episodes, a first fit, then ``cfg.rounds`` rounds of DAgger: ``(network, history)``.
-
-    ``after_round(network, history)`` is called after every fit (``main`` saves the run there).
+    """The expert's episodes, a first fit, then ``cfg.rounds`` rounds of DAgger (:func:`~training.segments.dagger`):
+    ``(network, history)``. ``after_round(network, history)`` is called after every fit (``main`` saves the run there).
     """
     import torch
 
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
-    expert = SegmentExpert(cfg)
-    steps = round(cfg.horizon / DT)
-    t0 = time.perf_counter()
-    x0, g0 = _draw(rng, cfg.episodes, cfg.near_fraction)
-    xs, gs, segs, share = fly(expert, x0, g0, steps)
     net = _network(cfg)
-    history: list[dict[str, float]] = []
-    for r in range(cfg.rounds + 1):
-        if r > 0:
-            x0, g0 = _draw(rng, cfg.round_episodes, cfg.near_fraction)
-            fx, fg, _, share = fly(lambda s, g: predict_segments(net, s, g, cfg.max_len), x0, g0, steps)
-            xs, gs = np.concatenate([xs, fx]), np.concatenate([gs, fg])
-            segs = segs + expert(fx, fg)
-        loss = _fit(net, xs, gs, segs, cfg, cfg.epochs if r == 0 else max(1, cfg.epochs // 2), cfg.seed + r)
-        row = {"round": float(r), "labels": float(len(xs)), "loss": loss, "seconds": time.perf_counter() - t0}
-        row["within_0.05_after_flight" if r else "expert_within_0.05"] = share
-        history.append(row)
-        if log is not None:
-            log("  ".join(f"{k} {v:.4g}" for k, v in row.items()))
-        if after_round is not None:
-            after_round(net, history)
+    history = dagger(
+        SegmentExpert(cfg),
+        lambda: lambda s, g: predict_segments(net, s, g, cfg.max_len),
+        lambda x, g, segs: (x, g, segs),
+        lambda data, epochs, seed: _fit(net, *data, cfg, epochs, seed),
+        lambda n: _draw(rng, n, cfg.near_fraction),
+        cfg,
+        log,
+        None if after_round is None else lambda history: after_round(net, history),
+    )
     return net, history
 
 

@@ -59,7 +59,7 @@ from controllers.three_phase import ControllerConfig, ThreePhaseController
 from controllers.three_phase.transition import EpisodeMemory
 from training.chunking import features
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
-from training.segments import SegmentPolicy, fly, save_run
+from training.segments import Labels, SegmentPolicy, dagger, minibatch_fit, save_run
 from underactuated_env.dynamics import wrap_angle
 
 FloatArray = NDArray[np.float64]
@@ -264,29 +264,15 @@ def fit(
     feats = torch.as_tensor(features(x, goal2), dtype=torch.float32)
     kind, length, amp, sign = (torch.as_tensor(targets[:, k], dtype=torch.float32) for k in range(4))
     log_amp = torch.log(amp.clamp(min=1e-12))
-    opt = torch.optim.Adam(net.parameters(), lr=cfg.learning_rate)
-    gen = torch.Generator().manual_seed(seed)
-    mean = 0.0
-    for epoch in range(epochs):
-        for group in opt.param_groups:  # cosine decay over the fit
-            group["lr"] = cfg.learning_rate * 0.5 * (1.0 + math.cos(math.pi * epoch / epochs))
-        order = torch.randperm(len(feats), generator=gen)
-        total = 0.0
-        for k in range(0, len(order), cfg.batch_size):
-            i = order[k : k + cfg.batch_size]
-            logits, log_n, m, la, sg = heads(feats[i])
-            moving = (kind[i] > 0).float()  # a cycle or a push: its length, amplitude and sign are fitted
-            coast = ((log_n - torch.log(length[i])) ** 2 * (1.0 - moving)).sum() / (1.0 - moving).sum().clamp(min=1.0)
-            per_move = (m - length[i]) ** 2 + (la - log_amp[i]) ** 2 + bce(sg, (sign[i] > 0).float(), reduction="none")
-            loss = (
-                cross_entropy(logits, kind[i].long()) + coast + (per_move * moving).sum() / moving.sum().clamp(min=1.0)
-            )
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            total += loss.item() * len(i)
-        mean = total / len(order)
-    return mean
+
+    def batch_loss(i: Any) -> Any:
+        logits, log_n, m, la, sg = heads(feats[i])
+        moving = (kind[i] > 0).float()  # a cycle or a push: its length, amplitude and sign are fitted
+        coast = ((log_n - torch.log(length[i])) ** 2 * (1.0 - moving)).sum() / (1.0 - moving).sum().clamp(min=1.0)
+        per_move = (m - length[i]) ** 2 + (la - log_amp[i]) ** 2 + bce(sg, (sign[i] > 0).float(), reduction="none")
+        return cross_entropy(logits, kind[i].long()) + coast + (per_move * moving).sum() / moving.sum().clamp(min=1.0)
+
+    return minibatch_fit(net.parameters(), len(feats), batch_loss, cfg.learning_rate, cfg.batch_size, epochs, seed)
 
 
 def train(
@@ -294,40 +280,29 @@ def train(
     log: Callable[[str], None] | None = print,
     after_round: Callable[[Any, list[dict[str, float]]], None] | None = None,
 ) -> tuple[Any, list[dict[str, float]]]:
-    """The expert's episodes, a first fit, then ``cfg.rounds`` rounds of DAgger: ``(network, history)``.
-
-    ``after_round(network, history)`` is called after every fit (``main`` saves the run there).
+    """The expert's episodes, a first fit, then ``cfg.rounds`` rounds of DAgger (:func:`~training.segments.dagger`):
+    ``(network, history)``. ``after_round(network, history)`` is called after every fit (``main`` saves the run there).
     """
     import torch
 
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng(cfg.seed)
-    expert, net = CycleExpert(cfg.expert), _network(cfg)
-    steps = round(cfg.horizon / DT)
-    t0 = time.perf_counter()
-    x0, g0 = _draw(rng, cfg.episodes, cfg.near_fraction)
-    seen, goals, segments, share = fly(expert, x0, g0, steps)
-    rows, targets = labels(seen, goals, segments)
-    xs, gs = seen[rows], goals[rows]
-    history: list[dict[str, float]] = []
-    for r in range(cfg.rounds + 1):
-        if r > 0:
-            x0, g0 = _draw(rng, cfg.round_episodes, cfg.near_fraction)
-            seen, goals, _, share = fly(CyclePlanner(net), x0, g0, steps)
-            rows, new = labels(seen, goals, expert(seen, goals))
-            xs, gs, targets = (
-                np.concatenate([xs, seen[rows]]),
-                np.concatenate([gs, goals[rows]]),
-                np.concatenate([targets, new]),
-            )
-        loss = fit(net, xs, gs, targets, cfg, cfg.epochs if r == 0 else max(1, cfg.epochs // 2), cfg.seed + r)
-        row = {"round": float(r), "labels": float(len(xs)), "loss": loss, "seconds": time.perf_counter() - t0}
-        row["within_0.05_after_flight" if r else "expert_within_0.05"] = share
-        history.append(row)
-        if log is not None:
-            log("  ".join(f"{k} {v:.4g}" for k, v in row.items()))
-        if after_round is not None:
-            after_round(net, history)
+    net = _network(cfg)
+
+    def label(x: FloatArray, goal2: FloatArray, segments: list[NDArray[np.float32]]) -> Labels:
+        rows, targets = labels(x, goal2, segments)
+        return x[rows], goal2[rows], targets
+
+    history = dagger(
+        CycleExpert(cfg.expert),
+        lambda: CyclePlanner(net),
+        label,
+        lambda data, epochs, seed: fit(net, *data, cfg, epochs, seed),
+        lambda n: _draw(rng, n, cfg.near_fraction),
+        cfg,
+        log,
+        None if after_round is None else lambda history: after_round(net, history),
+    )
     return net, history
 
 

@@ -1,4 +1,5 @@
-"""Policies that plan open-loop segments: flying a segment planner, and the SB3 ``predict`` that plays one.
+"""Policies that plan open-loop segments: flying a segment planner, DAgger on its decision points, the fit,
+saving a run, and the SB3 ``predict`` that plays one.
 
 A *segment planner* maps states in the goal's frame ``(B, 4)`` (e1, q2, dq1, dq2 [rad, rad/s]: the base's
 error, the elbow's angle, both speeds) and elbow goals ``(B,)`` [rad] to one segment per row: an array of
@@ -10,6 +11,7 @@ segment planners, and so are their experts' labels.
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -20,14 +22,14 @@ import yaml
 from numpy.typing import NDArray
 
 from controllers.arc_expert import goal_frame
-from training.plan_net import U_MAX, _step
+from training.plan_net import DT, U_MAX, _step
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.io import atomic_path, atomic_write_text
 
 FloatArray = NDArray[np.float64]
 Planner = Callable[[FloatArray, FloatArray], list[NDArray[np.float32]]]
 
-__all__ = ["Planner", "SegmentPolicy", "fly", "save_run"]
+__all__ = ["Planner", "SegmentPolicy", "dagger", "fly", "minibatch_fit", "save_run"]
 
 
 def fly(
@@ -127,3 +129,81 @@ def save_run(out: Path, net: Any, cfg: Any, command: str, history: list[dict[str
         "history": history,
     }
     atomic_write_text(out / "config.yaml", yaml.safe_dump(record, sort_keys=False))
+
+
+def minibatch_fit(
+    parameters: Any,
+    rows: int,
+    batch_loss: Callable[[Any], Any],
+    learning_rate: float,
+    batch_size: int,
+    epochs: int,
+    seed: int,
+) -> float:
+    """Adam on ``parameters`` for ``epochs`` passes over ``rows`` rows in shuffled minibatches (torch generator
+    seeded with ``seed``), the learning rate decayed on a cosine over the fit; ``batch_loss(indices)`` is a
+    minibatch's loss tensor. Returns the last epoch's mean loss per row."""
+    import torch
+
+    opt = torch.optim.Adam(parameters, lr=learning_rate)
+    gen = torch.Generator().manual_seed(seed)
+    mean = 0.0
+    for epoch in range(epochs):
+        for group in opt.param_groups:
+            group["lr"] = learning_rate * 0.5 * (1.0 + math.cos(math.pi * epoch / epochs))
+        order = torch.randperm(rows, generator=gen)
+        total = 0.0
+        for k in range(0, rows, batch_size):
+            i = order[k : k + batch_size]
+            loss = batch_loss(i)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total += loss.item() * len(i)
+        mean = total / rows
+    return mean
+
+
+Labels = tuple[FloatArray, FloatArray, Any]
+"""Labelled decision points: states ``(M, 4)``, goals ``(M,)`` and their targets (a list or an array of ``M``)."""
+
+
+def dagger(
+    expert: Planner,
+    learner: Callable[[], Planner],
+    label: Callable[[FloatArray, FloatArray, list[NDArray[np.float32]]], Labels],
+    fit: Callable[[Labels, int, int], float],
+    draw: Callable[[int], tuple[FloatArray, FloatArray]],
+    cfg: Any,
+    log: Callable[[str], None] | None = print,
+    after_round: Callable[[list[dict[str, float]]], None] | None = None,
+) -> list[dict[str, float]]:
+    """DAgger on segments: the expert flies ``cfg.episodes`` episodes of ``cfg.horizon`` s, a first fit of
+    ``cfg.epochs`` epochs; then ``cfg.rounds`` rounds in which ``learner()`` flies ``cfg.round_episodes``, the
+    expert labels the decision points it reached, and ``cfg.epochs // 2`` epochs are fitted on every label so
+    far. ``label(states, goals, segments)`` turns decision points and their segments into labels;
+    ``fit(labels, epochs, seed)`` fits the network (seed ``cfg.seed + round``); ``draw(n)`` gives starts in the
+    goal's frame and goals. ``after_round(history)`` runs after every fit. Returns the history, a row a round.
+    """
+    steps = round(cfg.horizon / DT)
+    t0 = time.perf_counter()
+    x0, g0 = draw(cfg.episodes)
+    seen, goals, segments, share = fly(expert, x0, g0, steps)
+    data = label(seen, goals, segments)
+    history: list[dict[str, float]] = []
+    for r in range(cfg.rounds + 1):
+        if r > 0:
+            x0, g0 = draw(cfg.round_episodes)
+            seen, goals, _, share = fly(learner(), x0, g0, steps)
+            new = label(seen, goals, expert(seen, goals))
+            joined = data[2] + new[2] if isinstance(data[2], list) else np.concatenate([data[2], new[2]])
+            data = (np.concatenate([data[0], new[0]]), np.concatenate([data[1], new[1]]), joined)
+        loss = fit(data, cfg.epochs if r == 0 else max(1, cfg.epochs // 2), cfg.seed + r)
+        row = {"round": float(r), "labels": float(len(data[0])), "loss": loss, "seconds": time.perf_counter() - t0}
+        row["within_0.05_after_flight" if r else "expert_within_0.05"] = share
+        history.append(row)
+        if log is not None:
+            log("  ".join(f"{k} {v:.4g}" for k, v in row.items()))
+        if after_round is not None:
+            after_round(history)
+    return history
