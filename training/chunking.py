@@ -50,7 +50,18 @@ from controllers.three_phase.policy import noise_settings
 from controllers.three_phase.transition import EpisodeMemory
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
 from training.plan_net import features as plan_features
-from training.segments import Planner, SegmentPolicy, dagger, fly, minibatch_fit, save_run
+from training.segments import (
+    Planner,
+    SegmentPolicy,
+    SegmentRunConfig,
+    add_run_arguments,
+    check_run_arguments,
+    dagger,
+    fly,
+    minibatch_fit,
+    run_config,
+    save_run,
+)
 from underactuated_env.dynamics import wrap_angle
 
 FloatArray = NDArray[np.float64]
@@ -64,23 +75,13 @@ RUNS = 8
 
 
 @dataclass(frozen=True)
-class ChunkConfig:
-    """A training run (``config.yaml``)."""
+class ChunkConfig(SegmentRunConfig):
+    """A training run (``config.yaml``): :class:`~training.segments.SegmentRunConfig` with these defaults."""
 
-    out: str
-    seed: int = 0
-    episodes: int = 1500
-    """Expert episodes of round 0."""
-    horizon: float = 100.0
-    """Length of expert and learner episodes [s]."""
     rounds: int = 3
-    round_episodes: int = 200
     epochs: int = 60
-    """Epochs of the first fit; each round trains ``epochs // 2`` more on everything so far."""
     net: tuple[int, ...] = (512, 512, 512)
-    learning_rate: float = 1e-3
     batch_size: int = 1024
-    near_fraction: float = 0.25
     max_len: int = 160
     """Longest segment [steps]; longer expert segments are cut (the policy then plans again earlier)."""
     expert_noise: float = 0.0
@@ -315,23 +316,13 @@ def _print_consistency(states: int, episodes: int, horizon: float, seed: int, ex
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from training import cli
-
     parser = argparse.ArgumentParser(
         prog="python -m training.chunking", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument("--out", type=Path, required=True, help="run folder (model.pt, config.yaml)")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--episodes", type=int, default=ChunkConfig.episodes)
-    parser.add_argument("--rounds", type=int, default=ChunkConfig.rounds)
-    parser.add_argument("--round-episodes", type=int, default=ChunkConfig.round_episodes)
-    parser.add_argument("--epochs", type=int, default=ChunkConfig.epochs)
-    parser.add_argument("--horizon", type=float, default=ChunkConfig.horizon, help="episode length [s]")
-    parser.add_argument("--net", type=int, nargs="+", default=list(ChunkConfig.net), help="hidden layer widths")
+    add_run_arguments(parser, ChunkConfig)
     parser.add_argument(
         "--expert-noise", type=float, default=ChunkConfig.expert_noise, help="the expert's tolerances [rad/s^2]"
     )
-    parser.add_argument("--threads", type=int, default=1, help="torch threads")
     parser.add_argument(
         "--consistency",
         type=int,
@@ -342,40 +333,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     try:
-        import torch
-
-        cli.seed("--seed", args.seed)
-        cli.count("--episodes", args.episodes, 10**6)
-        cli.count("--round-episodes", args.round_episodes, 10**6)
-        cli.count("--epochs", args.epochs, 10**5)
-        cli.positive("--horizon", args.horizon)
-        cli.count("--threads", args.threads, 256)
+        check_run_arguments(args)
         if not 0 <= args.consistency <= 10**6:
             raise ValueError(f"--consistency must be an int in [0, 1000000], got {args.consistency}")
         if not (math.isfinite(args.expert_noise) and 0.0 <= args.expert_noise <= 1.0):
             raise ValueError(f"--expert-noise must be in [0, 1] rad/s^2, got {args.expert_noise}")
-        for width in args.net:
-            cli.count("--net", width, 65536)
-        if not 0 <= args.rounds <= 1000:
-            raise ValueError(f"--rounds must be an int in [0, 1000], got {args.rounds}")
-        cli.writable_folder("--out", args.out)
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    import torch
+
     torch.set_num_threads(args.threads)
     if args.consistency:
         return _print_consistency(args.consistency, args.episodes, args.horizon, args.seed, args.expert_noise)
-    cfg = ChunkConfig(
-        out=str(args.out),
-        seed=args.seed,
-        episodes=args.episodes,
-        rounds=args.rounds,
-        round_episodes=args.round_episodes,
-        epochs=args.epochs,
-        horizon=args.horizon,
-        net=tuple(args.net),
-        expert_noise=args.expert_noise,
-    )
+    cfg = run_config(ChunkConfig, args, expert_noise=args.expert_noise)
     t0 = time.perf_counter()
     command = "python -m training.chunking " + shlex.join(sys.argv[1:] if argv is None else list(argv))
     train(cfg, after_round=lambda net, history: save_run(args.out, net, cfg, command, history, t0))

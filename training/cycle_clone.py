@@ -59,7 +59,17 @@ from controllers.three_phase import ControllerConfig, ThreePhaseController
 from controllers.three_phase.transition import EpisodeMemory
 from training.chunking import features
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
-from training.segments import Labels, SegmentPolicy, dagger, minibatch_fit, save_run
+from training.segments import (
+    Labels,
+    SegmentPolicy,
+    SegmentRunConfig,
+    add_run_arguments,
+    check_run_arguments,
+    dagger,
+    minibatch_fit,
+    run_config,
+    save_run,
+)
 from underactuated_env.dynamics import wrap_angle
 
 FloatArray = NDArray[np.float64]
@@ -212,23 +222,9 @@ class CycleClonePolicy(SegmentPolicy):
 
 
 @dataclass(frozen=True)
-class CycleCloneConfig:
-    """A training run (``config.yaml``)."""
+class CycleCloneConfig(SegmentRunConfig):
+    """A training run (``config.yaml``): :class:`~training.segments.SegmentRunConfig` and the expert."""
 
-    out: str
-    seed: int = 0
-    episodes: int = 1500
-    """Expert episodes of round 0."""
-    horizon: float = 100.0
-    """Length of expert and learner episodes [s]."""
-    rounds: int = 6
-    round_episodes: int = 200
-    epochs: int = 40
-    """Epochs of the first fit; each round trains ``epochs // 2`` more on everything so far."""
-    net: tuple[int, ...] = (256, 256, 256)
-    learning_rate: float = 1e-3
-    batch_size: int = 512
-    near_fraction: float = 0.25
     expert: str = "paper"
     """Which expert is cloned (:data:`EXPERTS`)."""
 
@@ -318,51 +314,21 @@ def load(path: Path, env: Any) -> CycleClonePolicy:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from training import cli
-
     parser = argparse.ArgumentParser(
         prog="python -m training.cycle_clone", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    parser.add_argument("--out", type=Path, required=True, help="run folder (model.pt, config.yaml)")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--episodes", type=int, default=CycleCloneConfig.episodes)
-    parser.add_argument("--rounds", type=int, default=CycleCloneConfig.rounds)
-    parser.add_argument("--round-episodes", type=int, default=CycleCloneConfig.round_episodes)
-    parser.add_argument("--epochs", type=int, default=CycleCloneConfig.epochs)
-    parser.add_argument("--horizon", type=float, default=CycleCloneConfig.horizon, help="episode length [s]")
-    parser.add_argument("--net", type=int, nargs="+", default=list(CycleCloneConfig.net), help="hidden layer widths")
+    add_run_arguments(parser, CycleCloneConfig)
     parser.add_argument("--expert", choices=EXPERTS, default=CycleCloneConfig.expert, help="the expert cloned")
-    parser.add_argument("--threads", type=int, default=1, help="torch threads")
     args = parser.parse_args(argv)
     try:
-        import torch
-
-        cli.seed("--seed", args.seed)
-        cli.count("--episodes", args.episodes, 10**6)
-        cli.count("--round-episodes", args.round_episodes, 10**6)
-        cli.count("--epochs", args.epochs, 10**5)
-        cli.positive("--horizon", args.horizon)
-        cli.count("--threads", args.threads, 256)
-        for width in args.net:
-            cli.count("--net", width, 65536)
-        if not 0 <= args.rounds <= 1000:
-            raise ValueError(f"--rounds must be an int in [0, 1000], got {args.rounds}")
-        cli.writable_folder("--out", args.out)
+        check_run_arguments(args)
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
+    import torch
+
     torch.set_num_threads(args.threads)
-    cfg = CycleCloneConfig(
-        out=str(args.out),
-        seed=args.seed,
-        episodes=args.episodes,
-        rounds=args.rounds,
-        round_episodes=args.round_episodes,
-        epochs=args.epochs,
-        horizon=args.horizon,
-        net=tuple(args.net),
-        expert=args.expert,
-    )
+    cfg = run_config(CycleCloneConfig, args, expert=args.expert)
     command = "python -m training.cycle_clone " + shlex.join(sys.argv[1:] if argv is None else list(argv))
     t0 = time.perf_counter()
     train(cfg, after_round=lambda net, history: save_run(args.out, net, cfg, command, history, t0))

@@ -10,10 +10,12 @@ segment planners, and so are their experts' labels.
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
 import math
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -29,7 +31,39 @@ from underactuated_env.io import atomic_path, atomic_write_text
 FloatArray = NDArray[np.float64]
 Planner = Callable[[FloatArray, FloatArray], list[NDArray[np.float32]]]
 
-__all__ = ["Planner", "SegmentPolicy", "dagger", "fly", "minibatch_fit", "save_run"]
+__all__ = [
+    "Planner",
+    "SegmentPolicy",
+    "SegmentRunConfig",
+    "add_run_arguments",
+    "check_run_arguments",
+    "dagger",
+    "fly",
+    "minibatch_fit",
+    "run_config",
+    "save_run",
+]
+
+
+@dataclass(frozen=True)
+class SegmentRunConfig:
+    """A DAgger run on segments (``config.yaml``'s ``run``); each method's config adds its own fields."""
+
+    out: str
+    seed: int = 0
+    episodes: int = 1500
+    """Expert episodes of round 0."""
+    horizon: float = 100.0
+    """Length of expert and learner episodes [s]."""
+    rounds: int = 6
+    round_episodes: int = 200
+    epochs: int = 40
+    """Epochs of the first fit; each round trains ``epochs // 2`` more on everything so far."""
+    net: tuple[int, ...] = (256, 256, 256)
+    learning_rate: float = 1e-3
+    batch_size: int = 512
+    near_fraction: float = 0.25
+    """Share of the episodes drawn as near goals at rest (the rest as random goals)."""
 
 
 def fly(
@@ -207,3 +241,53 @@ def dagger(
         if after_round is not None:
             after_round(history)
     return history
+
+
+def add_run_arguments(parser: argparse.ArgumentParser, defaults: Any) -> None:
+    """The flags of a DAgger run on segments, with the defaults of the run's config class ``defaults``:
+    ``--out --seed --episodes --rounds --round-episodes --epochs --horizon --net --threads``."""
+    parser.add_argument("--out", type=Path, required=True, help="run folder (model.pt, config.yaml)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--episodes", type=int, default=defaults.episodes)
+    parser.add_argument("--rounds", type=int, default=defaults.rounds)
+    parser.add_argument("--round-episodes", type=int, default=defaults.round_episodes)
+    parser.add_argument("--epochs", type=int, default=defaults.epochs)
+    parser.add_argument("--horizon", type=float, default=defaults.horizon, help="episode length [s]")
+    parser.add_argument("--net", type=int, nargs="+", default=list(defaults.net), help="hidden layer widths")
+    parser.add_argument("--threads", type=int, default=1, help="torch threads")
+
+
+def check_run_arguments(args: argparse.Namespace) -> None:
+    """Check the flags of :func:`add_run_arguments`, writing nothing.
+
+    Raises:
+        ValueError: naming the first bad flag.
+    """
+    from training import cli
+
+    cli.seed("--seed", args.seed)
+    cli.count("--episodes", args.episodes, 10**6)
+    cli.count("--round-episodes", args.round_episodes, 10**6)
+    cli.count("--epochs", args.epochs, 10**5)
+    cli.positive("--horizon", args.horizon)
+    cli.count("--threads", args.threads, 256)
+    for width in args.net:
+        cli.count("--net", width, 65536)
+    if not 0 <= args.rounds <= 1000:
+        raise ValueError(f"--rounds must be an int in [0, 1000], got {args.rounds}")
+    cli.writable_folder("--out", args.out)
+
+
+def run_config(cls: Any, args: argparse.Namespace, **extra: Any) -> Any:
+    """The run's config ``cls`` from the flags of :func:`add_run_arguments` and ``extra`` fields."""
+    return cls(
+        out=str(args.out),
+        seed=args.seed,
+        episodes=args.episodes,
+        rounds=args.rounds,
+        round_episodes=args.round_episodes,
+        epochs=args.epochs,
+        horizon=args.horizon,
+        net=tuple(args.net),
+        **extra,
+    )
