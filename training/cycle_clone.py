@@ -160,7 +160,7 @@ def parse_segment(seg: NDArray[np.float32]) -> tuple[float, float, float, float]
 
 
 class CycleExpert:
-    """The paper's design from a fresh memory (:func:`expert_config`), or the fixed alignment where the base is off.
+    """The expert (:func:`expert_config`) planning from a fresh memory, or the fixed alignment where the base is off.
 
     Called on states in the goal's frame ``(B, 4)`` and elbow goals ``(B,)``: one segment (actions) per row.
     """
@@ -194,7 +194,7 @@ class CyclePlanner:
         import torch
 
         ok = aligned(x)
-        out = [_alignment(row) for row in x]
+        out = [np.zeros(0, np.float32) if on else _alignment(row) for row, on in zip(x, ok, strict=True)]
         rows = np.flatnonzero(ok)
         if len(rows):
             with torch.no_grad():
