@@ -17,6 +17,7 @@ from training import cycle_clone
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step
 from training.policies import load_policy
 from training.segments import fly
+from underactuated_env.dynamics import wrap_angle
 
 
 def test_a_cycle_brings_the_base_back_and_moves_the_elbow_by_eq9() -> None:
@@ -30,6 +31,24 @@ def test_a_cycle_brings_the_base_back_and_moves_the_elbow_by_eq9() -> None:
         assert abs(x[0, 0]) < 1e-12 and abs(x[0, 2]) < 1e-12
         want = delta_dq2_eq9(K_DEFAULT, q2, amp * U_MAX, 8 * m * DT)
         assert x[0, 3] == pytest.approx(want, rel=0.05)  # eq. (9) is the small-amplitude limit
+
+
+def test_next_to_a_singular_line_a_moving_elbow_breaks_eq9_which_the_simulated_expert_does_not_use() -> None:
+    # the simulated expert plans on the true model because eq. (9), read at the cycle's start, is wrong there
+    def change(q2: float, v: float, m: int, amp: float) -> float:
+        x = np.array([[0.0, q2, 0.0, v]])
+        for a in cycle_clone.cycle(m, amp, 1.0):
+            x = _step(x, np.array([float(a) * U_MAX]))
+        return float(x[0, 3] - v)
+
+    amp, T2 = 0.2, 1.0  # 2 rad/s^2, segments of 5 steps
+    eq9 = delta_dq2_eq9(K_DEFAULT, 0.02, amp * U_MAX, T2)
+    assert eq9 > 0.0 and change(0.02, 0.0, 5, amp) == pytest.approx(eq9, rel=0.05)  # at rest eq. 9 holds
+    assert change(0.02, -0.05, 5, amp) < 0.0  # moving onto the line q2 = 0: the other sign
+    near_half_pi = delta_dq2_eq9(K_DEFAULT, 1.55, amp * U_MAX, T2)
+    assert change(1.55, -0.05, 5, amp) > 1.5 * near_half_pi  # moving away from q2 = pi/2: twice as much
+    cfg = cycle_clone.expert_config("simulated")
+    assert cfg.planner == "model" and (cfg.T2_min, cfg.T2_max) == cycle_clone.SIMULATED_T2
 
 
 def test_segments_parse_into_coasts_cycles_and_pushes_and_nothing_else() -> None:
@@ -64,6 +83,22 @@ def test_the_expert_settles_from_the_state_alone_in_the_kinds_the_policy_names(n
     for i in off:
         want = (bang_bang_alignment(float(seen[i, 0]), float(seen[i, 2]), U_MAX, DT) / U_MAX).astype(np.float32)
         assert np.array_equal(segments[i], want)
+
+
+def test_the_line_fraction_moves_random_goals_next_to_the_singular_lines_and_only_them(tmp_path: Path) -> None:
+    suites = _draw(np.random.default_rng(5), 400, 0.25)
+    plain = cycle_clone.draw(np.random.default_rng(5), 400, cycle_clone.CycleCloneConfig(out="unused"))
+    assert all(np.array_equal(a, b) for a, b in zip(suites, plain, strict=True))  # 0: the suites' own draw
+    cfg = cycle_clone.CycleCloneConfig(out="unused", line_fraction=1.0)
+    x, g2 = cycle_clone.draw(np.random.default_rng(5), 400, cfg)
+    near = (x[:, 2] == 0.0) & (x[:, 3] == 0.0)
+    assert 50 < near.sum() < 150 and np.array_equal(g2[near], suites[1][near])  # near goals at rest stay
+    to_line = np.abs(wrap_angle(g2[~near] - np.round(g2[~near] / (math.pi / 2)) * (math.pi / 2)))
+    assert to_line.max() <= cycle_clone.LINE_BAND + 1e-12 and to_line.std() > 0.03
+    lines = np.round(g2[~near] / (math.pi / 2)).astype(int) % 4
+    assert set(lines.tolist()) == {0, 1, 2, 3}  # all four lines
+    assert cycle_clone.main(["--out", str(tmp_path / "run"), "--line-fraction", "1.5"]) == 2
+    assert not (tmp_path / "run").exists()
 
 
 @pytest.mark.slow

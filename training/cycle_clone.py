@@ -77,11 +77,13 @@ FloatArray = NDArray[np.float64]
 __all__ = [
     "EXPERTS",
     "KINDS",
+    "LINE_BAND",
     "CycleCloneConfig",
     "CycleClonePolicy",
     "CycleExpert",
     "CyclePlanner",
     "aligned",
+    "draw",
     "expert_config",
     "load",
     "main",
@@ -98,22 +100,35 @@ MAX_M = 20
 """Longest cycle segment [steps] (a cycle of 8 m steps fits in ``MAX_COAST``)."""
 
 
-EXPERTS = ("paper", "model")
+EXPERTS = ("paper", "simulated", "model")
 """The experts a run can clone (:func:`expert_config`)."""
+SIMULATED_T2 = (2.0, 2.0)
+"""``(T2_min, T2_max)`` [s] of the ``simulated`` expert: a constant 2 s (the paper's is 1 s, the reference's
+0.4 to 2 s). Constant, so that every cycle has segments of the same length (10 steps)."""
 
 
 def expert_config(expert: str = "paper") -> ControllerConfig:
     """The expert's tuning, with the exact bang-bang alignment that the policy itself uses.
 
-    ``paper``: the paper's design (:data:`~controllers.paper_case.PAPER_CONFIG`). ``model``: the reference's
-    model planner without the segments this policy cannot name (four-segment cycles, the transition's
-    speed shaping), so that with the base aligned it plans only coasts, Fig. 2 cycles and pushes.
+    * ``paper``: the paper's design (:data:`~controllers.paper_case.PAPER_CONFIG`).
+    * ``simulated``: the paper's design with each cycle's amplitude met on the true reduced model instead of
+      eq. (9) (``planner="model"``) and contraction cycles of 2 s (:data:`SIMULATED_T2`) instead of 1 s.
+      Eq. (9) reads the elbow's angle at the cycle's start; next to a singular line, the elbow moving during
+      the cycle changes ``sin 2 q2`` enough that the true change of ``dq2`` differs from eq. (9) in size and
+      can even have the other sign. A longer cycle brakes more (as T2^3) where braking is weak.
+    * ``model``: the reference's model planner without the segments this policy cannot name (four-segment
+      cycles, the transition's speed shaping).
+
+    With the base aligned, each plans only coasts, Fig. 2 cycles and pushes (only ``paper`` no pushes).
 
     Raises:
         ValueError: an unknown expert.
     """
     if expert == "paper":
         return dataclasses.replace(PAPER_CONFIG, alignment="bang_bang")
+    if expert == "simulated":
+        low, high = SIMULATED_T2
+        return dataclasses.replace(PAPER_CONFIG, alignment="bang_bang", planner="model", T2_min=low, T2_max=high)
     if expert == "model":
         return ControllerConfig(use_four_segment=False, shape_speed=False)
     raise ValueError(f"expert must be one of {EXPERTS}, got {expert!r}")
@@ -227,6 +242,26 @@ class CycleCloneConfig(SegmentRunConfig):
 
     expert: str = "paper"
     """Which expert is cloned (:data:`EXPERTS`)."""
+    line_fraction: float = 0.0
+    """Share of the random-goal episodes whose elbow goal is drawn within :data:`LINE_BAND` of a singular line
+    ``q2 = k pi/2``, where the experts' decisions are hardest to clone (0: the suites' draw)."""
+
+
+LINE_BAND = 0.15
+"""Half-width [rad] of the band around the singular lines that ``line_fraction`` draws goals from."""
+
+
+def draw(rng: np.random.Generator, n: int, cfg: CycleCloneConfig) -> tuple[FloatArray, FloatArray]:
+    """Starts in the goal's frame ``(n, 4)`` and elbow goals ``(n,)`` [rad] for a run: the suites' draw
+    (:func:`training.plan_net._draw`), with ``cfg.line_fraction`` of the random goals moved next to a singular
+    line (the same draw as the suites' when it is 0)."""
+    x, g2 = _draw(rng, n, cfg.near_fraction)
+    if cfg.line_fraction > 0.0:
+        at_rest = (x[:, 2] == 0.0) & (x[:, 3] == 0.0)  # the near goals: keep them
+        moved = (rng.random(n) < cfg.line_fraction) & ~at_rest
+        lines = rng.integers(-2, 2, n) * (0.5 * math.pi) + rng.uniform(-LINE_BAND, LINE_BAND, n)
+        g2 = np.where(moved, wrap_angle(lines), g2)
+    return x, g2
 
 
 def labels(
@@ -294,7 +329,7 @@ def train(
         lambda: CyclePlanner(net),
         label,
         lambda data, epochs, seed: fit(net, *data, cfg, epochs, seed),
-        lambda n: _draw(rng, n, cfg.near_fraction),
+        lambda n: draw(rng, n, cfg),
         cfg,
         log,
         None if after_round is None else lambda history: after_round(net, history),
@@ -319,16 +354,24 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     add_run_arguments(parser, CycleCloneConfig)
     parser.add_argument("--expert", choices=EXPERTS, default=CycleCloneConfig.expert, help="the expert cloned")
+    parser.add_argument(
+        "--line-fraction",
+        type=float,
+        default=CycleCloneConfig.line_fraction,
+        help=f"share of random goals drawn within {LINE_BAND} rad of a singular line",
+    )
     args = parser.parse_args(argv)
     try:
         check_run_arguments(args)
+        if not 0.0 <= args.line_fraction <= 1.0:
+            raise ValueError(f"--line-fraction must be in [0, 1], got {args.line_fraction}")
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     import torch
 
     torch.set_num_threads(args.threads)
-    cfg = run_config(CycleCloneConfig, args, expert=args.expert)
+    cfg = run_config(CycleCloneConfig, args, expert=args.expert, line_fraction=args.line_fraction)
     command = "python -m training.cycle_clone " + shlex.join(sys.argv[1:] if argv is None else list(argv))
     t0 = time.perf_counter()
     train(cfg, after_round=lambda net, history: save_run(args.out, net, cfg, command, history, t0))
