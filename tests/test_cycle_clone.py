@@ -18,6 +18,7 @@ from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, _step
 from training.policies import load_policy
 from training.segments import fly
 from underactuated_env.dynamics import wrap_angle
+from underactuated_env.task import state_to_obs
 
 
 def test_a_cycle_brings_the_base_back_and_moves_the_elbow_by_eq9() -> None:
@@ -186,3 +187,17 @@ def test_bad_input_and_foreign_files_are_refused(saved: Path, tmp_path: Path) ->
     assert not (tmp_path / "x").exists()
     with pytest.raises(ValueError, match="expert must be one of"):
         cycle_clone.expert_config("oracle")
+    with pytest.raises(ValueError, match="expert must be one of"):
+        load_policy("cycleexpert:oracle", env)
+    with pytest.raises(ValueError, match="plan for K"):
+        load_policy("cycleexpert:simulated", gym.make("Underactuated2R-v0", K=1.0))
+
+
+def test_the_expert_as_a_policy_plays_the_segments_it_labels() -> None:
+    env = gym.make("Underactuated2R-v0")
+    policy = load_policy("cycleexpert:simulated", env)
+    goal = np.array([0.4, -0.9])
+    obs = state_to_obs([0.4, -0.3, 0.0, 0.05], goal)  # the base aligned on its goal, the elbow moving
+    want = cycle_clone.CycleExpert("simulated")(*goal_frame(obs[None]))[0]
+    got = [policy.predict(obs, episode_start=np.array([k == 0]))[0][0] for k in range(len(want))]
+    assert cycle_clone.parse_segment(want) is not None and np.array_equal(np.array(got, np.float32), want)

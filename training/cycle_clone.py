@@ -78,6 +78,7 @@ __all__ = [
     "EXPERTS",
     "KINDS",
     "LINE_BAND",
+    "SIMULATED_T2",
     "CycleCloneConfig",
     "CycleClonePolicy",
     "CycleExpert",
@@ -85,6 +86,7 @@ __all__ = [
     "aligned",
     "draw",
     "expert_config",
+    "expert_policy",
     "load",
     "main",
     "parse_segment",
@@ -335,6 +337,22 @@ def train(
         None if after_round is None else lambda history: after_round(net, history),
     )
     return net, history
+
+
+def expert_policy(expert: str, env: Any) -> SegmentPolicy:
+    """The expert ``expert`` as a policy (``--policy cycleexpert:NAME``): it plans from the state alone, with the
+    fixed alignment, as it labels the clone's states. This is the clone's ceiling.
+
+    Raises:
+        ValueError: an unknown expert, or an env other than the arm the clones are trained for.
+    """
+    base = env.unwrapped
+    if (base.K, base.dt, base.u_max) != (K_DEFAULT, DT, U_MAX):
+        raise ValueError(
+            f"the cycle experts plan for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; the env has {base.K}, {base.dt}, "
+            f"{base.u_max}"
+        )
+    return SegmentPolicy(CycleExpert(expert))
 
 
 def load(path: Path, env: Any) -> CycleClonePolicy:

@@ -7,7 +7,8 @@ TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` e
 ``plannet:PATH`` (a network that names a maneuver from the state, :mod:`training.plan_net`), ``plantrack:PATH``
 (that network plus a second one that keeps the maneuver in memory landing, :mod:`training.plan_track`), ``chunk:PATH``
 (a network that names the reference's next open-loop segment, :mod:`training.chunking`), ``cycleclone:PATH``
-(a network that names the paper design's next coast or cycle, :mod:`training.cycle_clone`), ``zero``
+(a network that names an expert's next coast, cycle or push, :mod:`training.cycle_clone`), ``cycleexpert:NAME``
+(that expert, ``paper``, ``simulated`` or ``model``, planning from the state alone), ``zero``
 (u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
 ``a2c``, ``ddpg``) or sb3-contrib one (``tqc``, ``crossq``, ``recurrentppo``).
 """
@@ -375,6 +376,10 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         from training.cycle_clone import load as load_cycle_clone
 
         return load_cycle_clone(Path(spec.partition(":")[2]), env)
+    if spec.startswith("cycleexpert:"):
+        from training.cycle_clone import expert_policy
+
+        return expert_policy(spec.partition(":")[2], env)
     if spec == "zero":
         return ConstantPolicy(0.0)
     if spec == "random":
@@ -384,5 +389,5 @@ def load_policy(spec: str, env: gym.Env[Any, Any], seed: int | None = None) -> A
         return _load_sb3(algo.lower(), Path(path), env)
     raise ValueError(
         f"unknown policy {spec!r}: expected reference, paper, optimal, arcs, plannet:PATH, plantrack:PATH, "
-        f"chunk:PATH, cycleclone:PATH, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
+        f"chunk:PATH, cycleclone:PATH, cycleexpert:NAME, zero, random or ALGO:PATH with ALGO in {SB3_ALGOS}"
     )
