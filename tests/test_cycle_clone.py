@@ -201,3 +201,47 @@ def test_the_expert_as_a_policy_plays_the_segments_it_labels() -> None:
     want = cycle_clone.CycleExpert("simulated")(*goal_frame(obs[None]))[0]
     got = [policy.predict(obs, episode_start=np.array([k == 0]))[0][0] for k in range(len(want))]
     assert cycle_clone.parse_segment(want) is not None and np.array_equal(np.array(got, np.float32), want)
+
+
+def test_goal_crossings_count_only_slow_approaches_with_the_base_aligned_and_forget_on_reset() -> None:
+    memory = cycle_clone.GoalCrossings(0.6)
+    memory.reset(3)
+    rows = np.arange(3)
+    goal2 = np.array([1.0, 1.0, -3.1])
+
+    def at(e2: list[float], dq2: list[float], base_off: bool = False) -> np.ndarray:
+        x = np.zeros((3, 4))
+        x[:, 1] = wrap_angle(goal2 + np.array(e2))
+        x[:, 3] = dq2
+        x[:, 0] = 0.3 if base_off else 0.0
+        return memory.observe(x, goal2, rows)
+
+    assert np.array_equal(at([0.1, 0.1, 0.1], [0.0, 0.0, 0.0]), np.ones(3))  # first sighting: nothing crossed
+    at([-0.1, -0.1, -0.1], [0.01, 0.2, 0.01], base_off=False)  # row 1 too fast: not an approach
+    assert np.array_equal(memory.count, [1, 0, 1])  # row 2 crosses its goal across q2 = +-pi
+    at([0.1, 0.1, 0.1], [0.0, 0.0, 0.0], base_off=True)  # the base off: not counted
+    values = at([0.8, 0.1, 0.1], [0.0, 0.0, 0.0])  # row 0 far from the goal: not counted either
+    # row 1 was last seen slow on the + side, so it has not crossed; row 2 is back on the + side: twice
+    assert np.array_equal(memory.count, [1, 0, 2]) and values == pytest.approx([0.6, 1.0, 0.36])
+    memory.reset(3, np.array([2]))
+    assert np.array_equal(memory.count, [1, 0, 0])
+
+
+def test_a_memory_run_carries_its_memory_through_flights_and_the_harness(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    args = ["--out", str(out), "--episodes", "3", "--rounds", "1", "--round-episodes", "2", "--epochs", "1"]
+    assert cycle_clone.main([*args, "--horizon", "3", "--net", "32", "--memory", "--expert", "simulated"]) == 0
+    env = gym.make("Underactuated2R-v0")
+    policy = load_policy(f"cycleclone:{out / 'model.pt'}", env)
+    planner = policy.planner
+    assert isinstance(planner.memory, cycle_clone.GoalCrossings) and planner.net[0].in_features == 18
+    x, g2 = _draw(np.random.default_rng(4), 4, 1.0)
+    seen, _, _, _ = fly(cycle_clone.CycleExpert("simulated", memory=True), x, g2, 200)
+    assert seen.shape[1] == 5 and set(np.unique(seen[:, 4])) <= {0.6**k for k in range(10)}
+    obs = np.stack([env.reset(seed=s)[0] for s in range(2)])
+    policy.predict(obs, episode_start=np.ones(2, dtype=bool))
+    planner.memory.count[:] = 3
+    policy.predict(obs, episode_start=np.array([True, False]))  # a new episode forgets its row only
+    assert list(planner.memory.count) == [0, 3]
+    expert = load_policy("cycleexpert:simulated+memory", env)
+    assert isinstance(expert.planner.memory, cycle_clone.GoalCrossings)

@@ -75,6 +75,8 @@ from underactuated_env.dynamics import wrap_angle
 FloatArray = NDArray[np.float64]
 
 __all__ = [
+    "CROSS_RANGE",
+    "CROSS_SPEED",
     "EXPERTS",
     "KINDS",
     "LINE_BAND",
@@ -83,10 +85,12 @@ __all__ = [
     "CycleClonePolicy",
     "CycleExpert",
     "CyclePlanner",
+    "GoalCrossings",
     "aligned",
     "draw",
     "expert_config",
     "expert_policy",
+    "inputs",
     "load",
     "main",
     "parse_segment",
@@ -176,14 +180,58 @@ def parse_segment(seg: NDArray[np.float32]) -> tuple[float, float, float, float]
     return None
 
 
+CROSS_SPEED = 0.05
+"""A decision point counts for :class:`GoalCrossings` only with ``|dq2|`` below this [rad/s] ..."""
+CROSS_RANGE = 0.5
+"""... and the elbow within this of its goal [rad] (an approach, not a transit past the goal)."""
+
+
+class GoalCrossings:
+    """The memory of a ``--memory`` run, a fixed rule, not learned: per row, how often the elbow has been found on
+    the other side of its goal at a decision point with the base aligned, slower than :data:`CROSS_SPEED` and
+    within :data:`CROSS_RANGE` of it (the approaches that overshot). Its value is ``backoff ** count``, the scale
+    of the next approach's entry speed, as the reference's memory shrinks it after every overshoot.
+    """
+
+    def __init__(self, backoff: float) -> None:
+        self.backoff = backoff
+        self.count = np.zeros(0, dtype=np.int64)
+        self.side = np.zeros(0)
+
+    def reset(self, n: int, rows: NDArray[np.int64] | None = None) -> None:
+        """Forget every row (``rows`` None, ``n`` rows) or only ``rows``."""
+        if rows is None or len(self.count) != n:
+            self.count, self.side = np.zeros(n, dtype=np.int64), np.zeros(n)
+        else:
+            self.count[rows], self.side[rows] = 0, 0.0
+
+    def observe(self, x: FloatArray, goal2: FloatArray, rows: NDArray[np.int64]) -> FloatArray:
+        """Count the crossings seen at decision points ``x (R, 4)`` of ``rows``: their values ``(R,)``."""
+        e2 = wrap_angle(x[:, 1] - goal2)
+        near = aligned(x) & (np.abs(x[:, 3]) < CROSS_SPEED) & (np.abs(e2) < CROSS_RANGE) & (e2 != 0.0)
+        r, side = rows[near], np.sign(e2[near])
+        flipped = (self.side[r] != 0.0) & (self.side[r] != side)
+        self.count[r[flipped]] += 1
+        self.side[r] = side
+        return np.asarray(self.backoff ** self.count[rows].astype(np.float64))
+
+
 class CycleExpert:
     """The expert (:func:`expert_config`) planning from a fresh memory, or the fixed alignment where the base is off.
 
     Called on states in the goal's frame ``(B, 4)`` and elbow goals ``(B,)``: one segment (actions) per row.
+
+    With ``memory`` it keeps :class:`GoalCrossings` and plans from states ``(B, 5)``: the last column is the
+    entry-speed scale its approach gets (``EpisodeMemory.entry_scale``), and backoffs keep the entry speed
+    above the region's crawl (``entry_floor``, which a scale of 1 never reaches).
     """
 
-    def __init__(self, expert: str = "paper") -> None:
-        self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, expert_config(expert))
+    def __init__(self, expert: str = "paper", memory: bool = False) -> None:
+        config = expert_config(expert)
+        if memory:
+            config = dataclasses.replace(config, entry_floor=True)
+        self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, config)
+        self.memory = GoalCrossings(config.entry_backoff) if memory else None
 
     def __call__(self, x: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
         out = []
@@ -191,7 +239,8 @@ class CycleExpert:
             if not ok:
                 out.append(_alignment(row))
                 continue
-            _, _, inputs = self.controller.steering.plan(row.copy(), np.array([0.0, g]), EpisodeMemory())
+            memory = EpisodeMemory(entry_scale=float(row[4]) if self.memory is not None else 1.0)
+            _, _, inputs = self.controller.steering.plan(row[:4].copy(), np.array([0.0, g]), memory)
             out.append(np.clip(inputs[:MAX_COAST] / U_MAX, -1.0, 1.0).astype(np.float32))
         return out
 
@@ -199,8 +248,9 @@ class CycleExpert:
 class CyclePlanner:
     """The network's segments: the fixed alignment where the base is off, else the coast, cycle or push it names."""
 
-    def __init__(self, net: Any) -> None:
+    def __init__(self, net: Any, memory: GoalCrossings | None = None) -> None:
         self.net = net
+        self.memory = memory
 
     def heads(self, feats: Any) -> tuple[Any, Any, Any, Any, Any]:
         """``(kind logits (B, 3), log n, length m or k, log amplitude, sign logit)`` from features ``(B, 17)``."""
@@ -215,7 +265,7 @@ class CyclePlanner:
         rows = np.flatnonzero(ok)
         if len(rows):
             with torch.no_grad():
-                feats = torch.as_tensor(features(x[rows], goal2[rows]), dtype=torch.float32)
+                feats = torch.as_tensor(inputs(x[rows], goal2[rows], self.memory is not None), dtype=torch.float32)
                 heads = [h.numpy().astype(np.float64) for h in self.heads(feats)]
             kinds = heads[0].argmax(axis=1)
             for j, i in enumerate(rows.tolist()):
@@ -233,9 +283,9 @@ class CycleClonePolicy(SegmentPolicy):
     """SB3-style ``predict`` on env observations: a :class:`~training.segments.SegmentPolicy` of a
     :class:`CyclePlanner`."""
 
-    def __init__(self, net: Any) -> None:
+    def __init__(self, net: Any, memory: GoalCrossings | None = None) -> None:
         self.net = net
-        super().__init__(CyclePlanner(net))
+        super().__init__(CyclePlanner(net, memory))
 
 
 @dataclass(frozen=True)
@@ -244,6 +294,9 @@ class CycleCloneConfig(SegmentRunConfig):
 
     expert: str = "paper"
     """Which expert is cloned (:data:`EXPERTS`)."""
+    memory: bool = False
+    """The policy keeps :class:`GoalCrossings` (a fixed rule) and the network sees its value; the expert labels
+    with it. Without memory a planner repeats an approach that overshot exactly (its state is the same)."""
     line_fraction: float = 0.0
     """Share of the random-goal episodes whose elbow goal is drawn within :data:`LINE_BAND` of a singular line
     ``q2 = k pi/2``, where the experts' decisions are hardest to clone (0: the suites' draw)."""
@@ -281,7 +334,18 @@ def labels(
 
 
 def _network(cfg: CycleCloneConfig) -> Any:
-    return mlp(17, cfg.net, len(KINDS) + 4)
+    return mlp(17 + int(cfg.memory), cfg.net, len(KINDS) + 4)
+
+
+def _memory(cfg: CycleCloneConfig) -> GoalCrossings | None:
+    return GoalCrossings(expert_config(cfg.expert).entry_backoff) if cfg.memory else None
+
+
+def inputs(x: FloatArray, goal2: FloatArray, memory: bool) -> FloatArray:
+    """The network's inputs: :func:`training.chunking.features` of ``x[:, :4]``, and with ``memory`` the memory's
+    value (``x[:, 4]``) beside them: ``(B, 17)`` or ``(B, 18)``."""
+    feats = features(x[:, :4], goal2)
+    return np.column_stack([feats, x[:, 4]]) if memory else feats
 
 
 def fit(
@@ -294,7 +358,7 @@ def fit(
     from torch.nn.functional import cross_entropy
 
     heads = CyclePlanner(net).heads
-    feats = torch.as_tensor(features(x, goal2), dtype=torch.float32)
+    feats = torch.as_tensor(inputs(x, goal2, cfg.memory), dtype=torch.float32)
     kind, length, amp, sign = (torch.as_tensor(targets[:, k], dtype=torch.float32) for k in range(4))
     log_amp = torch.log(amp.clamp(min=1e-12))
 
@@ -327,8 +391,8 @@ def train(
         return x[rows], goal2[rows], targets
 
     history = dagger(
-        CycleExpert(cfg.expert),
-        lambda: CyclePlanner(net),
+        CycleExpert(cfg.expert, cfg.memory),
+        lambda: CyclePlanner(net, _memory(cfg)),
         label,
         lambda data, epochs, seed: fit(net, *data, cfg, epochs, seed),
         lambda n: draw(rng, n, cfg),
@@ -340,8 +404,9 @@ def train(
 
 
 def expert_policy(expert: str, env: Any) -> SegmentPolicy:
-    """The expert ``expert`` as a policy (``--policy cycleexpert:NAME``): it plans from the state alone, with the
-    fixed alignment, as it labels the clone's states. This is the clone's ceiling.
+    """The expert ``expert`` as a policy (``--policy cycleexpert:NAME``, ``NAME+memory`` with
+    :class:`GoalCrossings`): it plans from the state (and that memory), with the fixed alignment, as it labels
+    the clone's states. This is the clone's ceiling.
 
     Raises:
         ValueError: an unknown expert, or an env other than the arm the clones are trained for.
@@ -352,7 +417,8 @@ def expert_policy(expert: str, env: Any) -> SegmentPolicy:
             f"the cycle experts plan for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; the env has {base.K}, {base.dt}, "
             f"{base.u_max}"
         )
-    return SegmentPolicy(CycleExpert(expert))
+    name, memory = expert.removesuffix("+memory"), expert.endswith("+memory")
+    return SegmentPolicy(CycleExpert(name, memory))
 
 
 def load(path: Path, env: Any) -> CycleClonePolicy:
@@ -362,8 +428,8 @@ def load(path: Path, env: Any) -> CycleClonePolicy:
         cfg = CycleCloneConfig(**run)
         return cfg, _network(cfg)
 
-    _, net = load_run(path, env, "cycle clone", build)
-    return CycleClonePolicy(net)
+    cfg, net = load_run(path, env, "cycle clone", build)
+    return CycleClonePolicy(net, _memory(cfg))
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -372,6 +438,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     add_run_arguments(parser, CycleCloneConfig)
     parser.add_argument("--expert", choices=EXPERTS, default=CycleCloneConfig.expert, help="the expert cloned")
+    parser.add_argument("--memory", action="store_true", help="keep the goal crossings (GoalCrossings)")
     parser.add_argument(
         "--line-fraction",
         type=float,
@@ -389,7 +456,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     import torch
 
     torch.set_num_threads(args.threads)
-    cfg = run_config(CycleCloneConfig, args, expert=args.expert, line_fraction=args.line_fraction)
+    extra = {"expert": args.expert, "memory": args.memory, "line_fraction": args.line_fraction}
+    cfg = run_config(CycleCloneConfig, args, **extra)
     command = "python -m training.cycle_clone " + shlex.join(sys.argv[1:] if argv is None else list(argv))
     t0 = time.perf_counter()
     train(cfg, after_round=lambda net, history: save_run(args.out, net, cfg, command, history, t0))

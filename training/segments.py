@@ -6,6 +6,10 @@ error, the elbow's angle, both speeds) and elbow goals ``(B,)`` [rad] to one seg
 actions in [-1, 1], played one per env step. The policy asks again when a row's segment has run out. The
 action-chunking learner (:mod:`training.chunking`) and the cycle clone (:mod:`training.cycle_clone`) are
 segment planners, and so are their experts' labels.
+
+A planner may keep a per-row **memory** (its ``memory`` attribute, a :class:`Memory`). Then :func:`fly` and
+:class:`SegmentPolicy` tell it where each row is at every decision point (``observe``), and hand the planner
+states ``(B, 5)`` whose last column is the row's memory value, which :func:`fly` records with the state.
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import yaml
@@ -32,6 +36,7 @@ FloatArray = NDArray[np.float64]
 Planner = Callable[[FloatArray, FloatArray], list[NDArray[np.float32]]]
 
 __all__ = [
+    "Memory",
     "Planner",
     "SegmentPolicy",
     "SegmentRunConfig",
@@ -43,6 +48,25 @@ __all__ = [
     "run_config",
     "save_run",
 ]
+
+
+class Memory(Protocol):
+    """A per-row memory of a segment planner, updated by a fixed rule at the decision points."""
+
+    def reset(self, n: int, rows: NDArray[np.int64] | None = None) -> None:
+        """Forget everything (``rows`` None, for ``n`` rows) or only ``rows`` (new episodes)."""
+
+    def observe(self, x: FloatArray, goal2: FloatArray, rows: NDArray[np.int64]) -> FloatArray:
+        """Update ``rows`` (decision points at states ``x (R, 4)``, goals ``(R,)``) and return their values ``(R,)``."""
+        ...
+
+
+def _planner_states(planner: Any, x: FloatArray, goal2: FloatArray, rows: NDArray[np.int64]) -> FloatArray:
+    """The states the planner is called on at ``rows``: ``x[rows]``, with its memory's values beside them if any."""
+    memory: Memory | None = getattr(planner, "memory", None)
+    if memory is None:
+        return x[rows]
+    return np.column_stack([x[rows], memory.observe(x[rows], goal2[rows], rows)])
 
 
 @dataclass(frozen=True)
@@ -71,7 +95,8 @@ def fly(
 ) -> tuple[FloatArray, FloatArray, list[NDArray[np.float32]], float]:
     """Play ``planner``'s segments from ``state (B, 4)`` for ``steps``: its decision points and the share in 0.05.
 
-    Returns ``(states (M, 4), goals (M,), segments, share)``: every state where a segment was planned,
+    Returns ``(states (M, 4), goals (M,), segments, share)``: every state where a segment was planned
+    (``(M, 5)`` with the memory's value for a planner with a :class:`Memory`),
     the segment planned there (a row's decision points stop being recorded after 40 steps of holds and
     one-step segments in a row: 1 s of holding), and the share of rows ending within 0.05 of the goal at
     rest (all four errors). Speeds are clipped to the env's bound (10 rad/s) where the env would end.
@@ -82,13 +107,17 @@ def fly(
     cursor, length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
     quiet = np.zeros(n, dtype=np.int64)  # steps since the last segment neither a hold (zeros) nor one step
     seen_x, seen_g, seen_s = [], [], []
+    memory: Memory | None = getattr(planner, "memory", None)
+    if memory is not None:
+        memory.reset(n)
     for _ in range(steps):
         due = np.flatnonzero(cursor >= length)
         if len(due):
-            new = planner(x[due], goal2[due])
-            for j, seg in zip(due.tolist(), new, strict=True):
+            states = _planner_states(planner, x, goal2, due)
+            new = planner(states, goal2[due])
+            for k, (j, seg) in enumerate(zip(due.tolist(), new, strict=True)):
                 if quiet[j] < 40:
-                    seen_x.append(x[j].copy())
+                    seen_x.append(states[k].copy())
                     seen_g.append(goal2[j])
                     seen_s.append(seg)
                 quiet[j] = quiet[j] + max(1, len(seg)) if len(seg) <= 1 or not np.any(seg) else 0
@@ -106,7 +135,8 @@ class SegmentPolicy:
     """SB3-style ``predict`` on env observations: the planner's segment, played out, then the next.
 
     The recurrent ``state`` SB3 passes is not used: the policy keeps one segment and cursor per row itself
-    (as the reference does), dropped where ``episode_start`` is True or when the batch size changes.
+    (as the reference does), and the planner's :class:`Memory` if it has one, dropped where ``episode_start``
+    is True or when the batch size changes.
     """
 
     def __init__(self, planner: Planner) -> None:
@@ -128,16 +158,22 @@ class SegmentPolicy:
             raise ValueError(f"observation must be finite, of shape (10,) or (n_envs, 10), got {obs.shape}")
         x, goal2 = goal_frame(obs)
         n = len(x)
+        memory: Memory | None = getattr(self.planner, "memory", None)
         if len(self._plans) != n:
             self._plans = [np.zeros(0, np.float32)] * n
             self._cursor, self._length = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+            if memory is not None:
+                memory.reset(n)
         if episode_start is not None:
-            for i in np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)[:n]).tolist():
+            starting = np.flatnonzero(np.asarray(episode_start, dtype=bool).reshape(-1)[:n])
+            for i in starting.tolist():
                 self._plans[i] = np.zeros(0, np.float32)
                 self._cursor[i] = self._length[i] = 0
+            if memory is not None:
+                memory.reset(n, starting)
         due = np.flatnonzero(self._cursor >= self._length)
         if len(due):
-            segments = self.planner(x[due], goal2[due])
+            segments = self.planner(_planner_states(self.planner, x, goal2, due), goal2[due])
             for j, seg in zip(due.tolist(), segments, strict=True):
                 self._plans[j] = seg if len(seg) else np.zeros(1, np.float32)
                 self._cursor[j], self._length[j] = 0, len(self._plans[j])
