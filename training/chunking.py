@@ -1,7 +1,8 @@
 """Action chunking: a network that names the reference's next open-loop segment from the state.
 
     python -m training.chunking --out agents/chunk/seed-0 --seed 0 [--episodes 1500] [--rounds 3] [--threads 2]
-    python -m training.evaluate --policy chunk:agents/chunk/seed-0/model.pt --episodes 50 --seed 7000 --horizon 200
+    python -m training.evaluate --policy chunk:agents/chunk/seed-0/model.pt --episodes 50 --seed 7000 --horizon 200 \
+        --out results/eval/chunk.json
     python -m training.chunking --out unused --consistency 600 --episodes 400 --horizon 100 --expert-noise 0
 
 The reference plans one open-loop segment at every decision point and plays it out. Its memory between

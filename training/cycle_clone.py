@@ -1,9 +1,10 @@
 """Cloning a cycle-based expert segment by segment: a fixed alignment, and a network that names each coast,
 cycle or push.
 
-    python -m training.cycle_clone --out agents/cycleclone/paper/seed-0 --seed 0 [--expert model] [--rounds 6]
-    python -m training.evaluate --policy cycleclone:agents/cycleclone/paper/seed-0/model.pt --episodes 50 \
-        --seed 7000 --horizon 200
+    python -m training.cycle_clone --out agents/cycleclone/simulated/seed-0 --seed 0 --expert simulated \
+        --rounds 12 [--memory]
+    python -m training.evaluate --policy cycleclone:agents/cycleclone/simulated/seed-0/model.pt --episodes 50 \
+        --seed 7000 --horizon 200 --out results/eval/cycleclone.json
 
 Action chunking of the reference (:mod:`training.chunking`) fails because its segments jump with the state.
 Its decision points lie on the base's alignment tolerance (1e-6 rad), where the smallest change of the base
@@ -34,7 +35,9 @@ DAgger:
   it reached;
 * the network is fitted again on all labels so far.
 
-The clone can be no better than its expert.
+The clone can be no better than its expert. A memoryless planner repeats an approach that overshot exactly,
+since its state is the same; with ``--memory`` the policy keeps :class:`GoalCrossings` (a fixed rule that
+counts them) and the network and the expert see its value.
 """
 
 from __future__ import annotations

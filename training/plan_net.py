@@ -1,7 +1,8 @@
 """A learned planner: a network that maps the state to a bang-bang maneuver, trained on its own fixed points.
 
     python -m training.plan_net --out agents/plannet/seed-0 --seed 0 [--episodes 400] [--rounds 6]
-    python -m training.evaluate --policy plannet:agents/plannet/seed-0/model.pt --episodes 50 --seed 1000 --horizon 200
+    python -m training.evaluate --policy plannet:agents/plannet/seed-0/model.pt --episodes 50 --seed 1000 \
+        --horizon 200 --out results/eval/plannet.json
 
 The policy (:class:`PlanNetPolicy`) asks its network, at every step and from the state alone, for a
 maneuver of :mod:`controllers.arcs` (a first sign and six arc durations) and applies its first

@@ -1,7 +1,8 @@
 """A learned planner with a memory: a network names a maneuver, a second network keeps it landing.
 
     python -m training.plan_track --out agents/plantrack/seed-0 --seed 0 [--rounds 4]
-    python -m training.evaluate --policy plantrack:agents/plantrack/seed-0/model.pt --episodes 50 --seed 7000
+    python -m training.evaluate --policy plantrack:agents/plantrack/seed-0/model.pt --episodes 50 --seed 7000 \
+        --horizon 200 --out results/eval/plantrack.json
 
 :mod:`training.plan_net` names a new maneuver at every step and never finishes one. The bang-bang expert
 (:class:`controllers.arc_expert.ArcExpert`) keeps its maneuver and re-fits the rest of it to the state
