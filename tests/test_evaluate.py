@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import re
+import shlex
 from pathlib import Path
 
 import numpy as np
@@ -164,3 +166,41 @@ def test_the_tolerance_ladder_scores_a_known_error_history() -> None:
     assert list(summary["success_rate_at"]) == list(LADDER)
     assert summary["success_rate_at"] == {"0.1": 1.0, "0.05": 1.0, "0.01": 1.0, "0.001": 0.5}
     assert summary["settling_time_median_at"]["0.001"] == 30.0
+
+
+class _Reached(Exception):
+    """Raised in place of the rollout: the command got through argparse and every check before it."""
+
+
+def _documented_evaluate_commands() -> list[str]:
+    """Every ``python -m training.evaluate ...`` in the README, the docs and the training modules' docstrings,
+    its continuation lines joined; templates with placeholders (``{a,b}``, ``...``) left out."""
+    root = Path(__file__).resolve().parents[1]
+    files = [root / "README.md", *sorted((root / "docs").glob("*.md")), *sorted((root / "training").glob("*.py"))]
+    found = []
+    for path in files:
+        text = re.sub(r'"\s*\n\s*"', "", path.read_text())  # Python's implicit concatenation
+        text = re.sub(r"\s*\\+\n\s*", " ", text).replace("\n", " ")  # continuations; prose wraps commands too
+        for match in re.finditer(r"python -m training\.evaluate (--policy [^`\"#]*?)(?=`|\"|#|  | python -m|$)", text):
+            if "{" not in match.group(1) and "..." not in match.group(1):
+                found.append(match.group(1).strip())
+    return found
+
+
+def test_every_documented_evaluate_command_parses_and_passes_the_checks(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import training.evaluate as module
+
+    def reached(*args: object, **kwargs: object) -> None:
+        raise _Reached
+
+    monkeypatch.setattr(module, "evaluate", reached)
+    monkeypatch.chdir(Path(__file__).resolve().parents[1])  # the --t-star files are the repo's
+    commands = _documented_evaluate_commands()
+    assert len(commands) >= 15
+    for command in commands:
+        argv = shlex.split(command)
+        argv[argv.index("--out") + 1] = str(tmp_path / "out.json")  # every command must name one
+        with pytest.raises(_Reached):
+            main(argv)

@@ -381,7 +381,9 @@ def main(argv: list[str] | None = None) -> int:
     if off_board:
         table += (
             f"\nNot on the leaderboard (fewer than {MIN_SEEDS} training seeds; `python -m training.evaluate "
-            "--policy ALGO:PATH` still evaluates them): " + ", ".join(f"`{p.as_posix()}`" for p in off_board) + ".\n"
+            "--policy ALGO:PATH --out FILE.json` still evaluates them): "
+            + ", ".join(f"`{p.as_posix()}`" for p in off_board)
+            + ".\n"
         )
     figures = tolerance_figures(stored, args.out)
     if figures:
