@@ -21,6 +21,7 @@ setup(
         Extension(
             "underactuated_env._integrator",
             sources=["underactuated_env/_integrator.c"],
+            depends=["underactuated_env/_integrator_scheme.h"],
             extra_compile_args=["-O3", "-fno-math-errno"] if sys.platform != "win32" else [],
             define_macros=macros,
             libraries=libraries if sys.platform != "win32" else [],

@@ -154,6 +154,45 @@ def test_non_finite_and_huge_states_give_nan_not_errors(backend: str) -> None:
     assert math.isnan(q2) and dq1 == 1.0 + DT
 
 
+_PORTABLE_RUN = """
+import sys
+import numpy as np
+from underactuated_env import integrator
+rng = np.random.default_rng(11)
+s = rng.uniform(-1, 1, (3000, 4)) * np.array([np.pi, np.pi, 9.0, 9.0])
+u, K = rng.uniform(-10, 10, 3000), rng.uniform(0.1, 5.0, 3000)
+batch = integrator.step(s, u, K, 0.025)
+alone = np.array([integrator.step_scalar(*row, float(a), float(k), 0.025) for row, a, k in zip(s.tolist(), u, K)])
+assert np.array_equal(batch, alone), "one state alone differs from the same state in a batch"
+np.save(sys.argv[1], batch)
+print(integrator.backend())
+"""
+
+
+def test_portable_copy_of_the_compiled_scheme(tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The compiled scheme's second copy (scalar libm trig: no AVX2, or ``UNDERACTUATED_ENV_SCALAR_TRIG``)
+    agrees with the numpy scheme to 1e-12 and gives one state the same bits alone as in a batch."""
+    if COMPILED is None:
+        pytest.skip("the compiled integrator is turned off by UNDERACTUATED_ENV_NO_KERNELS")
+    import subprocess
+    import sys
+
+    out = tmp_path / "portable.npy"
+    env = {**os.environ, "UNDERACTUATED_ENV_SCALAR_TRIG": "1"}
+    done = subprocess.run(
+        [sys.executable, "-c", _PORTABLE_RUN, str(out)], env=env, capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "compiled (libm)"
+    rng = np.random.default_rng(11)
+    s = rng.uniform(-1, 1, (3000, 4)) * np.array([np.pi, np.pi, 9.0, 9.0])
+    u, Ks = rng.uniform(-10, 10, 3000), rng.uniform(0.1, 5.0, 3000)
+    portable = np.load(out)
+    np.testing.assert_allclose(portable, integrator.step(s, u, Ks, DT), rtol=0, atol=1e-12)
+    monkeypatch.setattr(integrator, "_compiled", None)
+    np.testing.assert_allclose(portable, integrator.step(s, u, Ks, DT), rtol=0, atol=1e-12)
+
+
 def test_result_does_not_depend_on_threads() -> None:
     if COMPILED is None:
         pytest.skip("the compiled integrator is turned off by UNDERACTUATED_ENV_NO_KERNELS")

@@ -36,17 +36,19 @@ def test_identical_to_single_envs_with_autoreset(env_kwargs: dict[str, Any]) -> 
     rew: SupportsFloat
     for _ in range(400):
         actions = rng.uniform(-1.3, 1.3, (n, 1)).astype(np.float32)
-        obs_v, rew_v, term_v, trunc_v, _ = venv.step(actions)
+        obs_v, rew_v, term_v, trunc_v, info_v = venv.step(actions)
         for i, env in enumerate(singles):
             if pending[i]:
-                obs, rew, term, trunc = env.reset()[0], 0.0, False, False
+                (obs, info), rew, term, trunc = env.reset(), 0.0, False, False
                 pending[i] = False
             else:
-                obs, rew, term, trunc, _ = env.step(actions[i])
+                obs, rew, term, trunc, info = env.step(actions[i])
                 pending[i] = term or trunc
                 ends += int(term or trunc)
             np.testing.assert_array_equal(obs_v[i], obs)
             assert rew_v[i] == rew and term_v[i] == term and trunc_v[i] == trunc
+            np.testing.assert_array_equal(info_v["errors"][i], info["errors"])  # a reset row: its new start's
+            assert info_v["is_success"][i] == info["is_success"]
     assert ends > n * (venv.unwrapped._pooled + 1)  # the comparison went through refills of the pool
 
 

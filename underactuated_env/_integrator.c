@@ -12,7 +12,8 @@
  * States run LANES at a time (each stage's trig is one vector call); a chunk's states are first grouped by
  * their number of substeps so that lanes seldom idle. Each state's update depends on that state only, so
  * one state alone, inside any batch and on any number of threads gets the same bits. Large batches are
- * split across POSIX threads with the GIL released.
+ * split across POSIX threads with the GIL released. The scheme itself is _integrator_scheme.h, compiled
+ * here twice with the trig inlined: on libmvec's AVX2 sin and cos, and on scalar libm (chosen at import).
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -46,9 +47,9 @@ static int num_threads = 1;
 
 /* ------------------------------------------------------------------ trig over LANES values */
 
-typedef void (*trig_fn)(const double *x, double *sn, double *cs);
-
-static void trig_libm(const double *x, double *sn, double *cs)
+/* The scheme below is compiled twice (run_range_avx2 and run_range_libm) with its trig inlined: through a
+ * function pointer every stage's lanes went to memory and back, a quarter of the time (same bits). */
+static inline __attribute__((always_inline)) void trig_libm(const double *x, double *sn, double *cs)
 {
     for (int b = 0; b < LANES; b++) {
         sn[b] = sin(x[b]);
@@ -60,7 +61,7 @@ static void trig_libm(const double *x, double *sn, double *cs)
 __m256d _ZGVdN4v_sin(__m256d);
 __m256d _ZGVdN4v_cos(__m256d);
 
-__attribute__((target("avx2"))) static void trig_avx2(const double *x, double *sn, double *cs)
+static inline __attribute__((target("avx2"), always_inline)) void trig_avx2(const double *x, double *sn, double *cs)
 {
     for (int b = 0; b < LANES; b += 4) {
         const __m256d v = _mm256_loadu_pd(x + b);
@@ -70,54 +71,7 @@ __attribute__((target("avx2"))) static void trig_avx2(const double *x, double *s
 }
 #endif
 
-static trig_fn trig = trig_libm;
-static const char *trig_name = "libm";
-
-/* ------------------------------------------------------------------ the scheme, LANES states at a time */
-
-/* ddq2 at q2 = Q + d with base velocity y, for every lane: out[b] = -K sin w^2 - (1 + K cos) u. */
-#define EVAL(OFFSET, VELOCITY, OUT)                                                                           \
-    do {                                                                                                      \
-        double x_[LANES], sn_[LANES], cs_[LANES];                                                             \
-        for (int b = 0; b < LANES; b++)                                                                       \
-            x_[b] = Q[b] + (OFFSET);                                                                          \
-        trig(x_, sn_, cs_);                                                                                   \
-        for (int b = 0; b < LANES; b++) {                                                                     \
-            const double y_ = (VELOCITY);                                                                     \
-            OUT[b] = -K[b] * sn_[b] * y_ * y_ - (1.0 + K[b] * cs_[b]) * u[b];                                 \
-        }                                                                                                     \
-    } while (0)
-
-/* One substep of h[b] in every lane from (Q, V) with base velocity w at its start: a classical RKN4 step of
- * h against two of h / 2 (the first evaluation shared), extrapolated. integrator.elbow_substep is the same. */
-static inline void substep(double *Q, double *V, const double *w, const double *u, const double *K, const double *h)
-{
-    double k1[LANES], k2[LANES], k3[LANES], cq[LANES], cv[LANES], da[LANES], av[LANES], g[LANES];
-    for (int b = 0; b < LANES; b++)
-        g[b] = 0.5 * h[b];
-    EVAL(0.0, w[b], k1);
-    EVAL(0.5 * h[b] * V[b] + (h[b] * h[b] / 8.0) * k1[b], w[b] + 0.5 * h[b] * u[b], k2);
-    EVAL(h[b] * V[b] + (h[b] * h[b] / 2.0) * k2[b], w[b] + h[b] * u[b], k3);
-    for (int b = 0; b < LANES; b++) {
-        cq[b] = h[b] * V[b] + (h[b] * h[b] / 6.0) * (k1[b] + 2.0 * k2[b]);
-        cv[b] = V[b] + (h[b] / 6.0) * (k1[b] + 4.0 * k2[b] + k3[b]);
-    }
-    EVAL(0.5 * g[b] * V[b] + (g[b] * g[b] / 8.0) * k1[b], w[b] + 0.5 * g[b] * u[b], k2);
-    EVAL(g[b] * V[b] + (g[b] * g[b] / 2.0) * k2[b], w[b] + g[b] * u[b], k3);
-    for (int b = 0; b < LANES; b++) {
-        da[b] = g[b] * V[b] + (g[b] * g[b] / 6.0) * (k1[b] + 2.0 * k2[b]);
-        av[b] = V[b] + (g[b] / 6.0) * (k1[b] + 4.0 * k2[b] + k3[b]);
-    }
-    EVAL(da[b], w[b] + g[b] * u[b], k1);
-    EVAL(da[b] + 0.5 * g[b] * av[b] + (g[b] * g[b] / 8.0) * k1[b], w[b] + 1.5 * g[b] * u[b], k2);
-    EVAL(da[b] + g[b] * av[b] + (g[b] * g[b] / 2.0) * k2[b], w[b] + 2.0 * g[b] * u[b], k3);
-    for (int b = 0; b < LANES; b++) {
-        const double bq = da[b] + (g[b] * av[b] + (g[b] * g[b] / 6.0) * (k1[b] + 2.0 * k2[b]));
-        const double bv = av[b] + (g[b] / 6.0) * (k1[b] + 4.0 * k2[b] + k3[b]);
-        Q[b] = Q[b] + (bq + (bq - cq[b]) / 15.0);
-        V[b] = bv + (bv - cv[b]) / 15.0;
-    }
-}
+static int use_avx2 = 0; /* set once at import: the CPU has AVX2 and libmvec is linked */
 
 /* integrator.substeps_for: enough substeps that the elbow's phase advances at most phase_step per substep. */
 static int64_t substeps_for(double dq1, double dq2, double u, double K, double dt, double phase_step)
@@ -138,75 +92,90 @@ typedef struct {
     double *out;
 } job_t;
 
-/* States lo..hi-1 of the job through all its runs. */
-CLONES static void run_range(const job_t *j, Py_ssize_t lo, Py_ssize_t hi)
+/* ------------------------------------------------------------------ the scheme, LANES states at a time */
+
+#define TRIG trig_libm
+#define SCHEME(name) name##_libm
+#define SCHEME_ATTR CLONES
+#define SCHEME_INLINE_ATTR __attribute__((always_inline))
+#include "_integrator_scheme.h"
+#undef TRIG
+#undef SCHEME
+#undef SCHEME_ATTR
+#undef SCHEME_INLINE_ATTR
+
+#ifdef USE_LIBMVEC
+#define TRIG trig_avx2
+#define SCHEME(name) name##_avx2
+#define SCHEME_ATTR __attribute__((target("avx2")))
+#define SCHEME_INLINE_ATTR __attribute__((target("avx2"), always_inline))
+#include "_integrator_scheme.h"
+#undef TRIG
+#undef SCHEME
+#undef SCHEME_ATTR
+#undef SCHEME_INLINE_ATTR
+#endif
+
+/* States lo..hi-1 of the job through all its runs, on the copy of the scheme chosen at import. */
+static void run_range(const job_t *j, Py_ssize_t lo, Py_ssize_t hi)
 {
-    double cur[4 * CHUNK];
-    int64_t n_c[CHUNK];
-    int order[CHUNK];
-    for (Py_ssize_t c0 = lo; c0 < hi; c0 += CHUNK) {
-        const int mc = hi - c0 < CHUNK ? (int)(hi - c0) : CHUNK;
-        memcpy(cur, j->s + 4 * c0, sizeof(double) * 4 * (size_t)mc);
-        for (Py_ssize_t r = 0; r < j->runs; r++) {
-            const double dt = j->durations[r];
-            int start[BUCKETS + 1] = {0};
-            for (int k = 0; k < mc; k++) {
-                const Py_ssize_t i = c0 + k;
-                const double u = j->values[i * j->runs + r];
-                n_c[k] = j->n ? j->n[i] : substeps_for(cur[4 * k + 2], cur[4 * k + 3], u, j->K[i], dt, j->phase_step);
-                start[n_c[k] < BUCKETS ? n_c[k] : BUCKETS]++;
-            }
-            for (int bk = 0, total = 0; bk <= BUCKETS; bk++) { /* counting sort by substeps */
-                const int count = start[bk];
-                start[bk] = total;
-                total += count;
-            }
-            for (int k = 0; k < mc; k++)
-                order[start[n_c[k] < BUCKETS ? n_c[k] : BUCKETS]++] = k;
-            for (int p0 = 0; p0 < mc; p0 += LANES) {
-                const int m = mc - p0 < LANES ? mc - p0 : LANES;
-                double Q[LANES], V[LANES], w0[LANES], w[LANES], u[LANES], K[LANES], h[LANES], q[LANES], v[LANES];
-                int64_t most = 1, nb[LANES];
-                for (int b = 0; b < LANES; b++) {
-                    const int k = order[p0 + (b < m ? b : 0)]; /* spare lanes repeat the block's first state */
-                    q[b] = cur[4 * k + 1];
-                    v[b] = cur[4 * k + 3];
-                    w0[b] = cur[4 * k + 2];
-                    u[b] = j->values[(c0 + k) * j->runs + r];
-                    K[b] = j->K[c0 + k];
-                    nb[b] = n_c[k];
-                    h[b] = dt / (double)nb[b];
-                    most = nb[b] > most ? nb[b] : most;
-                }
-                for (int64_t step = 0; step < most; step++) {
-                    for (int b = 0; b < LANES; b++) {
-                        Q[b] = q[b];
-                        V[b] = v[b];
-                        w[b] = w0[b] + ((double)step * h[b]) * u[b];
-                    }
-                    substep(Q, V, w, u, K, h);
-                    for (int b = 0; b < LANES; b++) { /* a lane that is done keeps its state */
-                        q[b] = step < nb[b] ? Q[b] : q[b];
-                        v[b] = step < nb[b] ? V[b] : v[b];
-                    }
-                }
-                for (int b = 0; b < m; b++) {
-                    double *x = cur + 4 * order[p0 + b];
-                    x[0] = x[0] + x[2] * dt + 0.5 * u[b] * dt * dt;
-                    x[1] = q[b];
-                    x[2] = x[2] + u[b] * dt;
-                    x[3] = v[b];
-                }
-            }
-        }
-        memcpy(j->out + 4 * c0, cur, sizeof(double) * 4 * (size_t)mc);
+#ifdef USE_LIBMVEC
+    if (use_avx2) {
+        run_range_avx2(j, lo, hi);
+        return;
     }
+#endif
+    run_range_libm(j, lo, hi);
 }
+
+/* ------------------------------------------------------------------ sines and cosines of an array */
+
+typedef struct {
+    const double *x;
+    double *sn, *cs;
+} trig_job_t;
+
+#define TRIG_RANGE_BODY(TRIGFN)                                                                               \
+    for (Py_ssize_t i = lo; i < hi; i += LANES) {                                                             \
+        double xb[LANES], sb[LANES], cb[LANES];                                                               \
+        const Py_ssize_t m = hi - i < LANES ? hi - i : LANES;                                                 \
+        for (int k = 0; k < LANES; k++)                                                                       \
+            xb[k] = j->x[i + (k < m ? k : 0)];                                                                \
+        TRIGFN(xb, sb, cb);                                                                                   \
+        memcpy(j->sn + i, sb, sizeof(double) * (size_t)m);                                                    \
+        memcpy(j->cs + i, cb, sizeof(double) * (size_t)m);                                                    \
+    }
+
+static void trig_range_libm(const trig_job_t *j, Py_ssize_t lo, Py_ssize_t hi) { TRIG_RANGE_BODY(trig_libm) }
+
+#ifdef USE_LIBMVEC
+__attribute__((target("avx2"))) static void trig_range_avx2(const trig_job_t *j, Py_ssize_t lo, Py_ssize_t hi)
+{
+    TRIG_RANGE_BODY(trig_avx2)
+}
+#endif
+
+/* sin and cos of x[lo..hi-1] with the integrator's own trig (the same bits wherever a value sits). */
+static void trig_range(const void *job, Py_ssize_t lo, Py_ssize_t hi)
+{
+#ifdef USE_LIBMVEC
+    if (use_avx2) {
+        trig_range_avx2(job, lo, hi);
+        return;
+    }
+#endif
+    trig_range_libm(job, lo, hi);
+}
+
+static void run_states(const void *job, Py_ssize_t lo, Py_ssize_t hi) { run_range(job, lo, hi); }
 
 /* ------------------------------------------------------------------ threads */
 
+typedef void (*range_fn)(const void *job, Py_ssize_t lo, Py_ssize_t hi);
+
 typedef struct {
-    const job_t *job;
+    range_fn fn;
+    const void *job;
     Py_ssize_t lo, hi;
 } slice_t;
 
@@ -214,20 +183,22 @@ typedef struct {
 static void *run_slice(void *arg)
 {
     const slice_t *s = (const slice_t *)arg;
-    run_range(s->job, s->lo, s->hi);
+    s->fn(s->job, s->lo, s->hi);
     return NULL;
 }
 #endif
 
-static void run_job(const job_t *job, Py_ssize_t m)
+/* fn(job, 0, m), split over num_threads threads when m >= min_parallel. Each item depends on itself only. */
+static void parallel_for(range_fn fn, const void *job, Py_ssize_t m, Py_ssize_t min_parallel)
 {
     int t = num_threads;
 #ifdef USE_THREADS
-    if (m >= PARALLEL_MIN && t > 1) {
+    if (m >= min_parallel && t > 1) {
         slice_t slices[MAX_THREADS];
         pthread_t threads[MAX_THREADS];
         int started[MAX_THREADS];
         for (int k = 0; k < t; k++) {
+            slices[k].fn = fn;
             slices[k].job = job;
             slices[k].lo = m * k / t;
             slices[k].hi = m * (k + 1) / t;
@@ -245,7 +216,8 @@ static void run_job(const job_t *job, Py_ssize_t m)
     }
 #endif
     (void)t;
-    run_range(job, 0, m);
+    (void)min_parallel;
+    fn(job, 0, m);
 }
 
 /* ------------------------------------------------------------------ Python entry points */
@@ -294,7 +266,7 @@ static PyObject *py_step_runs(PyObject *self, PyObject *args)
     }
     if (got == 6) {
         job_t job = {b[0].buf, b[1].buf, b[2].buf, b[3].buf, has_n ? b[4].buf : NULL, R, phase_step, b[5].buf};
-        Py_BEGIN_ALLOW_THREADS run_job(&job, m);
+        Py_BEGIN_ALLOW_THREADS parallel_for(run_states, &job, m, PARALLEL_MIN);
         Py_END_ALLOW_THREADS
     }
     for (int k = 0; k < got; k++)
@@ -343,18 +315,8 @@ static PyObject *py_sincos(PyObject *self, PyObject *args)
         if (get_buffer(o[got], &b[got], names[got], 'd', n, got > 0) < 0)
             break;
     if (got == 3) {
-        const double *x = b[0].buf;
-        double *sn = b[1].buf, *cs = b[2].buf;
-        Py_BEGIN_ALLOW_THREADS for (Py_ssize_t i = 0; i < n; i += LANES)
-        {
-            double xb[LANES], sb[LANES], cb[LANES];
-            const Py_ssize_t m = n - i < LANES ? n - i : LANES;
-            for (int k = 0; k < LANES; k++)
-                xb[k] = x[i + (k < m ? k : 0)];
-            trig(xb, sb, cb);
-            memcpy(sn + i, sb, sizeof(double) * (size_t)m);
-            memcpy(cs + i, cb, sizeof(double) * (size_t)m);
-        }
+        const trig_job_t job = {b[0].buf, b[1].buf, b[2].buf};
+        Py_BEGIN_ALLOW_THREADS trig_range(&job, 0, n); /* memory-bound: a second thread did not pay */
         Py_END_ALLOW_THREADS
     }
     for (int k = 0; k < got; k++)
@@ -371,11 +333,10 @@ static PyObject *py_sincos_one(PyObject *self, PyObject *arg)
     const double x = PyFloat_AsDouble(arg);
     if (x == -1.0 && PyErr_Occurred())
         return NULL;
-    double xb[LANES], sb[LANES], cb[LANES];
-    for (int k = 0; k < LANES; k++)
-        xb[k] = x;
-    trig(xb, sb, cb);
-    return Py_BuildValue("(dd)", sb[0], cb[0]);
+    double sn, cs;
+    const trig_job_t job = {&x, &sn, &cs};
+    trig_range(&job, 0, 1);
+    return Py_BuildValue("(dd)", sn, cs);
 }
 
 static PyObject *py_set_num_threads(PyObject *self, PyObject *arg)
@@ -401,7 +362,7 @@ static PyObject *py_trig_backend(PyObject *self, PyObject *unused)
 {
     (void)self;
     (void)unused;
-    return PyUnicode_FromString(trig_name);
+    return PyUnicode_FromString(use_avx2 ? "libmvec-avx2" : "libm");
 }
 
 static PyMethodDef methods[] = {
@@ -422,8 +383,7 @@ PyMODINIT_FUNC PyInit__integrator(void)
 #ifdef USE_LIBMVEC
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx2") && !getenv("UNDERACTUATED_ENV_SCALAR_TRIG")) {
-        trig = trig_avx2;
-        trig_name = "libmvec-avx2";
+        use_avx2 = 1;
     }
 #endif
     return PyModule_Create(&module);

@@ -221,12 +221,14 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         if not np.all(np.isfinite(a)):
             raise ValueError(f"actions contain NaN or inf at envs {np.flatnonzero(~np.isfinite(a[:, 0])).tolist()}")
         a_clipped = clip_action(a[:, 0])
+        resetting = np.flatnonzero(self._needs_reset)
+        self._draw(resetting)  # before the step: their rows are frozen in it and score their new start
         u = np.multiply(a_clipped, self.u_max, out=self._u)
         nxt = integrator.step(self.state, u, self._K_rows, self.dt, out=self._next)
         advance = self._advance_compiled if vector_kernel.AVAILABLE else self._advance_numpy
         e, reward, limit, success, terminated = advance(nxt, a_clipped)
         truncated = self._truncated()
-        self._autoreset(e, reward, terminated, truncated, success, limit)
+        self._autoreset(resetting, reward, terminated, truncated, success, limit)
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
         return self._obs(), reward, terminated, truncated, info
 
@@ -279,7 +281,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
 
     def _autoreset(
         self,
-        e: NDArray[np.float64],
+        resetting: NDArray[np.intp],
         reward: NDArray[np.float64],
         terminated: NDArray[np.bool_],
         truncated: NDArray[np.bool_],
@@ -288,12 +290,11 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
     ) -> None:
         """NEXT_STEP autoreset: the envs that ended last step restart now, with nothing else happening.
 
-        Redraws them and overwrites their rows of this step's outputs.
+        ``resetting`` were redrawn before the step, which kept their new start (their errors are its
+        errors); here their rows of this step's outputs become those of a first observation.
         """
-        resetting = np.flatnonzero(self._needs_reset)
-        self._draw(resetting)
         if len(resetting):
-            e[resetting] = self._errors(resetting)
+            self.steps[resetting] = 0
             reward[resetting] = 0.0
             terminated[resetting] = False
             truncated[resetting] = False
