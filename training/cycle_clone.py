@@ -2,7 +2,7 @@
 cycle or push.
 
     python -m training.cycle_clone --out agents/cycleclone/simulated/seed-0 --seed 0 --expert simulated \
-        --rounds 12 [--memory]
+        --rounds 12 [--memory] [--brake]
     python -m training.evaluate --policy cycleclone:agents/cycleclone/simulated/seed-0/model.pt --episodes 50 \
         --seed 7000 --horizon 200 --out results/eval/cycleclone.json
 
@@ -61,6 +61,7 @@ from controllers.paper_case import PAPER_CONFIG
 from controllers.three_phase import ControllerConfig, ThreePhaseController
 from controllers.three_phase.transition import EpisodeMemory
 from training.chunking import features
+from training.elbow_brake import brake_push, push
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
 from training.segments import (
     Labels,
@@ -159,11 +160,6 @@ def cycle(m: int, amplitude: float, sign: float) -> NDArray[np.float32]:
     return np.repeat(FIG2_SIGNS * (sign * amplitude), m).astype(np.float32)
 
 
-def push(k: int, amplitude: float, sign: float) -> NDArray[np.float32]:
-    """A push of the base: ``k`` actions ``sign * amplitude``, then ``k`` of the opposite sign (it ends at rest)."""
-    return np.repeat(np.array([sign * amplitude, -sign * amplitude]), k).astype(np.float32)
-
-
 KINDS = ("coast", "cycle", "push")
 """The segments the network names, by index (:func:`parse_segment`)."""
 
@@ -226,21 +222,27 @@ class CycleExpert:
 
     With ``memory`` it keeps :class:`GoalCrossings` and plans from states ``(B, 5)``: the last column is the
     entry-speed scale its approach gets (``EpisodeMemory.entry_scale``), and backoffs keep the entry speed
-    above the region's crawl (``entry_floor``, which a scale of 1 never reaches).
+    above the region's crawl (``entry_floor``, which a scale of 1 never reaches). With ``brake`` an elbow faster
+    than :data:`training.elbow_brake.BRAKE_SPEED` is first braked by a push (:func:`training.elbow_brake.brake_push`).
     """
 
-    def __init__(self, expert: str = "paper", memory: bool = False) -> None:
+    def __init__(self, expert: str = "paper", memory: bool = False, brake: bool = False) -> None:
         config = expert_config(expert)
         if memory:
             config = dataclasses.replace(config, entry_floor=True)
         self.controller = ThreePhaseController(K_DEFAULT, DT, U_MAX, config)
         self.memory = GoalCrossings(config.entry_backoff) if memory else None
+        self.brake = brake
 
     def __call__(self, x: FloatArray, goal2: FloatArray) -> list[NDArray[np.float32]]:
         out = []
         for row, g, ok in zip(x, goal2, aligned(x), strict=True):
             if not ok:
                 out.append(_alignment(row))
+                continue
+            braking = brake_push(row[:4], K_DEFAULT, DT, U_MAX, MAX_M) if self.brake else None
+            if braking is not None:
+                out.append(braking[0])
                 continue
             memory = EpisodeMemory(entry_scale=float(row[4]) if self.memory is not None else 1.0)
             _, _, inputs = self.controller.steering.plan(row[:4].copy(), np.array([0.0, g]), memory)
@@ -300,6 +302,8 @@ class CycleCloneConfig(SegmentRunConfig):
     memory: bool = False
     """The policy keeps :class:`GoalCrossings` (a fixed rule) and the network sees its value; the expert labels
     with it. Without memory a planner repeats an approach that overshot exactly (its state is the same)."""
+    brake: bool = False
+    """The expert brakes an elbow too fast for its cycles with a push of the base (:mod:`training.elbow_brake`)."""
     line_fraction: float = 0.0
     """Share of the random-goal episodes whose elbow goal is drawn within :data:`LINE_BAND` of a singular line
     ``q2 = k pi/2``, where the experts' decisions are hardest to clone (0: the suites' draw)."""
@@ -394,7 +398,7 @@ def train(
         return x[rows], goal2[rows], targets
 
     history = dagger(
-        CycleExpert(cfg.expert, cfg.memory),
+        CycleExpert(cfg.expert, cfg.memory, cfg.brake),
         lambda: CyclePlanner(net, _memory(cfg)),
         label,
         lambda data, epochs, seed: fit(net, *data, cfg, epochs, seed),
@@ -407,12 +411,12 @@ def train(
 
 
 def expert_policy(expert: str, env: Any) -> SegmentPolicy:
-    """The expert ``expert`` as a policy (``--policy cycleexpert:NAME``, ``NAME+memory`` with
-    :class:`GoalCrossings`): it plans from the state (and that memory), with the fixed alignment, as it labels
-    the clone's states. This is the clone's ceiling.
+    """The expert ``expert`` as a policy (``--policy cycleexpert:NAME``; ``NAME+memory`` with :class:`GoalCrossings`,
+    ``NAME+brake`` braking a fast elbow first, or both): it plans from the state (and that memory), with the fixed
+    alignment, as it labels the clone's states. This is the clone's ceiling.
 
     Raises:
-        ValueError: an unknown expert, or an env other than the arm the clones are trained for.
+        ValueError: an unknown expert or option, or an env other than the arm the clones are trained for.
     """
     base = env.unwrapped
     if (base.K, base.dt, base.u_max) != (K_DEFAULT, DT, U_MAX):
@@ -420,8 +424,10 @@ def expert_policy(expert: str, env: Any) -> SegmentPolicy:
             f"the cycle experts plan for K={K_DEFAULT}, dt={DT}, u_max={U_MAX}; the env has {base.K}, {base.dt}, "
             f"{base.u_max}"
         )
-    name, memory = expert.removesuffix("+memory"), expert.endswith("+memory")
-    return SegmentPolicy(CycleExpert(name, memory))
+    name, *options = expert.split("+")
+    if name not in EXPERTS or not set(options) <= {"brake", "memory"} or len(set(options)) < len(options):
+        raise ValueError(f"expert must be one of {EXPERTS} with options +brake, +memory, got {expert!r}")
+    return SegmentPolicy(CycleExpert(name, "memory" in options, "brake" in options))
 
 
 def load(path: Path, env: Any) -> CycleClonePolicy:
@@ -442,6 +448,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     add_run_arguments(parser, CycleCloneConfig)
     parser.add_argument("--expert", choices=EXPERTS, default=CycleCloneConfig.expert, help="the expert cloned")
     parser.add_argument("--memory", action="store_true", help="keep the goal crossings (GoalCrossings)")
+    parser.add_argument("--brake", action="store_true", help="the expert brakes a fast elbow with a push first")
     parser.add_argument(
         "--line-fraction",
         type=float,
@@ -459,7 +466,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     import torch
 
     torch.set_num_threads(args.threads)
-    extra = {"expert": args.expert, "memory": args.memory, "line_fraction": args.line_fraction}
+    extra = {"expert": args.expert, "memory": args.memory, "brake": args.brake, "line_fraction": args.line_fraction}
     cfg = run_config(CycleCloneConfig, args, **extra)
     command = "python -m training.cycle_clone " + shlex.join(sys.argv[1:] if argv is None else list(argv))
     t0 = time.perf_counter()

@@ -9,7 +9,7 @@ TVLQR, :class:`controllers.optimal.OptimalController`; needs the ``[optimal]`` e
 (a network that names the reference's next open-loop segment, :mod:`training.chunking`), ``cycleclone:PATH``
 (a network that names an expert's next coast, cycle or push, :mod:`training.cycle_clone`), ``cycleexpert:NAME``
 (that expert, ``paper``, ``simulated`` or ``model``, planning from the state alone; ``NAME+memory`` with the
-clone's memory of goal crossings), ``zero``
+clone's memory of goal crossings, ``NAME+brake`` braking a fast elbow with a push first), ``zero``
 (u = 0), ``random`` (uniform actions), and ``ALGO:PATH`` for a saved stable-baselines3 model (``ppo``, ``sac``, ``td3``,
 ``a2c``, ``ddpg``) or sb3-contrib one (``tqc``, ``crossq``, ``recurrentppo``).
 """

@@ -1,0 +1,74 @@
+"""The push that brakes a fast elbow (``training.elbow_brake``), checked on the env itself."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import underactuated_env  # noqa: F401
+from training import cycle_clone
+from training.elbow_brake import BRAKE_SPEED, MIN_GAIN, brake_push, push
+from training.plan_net import DT, K_DEFAULT, U_MAX
+from training.policies import load_policy
+
+
+def _fly_on_the_env(start: np.ndarray, goal: np.ndarray, actions: np.ndarray) -> np.ndarray:
+    """The single env from ``start`` (absolute angles) through ``actions``; its last state."""
+    env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=10_000)
+    env.reset(seed=0, options={"state": start, "goal": goal})
+    for a in actions:
+        _, _, terminated, _, info = env.step(np.array([a], dtype=np.float32))
+        assert not terminated
+    return np.asarray(info["state"])
+
+
+def test_a_push_ends_with_the_base_at_rest_displaced() -> None:
+    seg = push(7, 0.5, -1.0)
+    assert seg.dtype == np.float32 and seg.shape == (14,)
+    assert np.all(seg[:7] == -0.5) and np.all(seg[7:] == 0.5)
+    end = _fly_on_the_env(np.array([0.0, 1.0, 0.0, 0.0]), np.array([0.0, 1.0]), seg)
+    assert end[2] == pytest.approx(0.0, abs=1e-6)  # float32 actions: the two halves cancel to rounding
+    assert end[0] == pytest.approx(-0.5 * U_MAX * (7 * DT) ** 2, rel=1e-6)
+
+
+@pytest.mark.parametrize(("q2", "dq2"), [(2.0, 2.3), (-2.25, -1.6), (2.5, 0.9)])
+def test_the_chosen_push_and_the_alignment_after_it_brake_the_elbow_on_the_env(q2: float, dq2: float) -> None:
+    """What brake_push promises (|dq2| after push and alignment, at most 1 - MIN_GAIN of before), flown by the env."""
+    row = np.array([0.0, q2, 0.0, dq2])
+    found = brake_push(row, K_DEFAULT, DT, U_MAX, cycle_clone.MAX_M)
+    assert found is not None
+    seg, left = found
+    assert cycle_clone.parse_segment(seg) is not None and cycle_clone.parse_segment(seg)[0] == 2.0  # a push
+    assert left <= (1.0 - MIN_GAIN) * abs(dq2)
+    goal = np.array([0.3, 0.0])
+    start = np.array([goal[0], q2, 0.0, dq2])
+    after = _fly_on_the_env(start, goal, seg)
+    back = cycle_clone._alignment(np.array([after[0] - goal[0], after[1], after[2], after[3]]))
+    end = _fly_on_the_env(after, goal, back)
+    assert abs(end[3]) == pytest.approx(left, abs=1e-6)
+    assert cycle_clone.aligned(np.array([[end[0] - goal[0], end[1], end[2], end[3]]]))[0]
+
+
+def test_no_push_for_a_slow_elbow_or_where_none_brakes_enough() -> None:
+    assert brake_push(np.array([0.0, 0.7, 0.0, 0.99 * BRAKE_SPEED]), K_DEFAULT, DT, U_MAX, cycle_clone.MAX_M) is None
+    assert brake_push(np.array([0.0, 0.7, 0.0, np.nan]), K_DEFAULT, DT, U_MAX, cycle_clone.MAX_M) is None
+    assert brake_push(np.array([0.0, 0.0, 0.0, 2.3]), K_DEFAULT, DT, U_MAX, cycle_clone.MAX_M) is None  # cos q2 = 1
+
+
+def test_the_braking_expert_labels_a_push_where_the_plain_one_does_not() -> None:
+    x = np.array([[0.0, 2.0, 0.0, 2.3]])
+    braking = cycle_clone.CycleExpert("simulated", brake=True)(x, np.array([0.0]))[0]
+    plain = cycle_clone.CycleExpert("simulated")(x, np.array([0.0]))[0]
+    assert cycle_clone.parse_segment(braking)[0] == 2.0
+    assert not np.array_equal(braking, plain)
+
+
+def test_expert_options_are_parsed_and_bad_ones_refused() -> None:
+    env = gym.make("Underactuated2R-v0")
+    both = load_policy("cycleexpert:simulated+brake+memory", env).planner
+    assert both.brake and isinstance(both.memory, cycle_clone.GoalCrossings)
+    assert not load_policy("cycleexpert:simulated+memory", env).planner.brake
+    for bad in ("simulated+fast", "simulated+brake+brake", "sim+brake"):
+        with pytest.raises(ValueError, match="expert must be one of"):
+            load_policy(f"cycleexpert:{bad}", env)
