@@ -39,7 +39,8 @@ def test_the_chosen_push_and_the_alignment_after_it_brake_the_elbow_on_the_env(q
     found = brake_push(row, K_DEFAULT, DT, U_MAX, cycle_clone.MAX_M)
     assert found is not None
     seg, left = found
-    assert cycle_clone.parse_segment(seg) is not None and cycle_clone.parse_segment(seg)[0] == 2.0  # a push
+    parsed = cycle_clone.parse_segment(seg)
+    assert parsed is not None and parsed[0] == 2.0  # a push
     assert left <= (1.0 - MIN_GAIN) * abs(dq2)
     goal = np.array([0.3, 0.0])
     start = np.array([goal[0], q2, 0.0, dq2])
@@ -60,7 +61,8 @@ def test_the_braking_expert_labels_a_push_where_the_plain_one_does_not() -> None
     x = np.array([[0.0, 2.0, 0.0, 2.3]])
     braking = cycle_clone.CycleExpert("simulated", brake=True)(x, np.array([0.0]))[0]
     plain = cycle_clone.CycleExpert("simulated")(x, np.array([0.0]))[0]
-    assert cycle_clone.parse_segment(braking)[0] == 2.0
+    parsed = cycle_clone.parse_segment(braking)
+    assert parsed is not None and parsed[0] == 2.0
     assert not np.array_equal(braking, plain)
 
 
