@@ -164,6 +164,10 @@ u, K = rng.uniform(-10, 10, 3000), rng.uniform(0.1, 5.0, 3000)
 batch = integrator.step(s, u, K, 0.025)
 alone = np.array([integrator.step_scalar(*row, float(a), float(k), 0.025) for row, a, k in zip(s.tolist(), u, K)])
 assert np.array_equal(batch, alone), "one state alone differs from the same state in a batch"
+x = rng.uniform(-50.0, 50.0, 1001)
+sn, cs = integrator.sincos(x)
+assert np.max(np.abs(sn - np.sin(x))) <= 1e-15 and np.max(np.abs(cs - np.cos(x))) <= 1e-15, "sincos is off"
+assert integrator.sincos_scalar(float(x[7])) == (sn[7], cs[7]), "one value alone differs from inside an array"
 np.save(sys.argv[1], batch)
 print(integrator.backend())
 """
@@ -171,7 +175,8 @@ print(integrator.backend())
 
 def test_portable_copy_of_the_compiled_scheme(tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
     """The compiled scheme's second copy (scalar libm trig: no AVX2, or ``UNDERACTUATED_ENV_SCALAR_TRIG``)
-    agrees with the numpy scheme to 1e-12 and gives one state the same bits alone as in a batch."""
+    agrees with the numpy scheme to 1e-12, gives one state the same bits alone as in a batch, and its sines and
+    cosines agree with numpy's to 1e-15."""
     if COMPILED is None:
         pytest.skip("the compiled integrator is turned off by UNDERACTUATED_ENV_NO_KERNELS")
     import subprocess

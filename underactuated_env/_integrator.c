@@ -94,6 +94,11 @@ typedef struct {
 
 /* ------------------------------------------------------------------ the scheme, LANES states at a time */
 
+typedef struct {
+    const double *x;
+    double *sn, *cs;
+} trig_job_t; /* sines and cosines of an array: x (n,) into sn, cs (n,) */
+
 #define TRIG trig_libm
 #define SCHEME(name) name##_libm
 #define SCHEME_ATTR CLONES
@@ -116,56 +121,18 @@ typedef struct {
 #undef SCHEME_INLINE_ATTR
 #endif
 
-/* States lo..hi-1 of the job through all its runs, on the copy of the scheme chosen at import. */
-static void run_range(const job_t *j, Py_ssize_t lo, Py_ssize_t hi)
-{
+/* fn_avx2(...) where that copy was chosen at import, else fn_libm(...) */
 #ifdef USE_LIBMVEC
-    if (use_avx2) {
-        run_range_avx2(j, lo, hi);
-        return;
-    }
+#define CHOSEN(fn, ...) (use_avx2 ? fn##_avx2(__VA_ARGS__) : fn##_libm(__VA_ARGS__))
+#else
+#define CHOSEN(fn, ...) fn##_libm(__VA_ARGS__)
 #endif
-    run_range_libm(j, lo, hi);
-}
 
-/* ------------------------------------------------------------------ sines and cosines of an array */
-
-typedef struct {
-    const double *x;
-    double *sn, *cs;
-} trig_job_t;
-
-#define TRIG_RANGE_BODY(TRIGFN)                                                                               \
-    for (Py_ssize_t i = lo; i < hi; i += LANES) {                                                             \
-        double xb[LANES], sb[LANES], cb[LANES];                                                               \
-        const Py_ssize_t m = hi - i < LANES ? hi - i : LANES;                                                 \
-        for (int k = 0; k < LANES; k++)                                                                       \
-            xb[k] = j->x[i + (k < m ? k : 0)];                                                                \
-        TRIGFN(xb, sb, cb);                                                                                   \
-        memcpy(j->sn + i, sb, sizeof(double) * (size_t)m);                                                    \
-        memcpy(j->cs + i, cb, sizeof(double) * (size_t)m);                                                    \
-    }
-
-static void trig_range_libm(const trig_job_t *j, Py_ssize_t lo, Py_ssize_t hi) { TRIG_RANGE_BODY(trig_libm) }
-
-#ifdef USE_LIBMVEC
-__attribute__((target("avx2"))) static void trig_range_avx2(const trig_job_t *j, Py_ssize_t lo, Py_ssize_t hi)
-{
-    TRIG_RANGE_BODY(trig_avx2)
-}
-#endif
+/* States lo..hi-1 of the job through all its runs. */
+static void run_range(const job_t *j, Py_ssize_t lo, Py_ssize_t hi) { CHOSEN(run_range, j, lo, hi); }
 
 /* sin and cos of x[lo..hi-1] with the integrator's own trig (the same bits wherever a value sits). */
-static void trig_range(const void *job, Py_ssize_t lo, Py_ssize_t hi)
-{
-#ifdef USE_LIBMVEC
-    if (use_avx2) {
-        trig_range_avx2(job, lo, hi);
-        return;
-    }
-#endif
-    trig_range_libm(job, lo, hi);
-}
+static void trig_range(const void *job, Py_ssize_t lo, Py_ssize_t hi) { CHOSEN(trig_range, job, lo, hi); }
 
 static void run_states(const void *job, Py_ssize_t lo, Py_ssize_t hi) { run_range(job, lo, hi); }
 

@@ -2,9 +2,9 @@
  * The integrator's scheme, included by _integrator.c once per trig (no include guard, on purpose).
  *
  * Before each inclusion the includer defines TRIG (a function filling LANES sines and cosines), SCHEME(name)
- * (the name of this copy's function, e.g. name##_avx2), SCHEME_ATTR (the target attributes of run_range) and
- * SCHEME_INLINE_ATTR (those of the substep inlined into it). Every copy
- * does the same operations in the same order, so the copies differ in speed only where their trig agrees.
+ * (the name of this copy's function, e.g. name##_avx2), SCHEME_ATTR (the target attributes of run_range and
+ * trig_range) and SCHEME_INLINE_ATTR (those of the substep inlined into run_range). Every copy does the same
+ * operations in the same order, so the copies differ in speed only where their trig agrees.
  */
 
 /* ddq2 at q2 = Q + d with base velocity y, for every lane: out[b] = -K sin w^2 - (1 + K cos) u. */
@@ -117,3 +117,17 @@ SCHEME_ATTR static void SCHEME(run_range)(const job_t *j, Py_ssize_t lo, Py_ssiz
 }
 
 #undef EVAL
+
+/* sin and cos of x[lo..hi-1], LANES at a time (spare lanes repeat the first value). */
+SCHEME_ATTR static void SCHEME(trig_range)(const trig_job_t *j, Py_ssize_t lo, Py_ssize_t hi)
+{
+    for (Py_ssize_t i = lo; i < hi; i += LANES) {
+        double xb[LANES], sb[LANES], cb[LANES];
+        const Py_ssize_t m = hi - i < LANES ? hi - i : LANES;
+        for (int k = 0; k < LANES; k++)
+            xb[k] = j->x[i + (k < m ? k : 0)];
+        TRIG(xb, sb, cb);
+        memcpy(j->sn + i, sb, sizeof(double) * (size_t)m);
+        memcpy(j->cs + i, cb, sizeof(double) * (size_t)m);
+    }
+}
