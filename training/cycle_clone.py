@@ -56,12 +56,11 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.alignment import bang_bang_alignment
 from controllers.paper_case import PAPER_CONFIG
 from controllers.three_phase import ControllerConfig, ThreePhaseController
 from controllers.three_phase.transition import EpisodeMemory
 from training.chunking import features
-from training.elbow_brake import brake_push, push
+from training.elbow_brake import alignment, brake_push, push
 from training.plan_net import DT, K_DEFAULT, U_MAX, _draw, load_run, mlp
 from training.segments import (
     Labels,
@@ -151,8 +150,7 @@ def aligned(x: FloatArray) -> NDArray[np.bool_]:
 
 
 def _alignment(row: FloatArray) -> NDArray[np.float32]:
-    inputs = bang_bang_alignment(float(wrap_angle(row[0])), float(row[2]), U_MAX, DT)
-    return np.clip(inputs / U_MAX, -1.0, 1.0).astype(np.float32)
+    return alignment(row, U_MAX, DT)
 
 
 def cycle(m: int, amplitude: float, sign: float) -> NDArray[np.float32]:

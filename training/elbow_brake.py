@@ -26,7 +26,7 @@ from underactuated_env.dynamics import wrap_angle
 
 FloatArray = NDArray[np.float64]
 
-__all__ = ["BRAKE_SPEED", "MIN_GAIN", "PUSH_AMPLITUDES", "brake_push", "push"]
+__all__ = ["BRAKE_SPEED", "MIN_GAIN", "PUSH_AMPLITUDES", "alignment", "brake_push", "push"]
 
 BRAKE_SPEED = 0.75
 """Elbow speed [rad/s] from which the expert brakes with a push (its cycles target at most 0.5 rad/s)."""
@@ -39,6 +39,14 @@ MIN_GAIN = 0.2
 def push(k: int, amplitude: float, sign: float) -> NDArray[np.float32]:
     """A push of the base: ``k`` actions ``sign * amplitude``, then ``k`` of the opposite sign (it ends at rest)."""
     return np.repeat(np.array([sign * amplitude, -sign * amplitude]), k).astype(np.float32)
+
+
+def alignment(row: FloatArray, u_max: float, dt: float) -> NDArray[np.float32]:
+    """The cycle clone's fixed alignment: actions in ``[-1, 1]`` of the fewest-steps exact input that brings the
+    base of ``row (4,)`` (goal frame: e1, q2, dq1, dq2) to rest on its goal
+    (:func:`controllers.alignment.bang_bang_alignment`)."""
+    inputs = bang_bang_alignment(float(wrap_angle(row[0])), float(row[2]), u_max, dt)
+    return np.clip(inputs / u_max, -1.0, 1.0).astype(np.float32)
 
 
 def _fly(states: FloatArray, actions: FloatArray, K: float, dt: float) -> FloatArray:
@@ -70,14 +78,11 @@ def brake_push(
         pushes = [push(k, a, s) for a in PUSH_AMPLITUDES for s in (1.0, -1.0)]
         actions = np.stack(pushes).astype(np.float64) * u_max
         after = _fly(np.tile(row, (len(pushes), 1)), actions, K, dt)
-        back = [
-            np.clip(bang_bang_alignment(float(wrap_angle(s[0])), float(s[2]), u_max, dt) / u_max, -1.0, 1.0)
-            for s in after
-        ]
+        back = [alignment(s, u_max, dt) for s in after]
         width = max(len(b) for b in back)
         padded = np.zeros((len(back), width))
         for i, b in enumerate(back):
-            padded[i, : len(b)] = b.astype(np.float32)
+            padded[i, : len(b)] = b
         end = _fly(after, padded * u_max, K, dt)
         left = np.abs(end[:, 3])
         i = int(np.argmin(np.where(np.isfinite(left), left, math.inf)))
