@@ -210,15 +210,25 @@ def test_result_does_not_depend_on_threads() -> None:
         integrator.set_num_threads(2)
         assert integrator.get_num_threads() == 2
         two = integrator.step(s, u, K, DT)
+        three = integrator.step(s, u, K, DT, threads=3)  # this call only
+        assert integrator.get_num_threads() == 2
+        integrator.set_num_threads(3)
+        alone = integrator.step(s, u, K, DT, threads=1)
     finally:
         integrator.set_num_threads(before)
     np.testing.assert_array_equal(one, two)
+    np.testing.assert_array_equal(one, three)
+    np.testing.assert_array_equal(one, alone)
 
 
 @pytest.mark.parametrize("bad", [0, 65, -1, 2.0, True, "2"])
 def test_set_num_threads_rejects_bad_values(bad: object) -> None:
     with pytest.raises(ValueError, match="threads"):
         integrator.set_num_threads(bad)  # type: ignore[arg-type]
+    s = np.zeros((3, 4))
+    with pytest.raises(ValueError, match="threads"):
+        integrator.step(s, np.ones(3), K, DT, threads=bad)  # type: ignore[arg-type]
+    assert integrator.get_num_threads() >= 1
 
 
 def test_compiled_entry_points_reject_wrong_buffers() -> None:
@@ -232,6 +242,9 @@ def test_compiled_entry_points_reject_wrong_buffers() -> None:
         COMPILED.step_runs(s, args[0], args[1], np.full(10, 0.5, dtype=np.float32), None, 0.125, np.empty((10, 4)))
     with pytest.raises(ValueError, match="phase_step"):
         COMPILED.step_runs(s, *args[:4], 0.0, np.empty((10, 4)))
+    for threads in (-1, 65):
+        with pytest.raises(ValueError, match="threads"):
+            COMPILED.step_runs(s, *args, np.empty((10, 4)), threads)
     with pytest.raises(TypeError):
         COMPILED.step_one(1.0, 2.0)
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import threading
 from typing import Any, SupportsFloat
 
 import gymnasium as gym
@@ -10,7 +11,7 @@ import numpy as np
 import pytest
 
 import underactuated_env  # noqa: F401
-from underactuated_env import vector_kernel
+from underactuated_env import integrator, vector, vector_kernel
 from underactuated_env.task import state_to_obs
 from underactuated_env.vector import Underactuated2RVectorEnv
 
@@ -128,10 +129,11 @@ def _compiled_or_skip() -> None:
     "env_kwargs",
     [{}, {"terminate_on_success": False, "success_bonus": 5.0, "angle_tolerance": 0.2, "velocity_tolerance": 0.4}],
 )
-def test_compiled_step_equals_numpy_step(env_kwargs: dict[str, Any]) -> None:
-    """The compiled loop and the numpy path take the same integrator output to the same state, errors,
-    reward and flags, bit for bit: ordinary rows, angles many turns out, non-finite rows, rows over the
-    velocity limit, rows due for their autoreset and rows on the tolerance boundaries."""
+def test_compiled_step_equals_numpy_step(env_kwargs: dict[str, Any], monkeypatch: pytest.MonkeyPatch) -> None:
+    """The compiled loop (here on three threads) and the numpy path take the same integrator output to the
+    same state, observation, errors, reward and flags, bit for bit: ordinary rows, angles many turns out,
+    non-finite rows, rows over the velocity limit, rows due for their autoreset and rows on the tolerance
+    boundaries."""
     _compiled_or_skip()
     n = 96
     venv = make_vec(n, **env_kwargs).unwrapped
@@ -149,19 +151,68 @@ def test_compiled_step_equals_numpy_step(env_kwargs: dict[str, Any]) -> None:
     venv._needs_reset[rng.random(n) < 0.2] = True
     venv._needs_reset[24] = False
     a = rng.uniform(-1.0, 1.0, n)
+    venv._u[:] = np.arange(n)  # the stand-in integrator's key to each row's prepared next state
+
+    def prepared_step(state: Any, u: Any, K: Any, dt: float, out: Any, threads: int | None = None) -> Any:
+        out[:] = nxt[u.astype(int)]
+        return out
+
+    monkeypatch.setattr(integrator, "step", prepared_step)
+    monkeypatch.setattr(vector, "PARALLEL_ROWS", 16)  # the compiled path on several threads
+    monkeypatch.setattr(integrator, "get_num_threads", lambda: 3)
     start = venv.state.copy()
-    numpy_out = venv._advance_numpy(nxt.copy(), a)
+    numpy_out = venv._advance_numpy(a)
     numpy_state = venv.state.copy()
     venv.state[:] = start
-    compiled_out = venv._advance_compiled(nxt.copy(), a)
+    compiled_out = venv._advance_compiled(a)
     np.testing.assert_array_equal(venv.state, numpy_state)
-    for name, x, y in zip(("errors", "reward", "limit", "success", "terminated"), compiled_out, numpy_out, strict=True):
+    names = ("obs", "errors", "reward", "limit", "success", "terminated")
+    for name, x, y in zip(names, compiled_out, numpy_out, strict=True):
         assert x.dtype == y.dtype, name
         np.testing.assert_array_equal(x, y, err_msg=name)
+    numpy_out = numpy_out[1:]
     limit, success = numpy_out[2], numpy_out[3]
     assert limit[12:16].all() and limit[18:20].all()  # non-finite rows and speeds over the bound
     assert not limit[16:18].any() and not limit[20:24].any()  # a speed of exactly max_velocity is allowed
     assert success[22] and success[23] and not success[20] and not success[21]  # either side of the tolerance
+
+
+def test_a_step_split_over_threads_changes_no_bit(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A step split over three threads (the caller's and two workers) returns what the one-thread step
+    returns, bit for bit, through terminations, truncations and autoresets."""
+    _compiled_or_skip()
+    monkeypatch.setattr(vector, "PARALLEL_ROWS", 8)
+    n = 50
+    split, serial = make_vec(n, max_episode_steps=25), make_vec(n, max_episode_steps=25)
+    seen: set[int] = set()
+    rows_of = Underactuated2RVectorEnv._advance_rows
+
+    def spy(self: Any, *args: Any) -> None:
+        if self is split.unwrapped:
+            seen.add(threading.get_ident())
+        rows_of(self, *args)
+
+    monkeypatch.setattr(Underactuated2RVectorEnv, "_advance_rows", spy)
+    np.testing.assert_array_equal(split.reset(seed=4)[0], serial.reset(seed=4)[0])
+    rng = np.random.default_rng(1)
+    threads = integrator.get_num_threads()
+    ends = 0
+    try:
+        for _ in range(120):
+            actions = rng.uniform(-1.2, 1.2, (n, 1))
+            integrator.set_num_threads(3)
+            out_split = split.step(actions)
+            integrator.set_num_threads(1)
+            out_serial = serial.step(actions)
+            for x, y in zip(out_split[:4], out_serial[:4], strict=True):
+                np.testing.assert_array_equal(x, y)
+            for key in ("is_success", "errors", "velocity_limit_exceeded"):
+                np.testing.assert_array_equal(out_split[4][key], out_serial[4][key])
+            ends += int(np.sum(out_split[2] | out_split[3]))
+    finally:
+        integrator.set_num_threads(threads)
+    assert ends >= n  # every sub-env ended and restarted at least once on average
+    assert threading.get_ident() in seen and len(seen) >= 2
 
 
 def test_goals_set_by_hand_show_in_the_next_observation() -> None:

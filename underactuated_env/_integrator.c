@@ -155,10 +155,9 @@ static void *run_slice(void *arg)
 }
 #endif
 
-/* fn(job, 0, m), split over num_threads threads when m >= min_parallel. Each item depends on itself only. */
-static void parallel_for(range_fn fn, const void *job, Py_ssize_t m, Py_ssize_t min_parallel)
+/* fn(job, 0, m), split over t threads when m >= min_parallel. Each item depends on itself only. */
+static void parallel_for(range_fn fn, const void *job, Py_ssize_t m, Py_ssize_t min_parallel, int t)
 {
-    int t = num_threads;
 #ifdef USE_THREADS
     if (m >= min_parallel && t > 1) {
         slice_t slices[MAX_THREADS];
@@ -207,16 +206,20 @@ static int get_buffer(PyObject *obj, Py_buffer *view, const char *name, char fmt
     return 0;
 }
 
-/* step_runs(state (m, 4), values (m, R), durations (R,), K (m,), substeps (m,) int64 or None, phase_step, out (m, 4)) */
+/* step_runs(state (m, 4), values (m, R), durations (R,), K (m,), substeps (m,) int64 or None, phase_step, out (m, 4)
+ *           [, threads]): threads 0 (the default) is the module's setting (set_num_threads) */
 static PyObject *py_step_runs(PyObject *self, PyObject *args)
 {
     (void)self;
     PyObject *o[7];
     double phase_step;
-    if (!PyArg_ParseTuple(args, "OOOOOdO", &o[0], &o[1], &o[2], &o[3], &o[4], &phase_step, &o[5]))
+    int threads = 0;
+    if (!PyArg_ParseTuple(args, "OOOOOdO|i", &o[0], &o[1], &o[2], &o[3], &o[4], &phase_step, &o[5], &threads))
         return NULL;
     if (!(phase_step > 0.0))
         return PyErr_Format(PyExc_ValueError, "phase_step must be > 0, got %g", phase_step);
+    if (threads < 0 || threads > MAX_THREADS)
+        return PyErr_Format(PyExc_ValueError, "threads must be between 0 and %d, got %d", MAX_THREADS, threads);
     Py_buffer b[6];
     Py_ssize_t m = PyObject_Length(o[3]), R = PyObject_Length(o[2]);
     if (m < 0 || R < 0)
@@ -233,7 +236,7 @@ static PyObject *py_step_runs(PyObject *self, PyObject *args)
     }
     if (got == 6) {
         job_t job = {b[0].buf, b[1].buf, b[2].buf, b[3].buf, has_n ? b[4].buf : NULL, R, phase_step, b[5].buf};
-        Py_BEGIN_ALLOW_THREADS parallel_for(run_states, &job, m, PARALLEL_MIN);
+        Py_BEGIN_ALLOW_THREADS parallel_for(run_states, &job, m, PARALLEL_MIN, threads ? threads : num_threads);
         Py_END_ALLOW_THREADS
     }
     for (int k = 0; k < got; k++)

@@ -27,6 +27,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from underactuated_env import dynamics, integrator, vector_kernel
 from underactuated_env.env import Underactuated2REnv
+from underactuated_env.parallel import split_rows
 from underactuated_env.task import clip_action, goal_to_obs, state_to_obs
 from underactuated_env.validation import action_array, check_seed, nonnegative_int
 
@@ -36,6 +37,8 @@ POOL_DRAWS = 1 << 20
 """Uniform draws the vector env keeps ahead over all its sub-envs (8 MB at most; see ``_draw``)."""
 MAX_POOLED_RESETS = 8
 """Resets a sub-env draws ahead at most."""
+PARALLEL_ROWS = 2048
+"""Sub-envs per thread below which a step runs on one thread (``benchmarks/bench_env.py --threads``)."""
 
 
 class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32], NDArray[Any]]):
@@ -121,11 +124,16 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             return state_to_obs(self.state, self.goal, self.max_velocity)
         if not np.array_equal(self.goal, self._goal_seen):  # goals set by hand since (a public array)
             self._goal_changed()
-        vector_kernel.angles(self.state, self._angles)
-        sin, cos = integrator.sincos(self._angles, out=(self._sin, self._cos))
         obs = np.empty((self.num_envs, 10), dtype=np.float32)
-        vector_kernel.encode(sin, cos, self.state, self._goal_obs, self.max_velocity, obs)
+        self._encode_rows(0, self.num_envs, obs)
         return obs
+
+    def _encode_rows(self, lo: int, hi: int, obs: NDArray[np.float32]) -> None:
+        """``obs (hi - lo, 10)`` = the compiled observation of rows ``lo..hi-1`` (goal columns refreshed)."""
+        angles, sin, cos = self._angles[2 * lo : 2 * hi], self._sin[2 * lo : 2 * hi], self._cos[2 * lo : 2 * hi]
+        vector_kernel.angles(self.state[lo:hi], angles)
+        integrator.sincos(angles, out=(sin, cos))
+        vector_kernel.encode(sin, cos, self.state[lo:hi], self._goal_obs[lo:hi], self.max_velocity, obs)
 
     def _goal_changed(self, rows: NDArray[np.intp] | slice = slice(None)) -> None:
         """Refresh the goal's observation columns (6-9, fixed over an episode) of the sub-envs ``rows``."""
@@ -223,21 +231,21 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         a_clipped = clip_action(a[:, 0])
         resetting = np.flatnonzero(self._needs_reset)
         self._draw(resetting)  # before the step: their rows are frozen in it and score their new start
-        u = np.multiply(a_clipped, self.u_max, out=self._u)
-        nxt = integrator.step(self.state, u, self._K_rows, self.dt, out=self._next)
+        np.multiply(a_clipped, self.u_max, out=self._u)
         advance = self._advance_compiled if vector_kernel.AVAILABLE else self._advance_numpy
-        e, reward, limit, success, terminated = advance(nxt, a_clipped)
+        obs, e, reward, limit, success, terminated = advance(a_clipped)
         truncated = self._truncated()
         self._autoreset(resetting, reward, terminated, truncated, success, limit)
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
-        return self._obs(), reward, terminated, truncated, info
+        return obs, reward, terminated, truncated, info
 
-    def _advance_numpy(self, nxt: NDArray[np.float64], a_clipped: NDArray[np.float64]) -> tuple[NDArray[Any], ...]:
-        """:func:`underactuated_env.vector_kernel.advance` in numpy: the same rules, called on arrays.
+    def _advance_numpy(self, a_clipped: NDArray[np.float64]) -> tuple[NDArray[Any], ...]:
+        """The step after the draws in numpy: :mod:`underactuated_env.vector_kernel`'s rules, called on arrays.
 
-        Returns ``(errors (N, 4), reward, limit, success, terminated)``; updates :attr:`state`.
+        Returns ``(obs (N, 10), errors (N, 4), reward, limit, success, terminated)``; updates :attr:`state`.
         """
         task = self.task
+        nxt = integrator.step(self.state, self._u, self._K_rows, self.dt, out=self._next)
         each = np.isfinite(nxt)
         finite = each[:, 0] & each[:, 1] & each[:, 2] & each[:, 3]
         limit = task.velocity_limit(finite, nxt[:, 2], nxt[:, 3])
@@ -247,19 +255,46 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         e = self._errors()
         success = task.success(e[:, 0], e[:, 1], e[:, 2], e[:, 3])
         reward = task.reward(e[:, 0], e[:, 1], e[:, 2], e[:, 3], a_clipped, limit, success)
-        return e, reward, limit, success, task.terminated(limit, success)
+        return self._obs(), e, reward, limit, success, task.terminated(limit, success)
 
-    def _advance_compiled(self, nxt: NDArray[np.float64], a_clipped: NDArray[np.float64]) -> tuple[NDArray[Any], ...]:
-        """:meth:`_advance_numpy` as one compiled loop (:mod:`underactuated_env.vector_kernel`)."""
-        n, task = self.num_envs, self.task
-        e, reward = np.empty((n, 4)), np.empty(n)
-        limit, success, terminated = np.empty(n, dtype=bool), np.empty(n, dtype=bool), np.empty(n, dtype=bool)
+    def _advance_compiled(self, a_clipped: NDArray[np.float64]) -> tuple[NDArray[Any], ...]:
+        """:meth:`_advance_numpy` as compiled calls on slices of the rows, run at once on several threads.
+
+        Integrator, :func:`underactuated_env.vector_kernel.advance` and the observation of a slice of rows
+        (:meth:`_advance_rows`) depend on those rows only; :func:`underactuated_env.parallel.split_rows`
+        runs the slices on :func:`underactuated_env.integrator.get_num_threads` threads (the integrator
+        then on one thread in each), one slice when there are fewer than ``PARALLEL_ROWS`` rows a thread.
+        """
+        n = self.num_envs
+        if not np.array_equal(self.goal, self._goal_seen):  # goals set by hand since (a public array)
+            self._goal_changed()
+        outputs = (
+            np.empty((n, 10), dtype=np.float32),
+            np.empty((n, 4)),
+            np.empty(n),
+            np.empty(n, dtype=bool),
+            np.empty(n, dtype=bool),
+            np.empty(n, dtype=bool),
+        )
+        parts = min(integrator.get_num_threads(), n // PARALLEL_ROWS)
+        threads = 1 if parts > 1 else None
+        split_rows(lambda lo, hi: self._advance_rows(a_clipped, outputs, threads, lo, hi), n, parts)
+        return outputs
+
+    def _advance_rows(
+        self, a_clipped: NDArray[np.float64], outputs: tuple[NDArray[Any], ...], threads: int | None, lo: int, hi: int
+    ) -> None:
+        """Rows ``lo..hi-1`` of :meth:`_advance_compiled`: integrate, advance and observe them into ``outputs``."""
+        task, rows = self.task, slice(lo, hi)
+        state = self.state[rows]
+        nxt = integrator.step(state, self._u[rows], self._K_rows[rows], self.dt, out=self._next[rows], threads=threads)
+        obs, e, reward, limit, success, terminated = (array[rows] for array in outputs)
         vector_kernel.advance(
             nxt,
-            self.state,
-            self.goal,
-            a_clipped,
-            self._needs_reset,
+            state,
+            self.goal[rows],
+            a_clipped[rows],
+            self._needs_reset[rows],
             task.max_velocity,
             task.angle_tolerance,
             task.velocity_tolerance,
@@ -271,7 +306,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
             success,
             terminated,
         )
-        return e, reward, limit, success, terminated
+        self._encode_rows(lo, hi, obs)
 
     def _truncated(self) -> NDArray[np.bool_]:
         self.steps += 1
