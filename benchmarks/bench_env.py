@@ -1,13 +1,16 @@
 """Throughput of the env and the vector env, side by side with Gymnasium's own.
 
     python -m benchmarks.bench_env [--repeats 5] [--steps 20000] [--predict-envs 16 256 1024] [--memory-envs 256]
+                                   [--split-sizes 1024 2048 4096 8192 16384]
 
 Each row runs the project's case and its peer alternately in the same process, ``repeats``
 times, and reports medians and the ratio. Single envs use ``gym.make`` with its default
 wrappers and pre-sampled actions; vector envs use ``gym.make_vec(...,
 vectorization_mode="vector_entry_point")``, timed from the reset and, in one row, after 200 steps
-(among autoresets, as in training). Also reported: the reference controller's
-``predict`` cost per step against an env step, and tracemalloc's peak of one vector step.
+(among autoresets, as in training); with ``--split-sizes``, the native vector env split over
+threads against itself on one slice of rows (how ``vector.PARALLEL_ROWS`` was chosen). Also
+reported: the reference controller's ``predict`` cost per step against an env step, and
+tracemalloc's peak of one vector step.
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ import numpy as np
 
 import underactuated_env  # noqa: F401
 from controllers import ThreePhaseController
-from underactuated_env import integrator, vector_kernel
+from underactuated_env import integrator, vector, vector_kernel
 
 
 def machine() -> str:
@@ -54,9 +57,23 @@ def single_env_rate(env_id: str, steps: int) -> float:
     return steps / (time.perf_counter() - start)
 
 
-def vector_env_rate(env_id: str, num_envs: int, steps: int, warmup: int = 0) -> float:
+def vector_env_rate(env_id: str, num_envs: int, steps: int, warmup: int = 0, split: bool = True) -> float:
     """Env-steps/s of ``steps`` steps of random actions, after ``warmup`` untimed ones from the reset (with
-    a warm-up the timed steps run among the autoresets and the spread of speeds training sees)."""
+    a warm-up the timed steps run among the autoresets and the spread of speeds training sees).
+
+    ``split=False`` runs the native vector env's steps as one slice of rows (only its integrator on
+    several threads), as before :mod:`underactuated_env.parallel`.
+    """
+    rows = vector.PARALLEL_ROWS
+    if not split:
+        vector.PARALLEL_ROWS = num_envs + 1
+    try:
+        return _vector_env_rate(env_id, num_envs, steps, warmup)
+    finally:
+        vector.PARALLEL_ROWS = rows
+
+
+def _vector_env_rate(env_id: str, num_envs: int, steps: int, warmup: int) -> float:
     envs = gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point")
     envs.reset(seed=0)
     envs.action_space.seed(0)
@@ -193,6 +210,13 @@ def main() -> None:
     parser.add_argument(
         "--memory-envs", type=int, default=256, help="batch size of the controller-memory check (0: skip it)"
     )
+    parser.add_argument(
+        "--split-sizes",
+        type=int,
+        nargs="*",
+        default=[],
+        help="also time the vector env at these N split over threads against one slice (PARALLEL_ROWS)",
+    )
     args = parser.parse_args()
     print(f"machine: {machine()}; integrator: {integrator.backend()}")
     print(f"medians of {args.repeats} alternating runs\n")
@@ -220,6 +244,17 @@ def main() -> None:
         f"| vector env N=16384 after 200 steps, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} "
         f"| {ours / peer:.2f} |"
     )
+    for n in args.split_sizes:
+        steps = max(40, 200_000 // n)
+        ours, peer = paired(
+            partial(vector_env_rate, "Underactuated2R-v0", n, steps, warmup=200),
+            partial(vector_env_rate, "Underactuated2R-v0", n, steps, warmup=200, split=False),
+            args.repeats,
+        )
+        print(
+            f"| vector env N={n} after 200 steps, env-steps/s | {ours:,.0f} | the same, one slice of rows "
+            f"| {peer:,.0f} | {ours / peer:.2f} |"
+        )
     step_s, integrate_s, cartpole_s = medians(partial(vector_step_parts, 16384, 40), args.repeats)
 
     t_predict, t_step, t_fast, t_replan, replan_rate = medians(partial(predict_cost_single, 3, 60.0), args.repeats)

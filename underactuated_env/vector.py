@@ -7,7 +7,10 @@ Same dynamics (:mod:`.integrator`), observations and task rules (:mod:`.task`) a
 single env reset with that seed and fed the same actions (bit for bit with the compiled
 integrator, to rounding with the numpy one; tested). After the integrator, a step is one loop
 compiled by numba from the task's rule functions (:mod:`.vector_kernel`) where numba is
-installed, else the same rules as numpy calls; the two are tested equal bit for bit.
+installed, else the same rules as numpy calls; the two are tested equal bit for bit. On the
+compiled path, with at least ``2 PARALLEL_ROWS`` sub-envs, integrator, loop and observation run
+on slices of the rows at once, one per thread (:func:`underactuated_env.integrator.get_num_threads`,
+by default the CPUs this process may use; :mod:`.parallel`); every row's result is the same bits.
 
 Autoreset mode: ``AutoresetMode.NEXT_STEP`` (Gymnasium 1.x's default): after a sub-env
 terminates or truncates, the next ``step`` resets it, ignores its action and returns its
@@ -38,7 +41,7 @@ POOL_DRAWS = 1 << 20
 MAX_POOLED_RESETS = 8
 """Resets a sub-env draws ahead at most."""
 PARALLEL_ROWS = 2048
-"""Sub-envs per thread below which a step runs on one thread (``benchmarks/bench_env.py --threads``)."""
+"""Sub-envs per thread below which a step runs as one slice (``python -m benchmarks.bench_env --split-sizes``)."""
 
 
 class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32], NDArray[Any]]):
