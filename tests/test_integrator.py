@@ -299,6 +299,37 @@ def test_step_substeps_and_friction_validation() -> None:
         integrator.step_scalar(0.0, 0.0, 0.0, 0.0, 0.0, K, DT, math.nan)
 
 
+def test_step_rows_is_step_on_arrays_as_they_lie(backend: str) -> None:
+    """``step_rows`` gives ``step``'s bits (per-row K, on one thread and on the default ones) and refuses,
+    writing nothing, every array that ``step`` would have had to convert or broadcast."""
+    rng = np.random.default_rng(12)
+    states, inputs = _random_states(rng, 9000, 9.0), rng.uniform(-10, 10, 9000)
+    Ks = rng.uniform(0.1, 5.0, 9000)
+    expected = integrator.step(states, inputs, Ks, DT)
+    for threads in (None, 1):
+        out = np.full((9000, 4), 7.0)
+        assert integrator.step_rows(states, inputs, Ks, DT, out, threads) is out
+        np.testing.assert_array_equal(out, expected)
+    out = np.full((9000, 4), 7.0)
+    bad: list[tuple[Any, Any, Any, Any]] = [
+        (states[:, :3], inputs, Ks, out),  # state not (M, 4)
+        (states, inputs[:10], Ks, out),  # u of another length
+        (states, inputs, 0.5, out),  # K a float: step would broadcast it
+        (states, inputs, Ks.astype(np.float32), out),
+        (np.asfortranarray(states), inputs, Ks, out),
+        (states, inputs, Ks, out[:100]),
+        (states.tolist(), inputs, Ks, out),
+    ]
+    for state, u, Ks_bad, out_bad in bad:
+        with pytest.raises(ValueError, match="step_rows needs C-contiguous float64 arrays"):
+            integrator.step_rows(state, u, Ks_bad, DT, out_bad)
+    with pytest.raises(ValueError, match="share memory"):
+        integrator.step_rows(states, inputs, Ks, DT, states)
+    with pytest.raises(ValueError, match="threads"):
+        integrator.step_rows(states, inputs, Ks, DT, out, 0)
+    assert np.all(out == 7.0)
+
+
 def test_out_arguments_write_in_place_and_refuse_bad_buffers(backend: str) -> None:
     """``step(..., out=)`` and ``sincos(..., out=)`` give what they return without ``out``, written into the
     buffers given; a buffer of the wrong shape, dtype or layout, or one that is the state, is refused and

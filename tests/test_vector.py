@@ -158,6 +158,7 @@ def test_compiled_step_equals_numpy_step(env_kwargs: dict[str, Any], monkeypatch
         return out
 
     monkeypatch.setattr(integrator, "step", prepared_step)
+    monkeypatch.setattr(integrator, "step_rows", prepared_step)
     monkeypatch.setattr(vector, "PARALLEL_ROWS", 16)  # the compiled path on several threads
     monkeypatch.setattr(integrator, "get_num_threads", lambda: 3)
     start = venv.state.copy()

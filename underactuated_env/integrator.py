@@ -39,6 +39,7 @@ __all__ = [
     "sincos",
     "sincos_scalar",
     "step",
+    "step_rows",
     "step_runs",
     "step_scalar",
     "substeps_for",
@@ -290,6 +291,40 @@ def step(
     if out is None:
         return result
     out[...] = result
+    return out
+
+
+def step_rows(
+    state: FloatArray, u: FloatArray, K: FloatArray, dt: float, out: FloatArray, threads: int | None = None
+) -> FloatArray:
+    """:func:`step` on arrays exactly as the kernel takes them, without :func:`step`'s conversions.
+
+    ``state`` and ``out`` ``(M, 4)``, ``u`` and ``K`` ``(M,)``, all C-contiguous float64 numpy arrays, ``out``
+    not sharing memory with ``state``; no broadcasting and no copies. The native vector env calls it on
+    slices of its rows every step, where :func:`step`'s checks and conversions (some 20 us) cost more than
+    integrating a few thousand arms on another core saves. The result is ``step(state, u, K, dt, out=out,
+    threads=threads)``'s, bit for bit (tested); ``out`` is returned.
+
+    Raises:
+        ValueError: on any other shape, dtype or layout (nothing is written), and as :func:`step` does.
+    """
+    arrays = (state, u, K, out)
+    if (
+        not all(type(a) is np.ndarray and a.dtype == np.float64 and a.flags.c_contiguous for a in arrays)
+        or u.ndim != 1
+        or K.shape != u.shape
+        or state.shape != (len(u), 4)
+        or out.shape != state.shape
+    ):
+        raise ValueError(
+            "step_rows needs C-contiguous float64 arrays state (M, 4), u (M,), K (M,) and out (M, 4); got "
+            + ", ".join(f"{type(a).__name__} {getattr(a, 'shape', '')} {getattr(a, 'dtype', '')}" for a in arrays)
+        )
+    if _compiled is None or (threads is not None and not (type(threads) is int and 1 <= threads <= 64)):
+        return step(state, u, K, dt, out=out, threads=threads)  # the numpy scheme, or step's error
+    if np.shares_memory(out, state):
+        raise ValueError("out must not share memory with state")
+    _compiled.step_runs(state, u, np.array([float(dt)]), K, None, PHASE_STEP, out, threads or 0)
     return out
 
 

@@ -290,7 +290,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         """Rows ``lo..hi-1`` of :meth:`_advance_compiled`: integrate, advance and observe them into ``outputs``."""
         task, rows = self.task, slice(lo, hi)
         state = self.state[rows]
-        nxt = integrator.step(state, self._u[rows], self._K_rows[rows], self.dt, out=self._next[rows], threads=threads)
+        nxt = integrator.step_rows(state, self._u[rows], self._K_rows[rows], self.dt, self._next[rows], threads)
         obs, e, reward, limit, success, terminated = (array[rows] for array in outputs)
         vector_kernel.advance(
             nxt,
