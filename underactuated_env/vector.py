@@ -90,7 +90,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         self._needs_reset = np.zeros(num_envs, dtype=bool)
         self._rngs: list[np.random.Generator] = [seeding.np_random()[0] for _ in range(num_envs)]
         self._pooled = int(np.clip(POOL_DRAWS // (num_envs * t.draws_per_reset), 1, MAX_POOLED_RESETS))
-        self._pool = np.empty((num_envs, self._pooled * t.draws_per_reset))
+        self._pool = np.empty((num_envs, self._pooled, t.draws_per_reset))
         self._used = np.full(num_envs, self._pooled)  # resets taken from each row of the pool: all, none left
         self.task = t.task
 
@@ -105,19 +105,19 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         if len(indices) == 0:
             return
         t = self._template
-        k = t.draws_per_reset
-        for i in indices[self._used[indices] == self._pooled]:
-            self._pool[i] = self._rngs[i].random(self._pool.shape[1])
-            self._used[i] = 0
-        columns = self._used[indices, None] * k + np.arange(k)
-        r = self._pool[indices[:, None], columns]
-        self._used[indices] += 1
+        used = self._used[indices]
+        empty = used == self._pooled
+        for i in indices[empty]:
+            self._pool[i] = self._rngs[i].random(self._pool.shape[1:])  # fills in order: random(j k), reshaped
+        used[empty] = 0
+        self._used[indices] = used + 1
+        r = self._pool[indices, used]  # (m, draws_per_reset)
         q1, q2, dq1, dq2, g1, g2 = t.scale_draws(*r.T)  # the single env's arithmetic, on columns
-        angles = dynamics.wrap_angle(np.column_stack(np.broadcast_arrays(q1, q2, g1, g2)))  # one call for all four
-        self.state[indices, :2] = angles[:, :2]
-        self.state[indices, 2] = dq1
-        self.state[indices, 3] = dq2
-        self.goal[indices] = angles[:, 2:]
+        drawn = np.empty((len(indices), 6))
+        drawn[:, 0], drawn[:, 1], drawn[:, 2], drawn[:, 3], drawn[:, 4], drawn[:, 5] = q1, q2, g1, g2, dq1, dq2
+        drawn[:, :4] = dynamics.wrap_angle(drawn[:, :4])  # one call for all four angles
+        self.state[indices] = drawn[:, [0, 1, 4, 5]]
+        self.goal[indices] = drawn[:, 2:4]
         self.steps[indices] = 0
         self._goal_changed(indices)
 
