@@ -11,6 +11,8 @@ installed, else the same rules as numpy calls; the two are tested equal bit for 
 compiled path, with at least ``2 PARALLEL_ROWS`` sub-envs, integrator, loop and observation run
 on slices of the rows at once, one per thread (:func:`underactuated_env.integrator.get_num_threads`,
 by default the CPUs this process may use; :mod:`.parallel`); every row's result is the same bits.
+``UNDERACTUATED_ENV_THREADS=1`` (or ``integrator.set_num_threads(1)``) keeps every step on the calling
+thread, e.g. with one process per core.
 
 Autoreset mode: ``AutoresetMode.NEXT_STEP`` (Gymnasium 1.x's default): after a sub-env
 terminates or truncates, the next ``step`` resets it, ignores its action and returns its
