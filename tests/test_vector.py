@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 import threading
 from typing import Any, SupportsFloat
 
@@ -214,6 +216,34 @@ def test_a_step_split_over_threads_changes_no_bit(monkeypatch: pytest.MonkeyPatc
         integrator.set_num_threads(threads)
     assert ends >= n  # every sub-env ended and restarted at least once on average
     assert threading.get_ident() in seen and len(seen) >= 2
+
+
+_THREADS_SEEN = """
+import threading, gymnasium as gym, numpy as np
+import underactuated_env
+from underactuated_env.vector import PARALLEL_ROWS, Underactuated2RVectorEnv
+seen, rows_of = set(), Underactuated2RVectorEnv._advance_rows
+def spy(self, *args):
+    seen.add(threading.get_ident())
+    rows_of(self, *args)
+Underactuated2RVectorEnv._advance_rows = spy
+envs = gym.make_vec("Underactuated2R-v0", num_envs=4 * PARALLEL_ROWS, vectorization_mode="vector_entry_point")
+envs.reset(seed=0)
+envs.step(np.zeros((4 * PARALLEL_ROWS, 1)))
+print(len(seen))
+"""
+
+
+@pytest.mark.parametrize("threads", [1, 2])
+def test_the_threads_setting_decides_how_many_threads_a_step_uses(threads: int) -> None:
+    """``UNDERACTUATED_ENV_THREADS`` (the documented way to keep a large vector env on one thread)."""
+    _compiled_or_skip()
+    env = {**os.environ, "UNDERACTUATED_ENV_THREADS": str(threads)}
+    run = subprocess.run(
+        [sys.executable, "-c", _THREADS_SEEN], env=env, capture_output=True, text=True, timeout=120, check=False
+    )
+    assert run.returncode == 0, run.stderr
+    assert int(run.stdout.strip()) == threads
 
 
 def test_goals_set_by_hand_show_in_the_next_observation() -> None:
