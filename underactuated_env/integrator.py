@@ -76,10 +76,17 @@ def set_num_threads(threads: int) -> None:
     Raises:
         ValueError: unless ``1 <= threads <= 64``.
     """
-    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 64:
-        raise ValueError(f"threads must be an int between 1 and 64, got {threads!r}")
+    _check_threads(threads)
     if _compiled is not None:
         _compiled.set_num_threads(threads)
+
+
+def _check_threads(threads: object, optional: bool = False) -> None:
+    """Raise ValueError unless ``threads`` is an int from 1 to 64 (or None where ``optional``)."""
+    if optional and threads is None:
+        return
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 64:
+        raise ValueError(f"threads must be {'None or ' if optional else ''}an int between 1 and 64, got {threads!r}")
 
 
 def get_num_threads() -> int:
@@ -265,8 +272,7 @@ def step(
     Returns:
         ``(..., 4)`` next state (angles are not wrapped); ``out`` when given.
     """
-    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 64):
-        raise ValueError(f"threads must be None or an int between 1 and 64, got {threads!r}")
+    _check_threads(threads, optional=True)
     s = np.asarray(state, dtype=np.float64)
     batch = np.broadcast_shapes(s.shape[:-1], np.shape(u), np.shape(K))
     flat = np.ascontiguousarray(np.broadcast_to(s, (*batch, 4)).reshape(-1, 4))
@@ -320,8 +326,9 @@ def step_rows(
             "step_rows needs C-contiguous float64 arrays state (M, 4), u (M,), K (M,) and out (M, 4); got "
             + ", ".join(f"{type(a).__name__} {getattr(a, 'shape', '')} {getattr(a, 'dtype', '')}" for a in arrays)
         )
-    if _compiled is None or (threads is not None and not (type(threads) is int and 1 <= threads <= 64)):
-        return step(state, u, K, dt, out=out, threads=threads)  # the numpy scheme, or step's error
+    _check_threads(threads, optional=True)
+    if _compiled is None:
+        return step(state, u, K, dt, out=out)
     if np.shares_memory(out, state):
         raise ValueError("out must not share memory with state")
     _compiled.step_runs(state, u, np.array([float(dt)]), K, None, PHASE_STEP, out, threads or 0)
