@@ -132,17 +132,12 @@ typedef struct {
 static void run_range(const job_t *j, Py_ssize_t lo, Py_ssize_t hi) { CHOSEN(run_range, j, lo, hi); }
 
 /* sin and cos of x[lo..hi-1] with the integrator's own trig (the same bits wherever a value sits). */
-static void trig_range(const void *job, Py_ssize_t lo, Py_ssize_t hi) { CHOSEN(trig_range, job, lo, hi); }
-
-static void run_states(const void *job, Py_ssize_t lo, Py_ssize_t hi) { run_range(job, lo, hi); }
+static void trig_range(const trig_job_t *j, Py_ssize_t lo, Py_ssize_t hi) { CHOSEN(trig_range, j, lo, hi); }
 
 /* ------------------------------------------------------------------ threads */
 
-typedef void (*range_fn)(const void *job, Py_ssize_t lo, Py_ssize_t hi);
-
 typedef struct {
-    range_fn fn;
-    const void *job;
+    const job_t *job;
     Py_ssize_t lo, hi;
 } slice_t;
 
@@ -150,21 +145,20 @@ typedef struct {
 static void *run_slice(void *arg)
 {
     const slice_t *s = (const slice_t *)arg;
-    s->fn(s->job, s->lo, s->hi);
+    run_range(s->job, s->lo, s->hi);
     return NULL;
 }
 #endif
 
-/* fn(job, 0, m), split over t threads when m >= min_parallel. Each item depends on itself only. */
-static void parallel_for(range_fn fn, const void *job, Py_ssize_t m, Py_ssize_t min_parallel, int t)
+/* The job's m states, split over t threads when m >= PARALLEL_MIN. Each state depends on itself only. */
+static void run_job(const job_t *job, Py_ssize_t m, int t)
 {
 #ifdef USE_THREADS
-    if (m >= min_parallel && t > 1) {
+    if (m >= PARALLEL_MIN && t > 1) {
         slice_t slices[MAX_THREADS];
         pthread_t threads[MAX_THREADS];
         int started[MAX_THREADS];
         for (int k = 0; k < t; k++) {
-            slices[k].fn = fn;
             slices[k].job = job;
             slices[k].lo = m * k / t;
             slices[k].hi = m * (k + 1) / t;
@@ -182,8 +176,7 @@ static void parallel_for(range_fn fn, const void *job, Py_ssize_t m, Py_ssize_t 
     }
 #endif
     (void)t;
-    (void)min_parallel;
-    fn(job, 0, m);
+    run_range(job, 0, m);
 }
 
 /* ------------------------------------------------------------------ Python entry points */
@@ -236,7 +229,7 @@ static PyObject *py_step_runs(PyObject *self, PyObject *args)
     }
     if (got == 6) {
         job_t job = {b[0].buf, b[1].buf, b[2].buf, b[3].buf, has_n ? b[4].buf : NULL, R, phase_step, b[5].buf};
-        Py_BEGIN_ALLOW_THREADS parallel_for(run_states, &job, m, PARALLEL_MIN, threads ? threads : num_threads);
+        Py_BEGIN_ALLOW_THREADS run_job(&job, m, threads ? threads : num_threads);
         Py_END_ALLOW_THREADS
     }
     for (int k = 0; k < got; k++)
