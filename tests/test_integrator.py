@@ -210,10 +210,11 @@ def test_result_does_not_depend_on_threads() -> None:
         integrator.set_num_threads(2)
         assert integrator.get_num_threads() == 2
         two = integrator.step(s, u, K, DT)
-        three = integrator.step(s, u, K, DT, threads=3)  # this call only
+        Ks, three = np.full(len(u), K), np.empty_like(s)
+        integrator.step_rows(s, u, Ks, DT, three, threads=3)  # this call only
         assert integrator.get_num_threads() == 2
         integrator.set_num_threads(3)
-        alone = integrator.step(s, u, K, DT, threads=1)
+        alone = integrator.step_rows(s, u, Ks, DT, np.empty_like(s), threads=1)
     finally:
         integrator.set_num_threads(before)
     np.testing.assert_array_equal(one, two)
@@ -227,7 +228,7 @@ def test_set_num_threads_rejects_bad_values(bad: object) -> None:
         integrator.set_num_threads(bad)  # type: ignore[arg-type]
     s = np.zeros((3, 4))
     with pytest.raises(ValueError, match="threads"):
-        integrator.step(s, np.ones(3), K, DT, threads=bad)  # type: ignore[arg-type]
+        integrator.step_rows(s, np.ones(3), np.full(3, K), DT, np.empty((3, 4)), threads=bad)  # type: ignore[arg-type]
     assert integrator.get_num_threads() >= 1
 
 

@@ -250,7 +250,6 @@ def step(
     friction: float = 0.0,
     phase_step: float = PHASE_STEP,
     out: FloatArray | None = None,
-    threads: int | None = None,
 ) -> FloatArray:
     """Advance the reduced model by one control period with ``u`` held constant (ZOH).
 
@@ -266,13 +265,10 @@ def step(
             integrated with Richardson-extrapolated RK4 substeps in numpy instead.
         phase_step: the substep rule's phase advance (:func:`substeps_for`) when ``substeps`` is None.
         out: a C-contiguous float64 array of the result's shape to write the result into (not ``state``).
-        threads: threads for this call (1-64) instead of :func:`get_num_threads` (compiled integrator
-            only; the result does not depend on it). The vector env passes 1 from its own threads.
 
     Returns:
         ``(..., 4)`` next state (angles are not wrapped); ``out`` when given.
     """
-    _check_threads(threads, optional=True)
     s = np.asarray(state, dtype=np.float64)
     batch = np.broadcast_shapes(s.shape[:-1], np.shape(u), np.shape(K))
     flat = np.ascontiguousarray(np.broadcast_to(s, (*batch, 4)).reshape(-1, 4))
@@ -290,7 +286,7 @@ def step(
             raise ValueError("out must not share memory with state")
     if c == 0 and _compiled is not None:
         result = np.empty((len(u_arr), 4)) if out is None else out.reshape(-1, 4)
-        _compiled.step_runs(flat, u_arr, np.array([float(dt)]), K_arr, n, float(phase_step), result, threads or 0)
+        _compiled.step_runs(flat, u_arr, np.array([float(dt)]), K_arr, n, float(phase_step), result)
         return result.reshape(*batch, 4) if out is None else out
     with np.errstate(invalid="ignore", over="ignore"):  # a non-finite state steps to NaN, as compiled
         result = _step_numpy(flat, u_arr, K_arr, float(dt), n, c, phase_step).reshape(*batch, 4)
@@ -308,8 +304,9 @@ def step_rows(
     ``state`` and ``out`` ``(M, 4)``, ``u`` and ``K`` ``(M,)``, all C-contiguous float64 numpy arrays, ``out``
     not sharing memory with ``state``; no broadcasting and no copies. The native vector env calls it on
     slices of its rows every step, where :func:`step`'s checks and conversions (some 20 us) cost more than
-    integrating a few thousand arms on another core saves. The result is ``step(state, u, K, dt, out=out,
-    threads=threads)``'s, bit for bit (tested); ``out`` is returned.
+    integrating a few thousand arms on another core saves. ``threads`` (1-64) replaces
+    :func:`get_num_threads` for this call (the vector env passes 1 from its own threads); the result does not
+    depend on it. The result is ``step(state, u, K, dt, out=out)``'s, bit for bit (tested); ``out`` is returned.
 
     Raises:
         ValueError: on any other shape, dtype or layout (nothing is written), and as :func:`step` does.
