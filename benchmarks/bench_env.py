@@ -18,11 +18,14 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import shlex
 import statistics
+import sys
 import time
 import tracemalloc
 from collections.abc import Callable
 from functools import partial
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
@@ -30,7 +33,9 @@ import numpy as np
 
 import underactuated_env  # noqa: F401
 from controllers import ThreePhaseController
+from training.common.cli import writable_file
 from underactuated_env import integrator, vector, vector_kernel
+from underactuated_env.io import atomic_write_text
 
 
 def machine() -> str:
@@ -117,7 +122,7 @@ def predict_cost_single(episodes: int, seconds: float) -> tuple[float, ...]:
     """Closed-loop episodes of one env: seconds per step of ``predict`` and of ``env.step``, seconds per
     ``predict`` call between replans and per replanning call, and replans per step."""
     env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=round(seconds / 0.025))
-    ctrl = ThreePhaseController.from_env(env)
+    ctrl = ThreePhaseController.from_env(env, robust=False)
     t_step = t_fast = t_replan = 0.0
     steps = replans = 0
     for seed in range(episodes):
@@ -217,30 +222,41 @@ def main() -> None:
         default=[],
         help="also time the vector env at these N split over threads against one slice (PARALLEL_ROWS)",
     )
+    parser.add_argument(
+        "--out", type=Path, default=None, help="also write the report (Markdown) to this file, atomically"
+    )
     args = parser.parse_args()
-    print(f"machine: {machine()}; integrator: {integrator.backend()}")
-    print(f"medians of {args.repeats} alternating runs\n")
-    print("| case | underactuated-env | peer | peer | ratio |")
-    print("|------|------------------:|------|-----:|------:|")
+    if args.out is not None:
+        writable_file("--out", args.out, (".md",))
+    lines: list[str] = []
+
+    def report(line: str = "") -> None:
+        print(line, flush=True)
+        lines.append(line)
+
+    report(f"machine: {machine()}; integrator: {integrator.backend()}")
+    report(f"medians of {args.repeats} alternating runs\n")
+    report("| case | underactuated-env | peer | peer | ratio |")
+    report("|------|------------------:|------|-----:|------:|")
     ours, peer = paired(
         lambda: single_env_rate("Underactuated2R-v0", args.steps),
         lambda: single_env_rate("Acrobot-v1", args.steps),
         args.repeats,
     )
-    print(f"| single env, steps/s | {ours:,.0f} | Acrobot-v1 | {peer:,.0f} | {ours / peer:.2f} |")
+    report(f"| single env, steps/s | {ours:,.0f} | Acrobot-v1 | {peer:,.0f} | {ours / peer:.2f} |")
     for n, steps in ((1024, 200), (16384, 40)):
         ours, peer = paired(
             partial(vector_env_rate, "Underactuated2R-v0", n, steps),
             partial(vector_env_rate, "CartPole-v1", n, steps),
             args.repeats,
         )
-        print(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
+        report(f"| vector env N={n}, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} | {ours / peer:.2f} |")
     ours, peer = paired(
         partial(vector_env_rate, "Underactuated2R-v0", 16384, 40, warmup=200),
         partial(vector_env_rate, "CartPole-v1", 16384, 40, warmup=200),
         args.repeats,
     )
-    print(
+    report(
         f"| vector env N=16384 after 200 steps, env-steps/s | {ours:,.0f} | CartPoleVectorEnv | {peer:,.0f} "
         f"| {ours / peer:.2f} |"
     )
@@ -251,36 +267,36 @@ def main() -> None:
             partial(vector_env_rate, "Underactuated2R-v0", n, steps, warmup=200, split=False),
             args.repeats,
         )
-        print(
+        report(
             f"| vector env N={n} after 200 steps, env-steps/s | {ours:,.0f} | the same, one slice of rows "
             f"| {peer:,.0f} | {ours / peer:.2f} |"
         )
     step_s, integrate_s, cartpole_s = medians(partial(vector_step_parts, 16384, 40), args.repeats)
 
     t_predict, t_step, t_fast, t_replan, replan_rate = medians(partial(predict_cost_single, 3, 60.0), args.repeats)
-    print(
+    report(
         f"| reference predict (3 closed-loop 60 s episodes), us per step | {t_predict * 1e6:,.2f} | single env step "
         f"| {t_step * 1e6:,.2f} | {t_predict / t_step:.2f} |"
     )
     for n in args.predict_envs:
         t_predict, t_step = medians(partial(predict_cost, n, 2400), args.repeats)
-        print(
+        report(
             f"| reference predict, N={n}, us per env per step (60 s) | {t_predict / n * 1e6:,.2f} | vector env step "
             f"per env | {t_step / n * 1e6:,.2f} | {t_predict / t_step:.1f} |"
         )
 
-    print(
+    report(
         f"\nvector env N=16384, per step: {step_s * 1e3:.2f} ms, of which the integrator "
         f"{integrate_s * 1e3:.2f} ms ({'compiled loop' if vector_kernel.AVAILABLE else 'numpy'} after it); "
         f"CartPoleVectorEnv {cartpole_s * 1e3:.2f} ms"
     )
-    print(
+    report(
         f"reference predict, single env: {t_fast * 1e6:.2f} us per call between replans, {t_replan * 1e6:.1f} us "
         f"per replanning call, one replan per {1 / replan_rate:.1f} steps"
     )
     if args.memory_envs:
         held = predict_memory(args.memory_envs, 4000)
-        print(
+        report(
             f"reference predict, N={args.memory_envs}: {held / 2**20:.1f} MiB held after 100 s of closed loop "
             "(plans, history, caches)"
         )
@@ -293,10 +309,14 @@ def main() -> None:
     tracemalloc.stop()
     vec: Any = envs.unwrapped
     state_bytes = vec.state.nbytes + vec.goal.nbytes
-    print(
+    report(
         f"vector env N=16384: state + goal arrays {state_bytes / 2**20:.2f} MiB; peak allocation in one step "
         f"{peak / 2**20:.1f} MiB (tracemalloc)"
     )
+
+    if args.out is not None:
+        command = shlex.join(["python", "-m", "benchmarks.bench_env", *sys.argv[1:]])
+        atomic_write_text(args.out, f"Made by `{command}`.\n\n" + "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ import numpy as np
 
 import underactuated_env  # noqa: F401  (registers the envs)
 from controllers.optimal import OptimalController
-from training.evaluate import parse_key_values
+from training.common.cli import parse_key_values
 
 
 def main() -> None:

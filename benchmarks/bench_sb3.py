@@ -18,7 +18,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
 import underactuated_env  # noqa: F401
 from benchmarks.bench_env import machine
-from training.vec_env import NativeVecEnv
+from training.rl.vec_env import NativeVecEnv
 
 
 def rate(venv: VecEnv, timesteps: int) -> float:

@@ -34,9 +34,8 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_arm, observation_rows
+from controllers.layers import PolicyLayer
 from underactuated_env import dynamics, integrator
-from underactuated_env.task import obs_to_state
 from underactuated_env.validation import positive_finite
 
 __all__ = ["AdaptiveCoupling", "CouplingEstimator", "FrictionEstimator", "adapt"]
@@ -141,18 +140,19 @@ class FrictionEstimator:
 
 
 @dataclass
-class _Env:
-    """One env's identification: its estimators, its policy, the K and friction it plans with, the last (state, u)."""
+class EnvIdentification:
+    """One env's identification: its estimators, its policy, the K and friction it plans with, the last state."""
 
     coupling: CouplingEstimator | None
     friction_estimator: FrictionEstimator | None
     policy: Any
     K: float
     friction: float = 0.0
-    last: tuple[NDArray[np.float64], float] | None = None
+    last_state: NDArray[np.float64] | None = None
+    """The state measured at the previous step (None at an episode's start)."""
 
 
-class AdaptiveCoupling:
+class AdaptiveCoupling(PolicyLayer):
     """A model-based policy rebuilt on what is identified: ``make_policy(K, friction)`` returns an
     SB3-``predict`` policy planning with coupling ``K`` and elbow friction ``friction`` [1/s].
 
@@ -162,6 +162,8 @@ class AdaptiveCoupling:
     measured state and action, the estimators and its own policy (built on the nominal K and no friction
     at each episode start).
     """
+
+    keep = 1  # the input of the last step, which took the last measured state to this one
 
     def __init__(
         self,
@@ -176,8 +178,8 @@ class AdaptiveCoupling:
         identify_friction: bool = False,
         friction_tolerance: float = 0.2,
     ) -> None:
+        super().__init__(make_policy, K, dt, u_max, max_velocity)
         self.make_policy = make_policy
-        self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
         # validated before anything is kept
         self.K_range = None if K_range is None else CouplingEstimator(dt, K_range).K_range
         self.excitation = positive_finite("excitation", excitation)
@@ -186,16 +188,19 @@ class AdaptiveCoupling:
             raise ValueError(f"identify_friction must be True or False, got {identify_friction!r}")
         self.identify_friction = identify_friction
         self.friction_tolerance = positive_finite("friction_tolerance", friction_tolerance)
-        self._envs: list[_Env] = []
+        self._envs: list[EnvIdentification] = []
 
-    def reset(self) -> None:
-        """Forget every env's data and policy (start of new episodes)."""
-        self._envs = []
+    def _resize(self, n: int) -> None:
+        self._envs = [self._fresh() for _ in range(n)]
 
-    def _fresh(self) -> _Env:
+    def _start_env(self, j: int) -> None:
+        super()._start_env(j)
+        self._envs[j] = self._fresh()
+
+    def _fresh(self) -> EnvIdentification:
         coupling = None if self.K_range is None else CouplingEstimator(self.dt, self.K_range)
         friction = FrictionEstimator(self.dt, self.K, self.K_range is not None) if self.identify_friction else None
-        return _Env(coupling, friction, self.make_policy(self.K, 0.0), self.K)
+        return EnvIdentification(coupling, friction, self.make_policy(self.K, 0.0), self.K)
 
     def planning_K(self, j: int = 0) -> float:
         """The K env ``j``'s policy plans with now."""
@@ -205,46 +210,41 @@ class AdaptiveCoupling:
         """The friction [1/s] env ``j``'s policy plans with now."""
         return self._envs[j].friction
 
-    def _update(self, env: _Env, after: NDArray[np.float64]) -> None:
-        """Add the transition into ``after`` and rebuild the policy when an estimate has moved enough."""
-        assert env.last is not None
+    def _update(self, env: EnvIdentification, u: float, after: NDArray[np.float64]) -> None:
+        """Add the transition under ``u`` [rad/s^2] into ``after`` and rebuild the policy when an estimate has
+        moved enough."""
+        assert env.last_state is not None
         K, friction = env.K, env.friction
         if env.coupling is not None:
-            env.coupling.add(*env.last, after)
+            env.coupling.add(env.last_state, u, after)
             K_hat = env.coupling.estimate()
             if K_hat is not None and env.coupling.excitation >= self.excitation and abs(K_hat - K) > self.tolerance * K:
                 K = K_hat
         if env.friction_estimator is not None:
-            env.friction_estimator.add(*env.last, after)
+            env.friction_estimator.add(env.last_state, u, after)
             c_hat = env.friction_estimator.significant()
             if c_hat is not None and abs(c_hat - friction) > self.friction_tolerance * c_hat:
                 friction = c_hat
         if (K, friction) != (env.K, env.friction):
             env.policy, env.K, env.friction = self.make_policy(K, friction), K, friction
 
-    def predict(
+    def _act(
         self,
-        observation: NDArray[Any],
-        state: Any = None,
-        episode_start: NDArray[Any] | None = None,
-        deterministic: bool = False,
+        obs: NDArray[np.float64],
+        rows: NDArray[np.float64],
+        state: Any,
+        episode_start: Any,
+        deterministic: bool,
     ) -> tuple[NDArray[np.float32], Any]:
         """Actions ``(1,)`` or ``(n_envs, 1)`` in [-1, 1], one env at a time through its own policy."""
-        obs, rows, starts = observation_rows(observation, self.max_velocity, episode_start)
-        n = len(rows)
-        if len(self._envs) != n:
-            self._envs = [self._fresh() for _ in range(n)]
-        for j in starts:
-            self._envs[j] = self._fresh()
-        measured, _ = obs_to_state(rows)
-        actions = np.empty((n, 1), dtype=np.float32)
-        for j in range(n):
-            env = self._envs[j]
-            if env.last is not None:
-                self._update(env, measured[j])
+        measured, _ = self.measured(rows)
+        actions = np.empty((len(rows), 1), dtype=np.float32)
+        for j, env in enumerate(self._envs):
+            if env.last_state is not None:
+                self._update(env, self._issued[j][-1], measured[j])
             action, _ = env.policy.predict(rows[j], deterministic=deterministic)
             actions[j] = np.clip(np.asarray(action, dtype=np.float32).reshape(1), -1.0, 1.0)
-            env.last = (measured[j].copy(), float(actions[j, 0]) * self.u_max)
+            env.last_state = measured[j].copy()
         return (actions[0] if obs.ndim == 1 else actions), state
 
 

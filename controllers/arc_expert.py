@@ -28,6 +28,7 @@ from numpy.typing import NDArray
 
 from controllers.alignment import hold_input
 from controllers.arcs import ArcConfig, advance, first_input, polish, solve
+from controllers.robust import declared_layers
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.task import obs_to_state
 
@@ -83,14 +84,23 @@ class ArcExpert:
         """``(sign (B,), durations (B, arcs))`` behind the last :meth:`inputs` call."""
 
     @classmethod
-    def from_env(cls, env: Any, K: float | None = None, seed: int = 0) -> ArcExpert:
+    def from_env(cls, env: Any, K: float | None = None, seed: int = 0, *, robust: bool = True) -> Any:
         """The expert for ``env``'s arm and limits: arcs at 98% of ``u_max``, speeds kept below 85% (at most
-        95%) of ``max_velocity``. ``K`` overrides the env's coupling (an estimate, say)."""
+        95%) of ``max_velocity``. ``K`` overrides the env's coupling (an estimate, say). With ``robust`` (the
+        default) it runs behind the layers for what the env declares
+        (:func:`controllers.robust.declared_layers`); ``robust=False`` returns the bare :class:`ArcExpert`."""
         base = env.unwrapped
         arcs = ArcConfig(
             level=0.98 * base.u_max, speed_bound=0.85 * base.max_velocity, speed_limit=0.95 * base.max_velocity
         )
-        return cls(base.K if K is None else K, base.dt, base.u_max, ExpertConfig(arcs=arcs), seed=seed)
+        bare = cls(base.K if K is None else K, base.dt, base.u_max, ExpertConfig(arcs=arcs), seed=seed)
+        if not robust:
+            return bare
+
+        def build(K: float, friction: float) -> ArcExpert:  # friction: never identified here
+            return cls(K, bare.dt, bare.u_max, bare.config, seed=seed)
+
+        return declared_layers(build, env)
 
     def _fresh(self, state: FloatArray, goal2: FloatArray) -> tuple[FloatArray, FloatArray]:
         arcs = solve(state, goal2, self.K, self.config.arcs, seed=self.seed)

@@ -28,10 +28,9 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_arm, observation_rows
+from controllers.layers import PolicyLayer
 from underactuated_env import integrator
 from underactuated_env.dynamics import wrap_angle_scalar
-from underactuated_env.task import obs_to_state, state_to_obs
 from underactuated_env.validation import nonnegative_finite, nonnegative_int, positive_finite
 
 __all__ = ["KalmanFiltered", "estimate"]
@@ -40,7 +39,7 @@ _VELOCITY_FLOOR = 1e-12
 """Process-noise variance [rad^2/s^2] per step added on each velocity, for what the linearization leaves out."""
 
 
-class KalmanFiltered:
+class KalmanFiltered(PolicyLayer):
     """``policy`` (SB3 ``predict``, observations ``(10,)`` or ``(n_envs, 10)``) fed the filtered state.
 
     Args:
@@ -70,27 +69,26 @@ class KalmanFiltered:
         observation_delay: int = 0,
         action_delay: int = 0,
     ) -> None:
-        self.policy = policy
-        self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
+        super().__init__(policy, K, dt, u_max, max_velocity)
         self.observation_noise = positive_finite("observation_noise", observation_noise)
         self.actuator_noise = nonnegative_finite("actuator_noise", actuator_noise)
         self.input_std = max(self.actuator_noise, nonnegative_finite("input_floor", input_floor))
         self.observation_delay = nonnegative_int("observation_delay", observation_delay, 10_000)
         self.action_delay = nonnegative_int("action_delay", action_delay, 10_000)
         self.delay = self.observation_delay + self.action_delay
+        self.keep = self.delay + 1  # the input that acted between two measurements, and the ones in flight
         self._R = np.eye(4) * self.observation_noise**2
         self._F = np.eye(4)
         self._F[0, 2] = self._F[1, 3] = self.dt
         self._x: list[NDArray[np.float64] | None] = []
         self._P: list[NDArray[np.float64]] = []
-        self._issued: list[list[float]] = []
-        self._steps: list[int] = []
 
-    def reset(self) -> None:
-        """Forget the estimates (start of new episodes), and reset the wrapped policy."""
-        self._x, self._P, self._issued, self._steps = [], [], [], []
-        if hasattr(self.policy, "reset"):
-            self.policy.reset()
+    def _resize(self, n: int) -> None:
+        self._x, self._P = [None] * n, [self._R.copy() for _ in range(n)]
+
+    def _start_env(self, j: int) -> None:
+        super()._start_env(j)
+        self._x[j] = None
 
     def update(self, j: int, measured: NDArray[np.float64]) -> NDArray[np.float64]:
         """Env ``j``'s estimate ``(4,)`` after the measurement ``measured (4,)`` (q1, q2, dq1, dq2)."""
@@ -127,36 +125,18 @@ class KalmanFiltered:
         self._x[j] = estimate
         return estimate.copy()
 
-    def predict(
+    def _act(
         self,
-        observation: NDArray[Any],
-        state: Any = None,
-        episode_start: NDArray[Any] | None = None,
-        deterministic: bool = False,
+        obs: NDArray[np.float64],
+        rows: NDArray[np.float64],
+        state: Any,
+        episode_start: Any,
+        deterministic: bool,
     ) -> tuple[NDArray[np.float32], Any]:
-        """The wrapped policy's actions from the filtered states; same shapes and ``episode_start`` rule."""
-        obs, rows, starts = observation_rows(observation, self.max_velocity, episode_start)
-        n = len(rows)
-        if len(self._x) != n:
-            self._x, self._P = [None] * n, [self._R.copy() for _ in range(n)]
-            self._issued, self._steps = [[] for _ in range(n)], [0] * n
-        for j in starts:
-            self._x[j], self._issued[j], self._steps[j] = None, [], 0
-        measured, goal = obs_to_state(rows)
-        estimates = np.array([self.update(j, measured[j]) for j in range(n)])
-        filtered = state_to_obs(estimates, goal, self.max_velocity).astype(np.float64)
-        actions, state = self.policy.predict(
-            filtered[0] if obs.ndim == 1 else filtered,
-            state=state,
-            episode_start=episode_start,
-            deterministic=deterministic,
-        )
-        u = np.clip(np.asarray(actions, dtype=np.float64).reshape(n), -1.0, 1.0) * self.u_max
-        for j in range(n):
-            self._issued[j].append(float(u[j]))
-            del self._issued[j][: max(0, len(self._issued[j]) - self.delay - 1)]
-            self._steps[j] += 1
-        return np.asarray(actions, dtype=np.float32), state
+        """The wrapped policy's actions from the filtered states."""
+        measured, goal = self.measured(rows)
+        estimates = np.array([self.update(j, measured[j]) for j in range(len(rows))])
+        return self._predict_states(obs, estimates, goal, state, episode_start, deterministic)
 
 
 def estimate(policy: Any, env: gym.Env[Any, Any]) -> Any:

@@ -20,15 +20,14 @@ import gymnasium as gym
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.observations import checked_arm, observation_rows
+from controllers.layers import PolicyLayer
 from underactuated_env import integrator
-from underactuated_env.task import obs_to_state, state_to_obs
 from underactuated_env.validation import nonnegative_int
 
 __all__ = ["LatencyCompensated", "compensate"]
 
 
-class LatencyCompensated:
+class LatencyCompensated(PolicyLayer):
     """``policy`` (SB3 ``predict``, observations ``(10,)`` or ``(n_envs, 10)``) behind a predictor for
     ``observation_delay`` and ``action_delay`` steps on the arm ``K``, ``dt`` [s], ``u_max``
     [rad/s^2], ``max_velocity`` [rad/s]. Keeps the actions it issued, per env index."""
@@ -43,19 +42,10 @@ class LatencyCompensated:
         observation_delay: int = 0,
         action_delay: int = 0,
     ) -> None:
-        self.policy = policy
-        self.K, self.dt, self.u_max, self.max_velocity = checked_arm(K, dt, u_max, max_velocity)
+        super().__init__(policy, K, dt, u_max, max_velocity)
         self.observation_delay = nonnegative_int("observation_delay", observation_delay, 10_000)
         self.action_delay = nonnegative_int("action_delay", action_delay, 10_000)
-        self._issued: list[list[float]] = []
-        """Per env: the inputs [rad/s^2] issued this episode, oldest first (only the last d_o + d_a matter)."""
-        self._steps: list[int] = []
-
-    def reset(self) -> None:
-        """Forget the actions in flight (start of new episodes), and reset the wrapped policy."""
-        self._issued, self._steps = [], []
-        if hasattr(self.policy, "reset"):
-            self.policy.reset()
+        self.keep = self.observation_delay + self.action_delay  # only the last d_o + d_a inputs matter
 
     def predicted_state(self, j: int, observed: NDArray[np.float64]) -> NDArray[np.float64]:
         """Env ``j``'s state ``(4,)`` when its next action takes effect, from the observed (delayed) one."""
@@ -67,39 +57,25 @@ class LatencyCompensated:
             q1, q2, dq1, dq2 = integrator.step_scalar(q1, q2, dq1, dq2, u, self.K, self.dt)
         return np.array([q1, q2, dq1, dq2])
 
-    def predict(
+    def _act(
         self,
-        observation: NDArray[Any],
-        state: Any = None,
-        episode_start: NDArray[Any] | None = None,
-        deterministic: bool = False,
+        obs: NDArray[np.float64],
+        rows: NDArray[np.float64],
+        state: Any,
+        episode_start: Any,
+        deterministic: bool,
     ) -> tuple[NDArray[np.float32], Any]:
-        """The wrapped policy's actions from the predicted states; same shapes and ``episode_start`` rule."""
-        obs, rows, starts = observation_rows(observation, self.max_velocity, episode_start)
-        n = len(rows)
-        if len(self._steps) != n:
-            self._issued, self._steps = [[] for _ in range(n)], [0] * n
-        for j in starts:
-            self._issued[j], self._steps[j] = [], 0
-        if self.observation_delay + self.action_delay == 0:
-            predicted = rows
-        else:
-            x, goal = obs_to_state(rows)
-            states = np.array([self.predicted_state(j, x[j]) for j in range(n)])
-            predicted = state_to_obs(states, goal, self.max_velocity).astype(np.float64)
-        actions, state = self.policy.predict(
-            predicted[0] if obs.ndim == 1 else predicted,
-            state=state,
-            episode_start=episode_start,
-            deterministic=deterministic,
-        )
-        u = np.clip(np.asarray(actions, dtype=np.float64).reshape(n), -1.0, 1.0) * self.u_max
-        keep = self.observation_delay + self.action_delay
-        for j in range(n):
-            self._issued[j].append(float(u[j]))
-            del self._issued[j][: max(0, len(self._issued[j]) - keep)]
-            self._steps[j] += 1
-        return np.asarray(actions, dtype=np.float32), state
+        """The wrapped policy's actions from the predicted states."""
+        if self.keep == 0:
+            return self.policy.predict(
+                rows[0] if obs.ndim == 1 else rows,
+                state=state,
+                episode_start=episode_start,
+                deterministic=deterministic,
+            )
+        x, goal = self.measured(rows)
+        states = np.array([self.predicted_state(j, x[j]) for j in range(len(rows))])
+        return self._predict_states(obs, states, goal, state, episode_start, deterministic)
 
 
 def compensate(policy: Any, env: gym.Env[Any, Any]) -> Any:

@@ -13,15 +13,15 @@ os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 
 @pytest.fixture
 def reference_worst_error() -> Callable[[dict[str, Any], int], tuple[Any, float]]:
-    """``run(env_kwargs, seed) -> (policy, worst)``: the reference (as ``training.policies`` loads it) for
+    """``run(env_kwargs, seed) -> (policy, worst)``: the reference (as the harness loads it) for
     120 s of ``Underactuated2R-v0`` with ``env_kwargs``; ``worst`` is the largest of the four errors
     [rad, rad/s] over the last 10 s. Fails if the episode terminates (velocity limit)."""
-    from training.evaluate import episode_env
-    from training.policies import load_policy
+    from training.harness.evaluate import episode_env
+    from training.harness.registry import make_policy
 
     def run(env_kwargs: dict[str, Any], seed: int) -> tuple[Any, float]:
         env = episode_env("Underactuated2R-v0", 120.0, env_kwargs)
-        policy = load_policy("reference", env)
+        policy = make_policy("reference", env)
         obs, _ = env.reset(seed=seed)
         base: Any = env.unwrapped
         worst = 0.0

@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 import underactuated_env  # noqa: F401 (registers the env ids)
 from controllers import ThreePhaseController
 from controllers.adaptation import AdaptiveCoupling, CouplingEstimator, FrictionEstimator, adapt
-from training.policies import load_policy
+from training.harness.registry import make_policy
 from underactuated_env import integrator
 from underactuated_env.evaluation import goal_errors, rollout, settling_time
 
@@ -106,7 +106,7 @@ def test_mismatched_episode_settles_with_adaptation() -> None:
     """Seed 7102 with the plant's K drawn from [0.3, 0.7]: without identification the reference did not
     settle within 0.05 in 120 s; with it, it settles at 1e-3 and stays."""
     env = gym.make("Underactuated2R-v0", plant_K_range=[0.3, 0.7], terminate_on_success=False, max_episode_steps=4800)
-    traj = rollout(env, load_policy("reference", env), seed=7102)
+    traj = rollout(env, make_policy("reference", env), seed=7102)
     t = settling_time(np.arange(len(traj.states), dtype=np.float64) * DT, goal_errors(traj.states, traj.goal))
     assert t is not None and t < 100.0
 
@@ -116,7 +116,7 @@ def test_every_model_based_policy_is_loaded_behind_the_identification() -> None:
     one planner (its transcriptions are costly to build), those of another K get their own."""
     env = gym.make("Underactuated2R-v0", plant_K_range=[0.3, 0.7])
     for spec in ("reference", "paper", "optimal"):
-        policy = load_policy(spec, env)
+        policy = make_policy(spec, env)
         assert isinstance(policy, AdaptiveCoupling), spec
         a, b, c = policy.make_policy(0.5, 0.0), policy.make_policy(0.5, 0.0), policy.make_policy(0.4, 0.0)
         assert policy.identify_friction == (spec == "reference")  # the paper's design and optimal: not
@@ -183,7 +183,7 @@ def test_controller_refuses_a_bad_friction_and_keeps_it_across_config_changes() 
 
 def test_the_reference_identifies_the_plants_friction_and_plans_with_it() -> None:
     env = gym.make("Underactuated2R-v0", elbow_friction=0.05, terminate_on_success=False)
-    policy = load_policy("reference", env)
+    policy = make_policy("reference", env)
     assert isinstance(policy, AdaptiveCoupling)
     obs, _ = env.reset(seed=7204)
     for _ in range(400):
@@ -200,7 +200,7 @@ def test_frictional_livelock_settles_with_the_identification() -> None:
     4e-4 rad past the goal every time and went round again from 85 s to the end of 120 s (a livelock);
     with the friction identified it settles within 0.05 and stays."""
     env = gym.make("Underactuated2R-v0", elbow_friction=0.03, terminate_on_success=False, max_episode_steps=4800)
-    traj = rollout(env, load_policy("reference", env), seed=7204)
+    traj = rollout(env, make_policy("reference", env), seed=7204)
     times = np.arange(len(traj.states), dtype=np.float64) * DT
     t = settling_time(times, goal_errors(traj.states, traj.goal), 0.05, 0.05)
     assert t is not None and t < 110.0

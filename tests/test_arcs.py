@@ -183,19 +183,6 @@ def test_holds_inside_the_radius_only_without_elbow_momentum() -> None:
     assert expert.plan[1].sum() > 0.5
 
 
-def test_label_consistency_command(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
-    """One seed twice gives the same labels (the label is a function of the state for a seed); bad flags fail."""
-    from training import collect, label_consistency
-
-    cfg = collect.CollectConfig(policy="arcs", episodes=1, seed=20000, horizon=1.0)
-    folder = collect.write_dataset(cfg, collect.collect(cfg), tmp_path, "test/arcs-v0")
-    same = label_consistency.agreement(folder, 12, 0, (4, 4), 1e-6)
-    assert same["states"] == 12 and same["labels_agree"] == 1.0
-    assert 0.0 <= same["first_agrees_with_taken"] <= 1.0
-    assert label_consistency.main(["--dataset", str(tmp_path / "nowhere"), "--states", "5"]) == 2
-    assert "not a dataset folder" in capsys.readouterr().err
-
-
 def test_max_refly_bounds_the_maneuvers_flown_for_momentum_alone() -> None:
     q2, dq1 = 1.0, 0.002
     drifting = np.array([[0.004, q2, dq1, -(1 + K * math.cos(q2)) * dq1 + 1e-4]])

@@ -7,7 +7,7 @@ from typing import Any
 
 import pytest
 
-from training import cli
+from training.common import cli
 
 
 def test_counts_and_seeds_are_bounded_by_name() -> None:
@@ -63,7 +63,7 @@ def _one_line_error(err: str) -> str:
 def test_evaluate_refuses_bad_counts_seeds_and_paths(
     flags: list[str], match: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from training.evaluate import main
+    from training.harness.evaluate import main
 
     (tmp_path / "file.txt").write_text("x")
     (tmp_path / "folder.json").mkdir()
@@ -84,7 +84,7 @@ def test_evaluate_refuses_bad_counts_seeds_and_paths(
 def test_leaderboard_refuses_a_missing_agents_folder_bad_seeds_and_outputs(
     flags: list[str], match: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from training.leaderboard import main
+    from training.harness.leaderboard import main
 
     (tmp_path / "file.txt").write_text("x")
     base = ["--episodes", "1", "--horizon", "11", "--policies", "zero", "--out", str(tmp_path / "lb")]
@@ -113,7 +113,7 @@ def test_leaderboard_refuses_a_missing_agents_folder_bad_seeds_and_outputs(
 def test_train_refuses_bad_flags_and_hyperparameters_before_training(
     flags: list[str], match: str, tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: Any
 ) -> None:
-    from training import train
+    from training.rl import train
 
     monkeypatch.setattr(train, "train", lambda *a, **k: pytest.fail("training started"))
     (tmp_path / "file.txt").write_text("x")
@@ -125,7 +125,7 @@ def test_train_refuses_bad_flags_and_hyperparameters_before_training(
 
 def test_min_time_refuses_bad_counts_and_durations(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     pytest.importorskip("casadi")
-    from training.min_time import main
+    from training.harness.min_time import main
 
     out = tmp_path / "t.json"
     for flags, match in (
@@ -141,15 +141,15 @@ def test_min_time_refuses_bad_counts_and_durations(tmp_path: Path, capsys: pytes
 def test_a_model_path_that_is_a_folder_is_named_as_such(tmp_path: Path) -> None:
     import gymnasium as gym
 
-    from training.policies import load_policy
+    from training.harness.registry import make_policy
 
     env = gym.make("Underactuated2R-v0")
     run = tmp_path / "run"
     run.mkdir()
     with pytest.raises(ValueError, match=r"is a folder$"):
-        load_policy(f"ppo:{run}", env)
+        make_policy(f"ppo:{run}", env)
     (run / "model.zip").write_bytes(b"")
     with pytest.raises(ValueError, match=r"is a folder; did you mean .*model\.zip\?"):
-        load_policy(f"ppo:{run}", env)
+        make_policy(f"ppo:{run}", env)
     with pytest.raises(ValueError, match="does not exist"):
-        load_policy(f"ppo:{tmp_path / 'missing.zip'}", env)
+        make_policy(f"ppo:{tmp_path / 'missing.zip'}", env)

@@ -14,9 +14,9 @@ from scipy.optimize import linprog
 import underactuated_env
 from controllers import ControllerConfig, ThreePhaseController, bang_bang_alignment
 from controllers.alignment import continuous_minimum_time
-from controllers.paper_case import PAPER_CONFIG, PAPER_START
-from controllers.paper_case import run as run_paper_case
-from controllers.three_phase import PhaseRecord
+from controllers.cases.paper_case import PAPER_START
+from controllers.cases.paper_case import run as run_paper_case
+from controllers.three_phase import PAPER_CONFIG, PhaseRecord
 from underactuated_env.evaluation import goal_errors, rollout, settling_time
 from underactuated_env.task import state_to_obs
 
@@ -36,7 +36,7 @@ def run_episode(
     env = gym.make(
         "Underactuated2R-v0", terminate_on_success=False, max_episode_steps=round(seconds / DT), **(env_kwargs or {})
     )
-    ctrl = ThreePhaseController.from_env(env, **config)
+    ctrl = ThreePhaseController.from_env(env, **config, robust=False)
     if controller_K is not None:
         ctrl = ThreePhaseController(controller_K, ctrl.dt, ctrl.u_max, ctrl.config)
     traj = rollout(env, ctrl, seed=seed, options=options, perturb=perturb)
@@ -99,8 +99,8 @@ def test_alignment_lands_q1_on_goal_without_drift(alignment: str) -> None:
 def test_predict_single_and_batched_match_independent_controllers() -> None:
     envs = [gym.make("Underactuated2R-v0") for _ in range(3)]
     obs = np.stack([env.reset(seed=s)[0] for s, env in enumerate(envs)])
-    batched = ThreePhaseController.from_env(envs[0])
-    singles = [ThreePhaseController.from_env(envs[0]) for _ in envs]
+    batched = ThreePhaseController.from_env(envs[0], robust=False)
+    singles = [ThreePhaseController.from_env(envs[0], robust=False) for _ in envs]
     for _ in range(120):
         a_batch, state = batched.predict(obs, deterministic=True)
         assert a_batch.shape == (3, 1) and a_batch.dtype == np.float32 and state is None
@@ -143,7 +143,7 @@ def test_batched_predict_with_episode_starts_matches_one_controller_per_env() ->
 def test_switching_between_single_and_batched_observations_keeps_the_plan() -> None:
     env = gym.make("Underactuated2R-v0")
     obs, _ = env.reset(seed=4)
-    plain, mixed = ThreePhaseController.from_env(env), ThreePhaseController.from_env(env)
+    plain, mixed = ThreePhaseController.from_env(env, robust=False), ThreePhaseController.from_env(env, robust=False)
     for t in range(800):
         expected, _ = plain.predict(obs)
         batched = (t // 7) % 2 == 1  # alternate runs of (10,) and (1, 10) observations
@@ -204,8 +204,8 @@ def test_evaluate_policy_accepts_the_controller() -> None:
     from stable_baselines3.common.evaluation import evaluate_policy
 
     venv = make_vec_env("Underactuated2RPaper-v0", n_envs=2, seed=0)
-    ctrl = ThreePhaseController.from_env(venv.envs[0])  # type: ignore[attr-defined]
-    mean, std = evaluate_policy(ctrl, venv, n_eval_episodes=2, deterministic=True)  # type: ignore[arg-type]
+    ctrl = ThreePhaseController.from_env(venv.envs[0], robust=False)  # type: ignore[attr-defined]
+    mean, std = evaluate_policy(ctrl, venv, n_eval_episodes=2, deterministic=True)
     assert isinstance(mean, float) and isinstance(std, float)  # return_episode_rewards=False
     assert math.isfinite(mean) and math.isfinite(std)
 
@@ -220,7 +220,7 @@ def test_actions_planned_within_bounds_and_q1_returns_every_cycle() -> None:
         assert abs(e[k, 0]) < 1e-6 and abs(e[k, 2]) < 1e-6  # q1 on goal at rest at every cycle start
     # |u| <= amplitude_fraction * u_max is planned, never clipped
     env = gym.make("Underactuated2R-v0")
-    traj = rollout(env, ThreePhaseController.from_env(env), seed=5, max_steps=800)
+    traj = rollout(env, ThreePhaseController.from_env(env, robust=False), seed=5, max_steps=800)
     assert np.max(np.abs(traj.actions)) <= ctrl.config.amplitude_fraction + 1e-6
 
 

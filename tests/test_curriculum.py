@@ -11,9 +11,10 @@ import pytest
 from stable_baselines3.common.env_util import make_vec_env
 
 import underactuated_env  # noqa: F401
-from training.curriculum import curriculum_goal_range, parse_curriculum
-from training.policies import ActionScaledPolicy, TransformedPolicy, load_policy
-from training.train import main
+from training.harness.registry import make_policy
+from training.rl.curriculum import curriculum_goal_range, parse_curriculum
+from training.rl.sb3_policies import ActionScaledPolicy, TransformedPolicy
+from training.rl.train import main
 from underactuated_env import Underactuated2REnv, dynamics, state_to_obs
 from underactuated_env.wrappers import GoalRelativeObservation, goal_relative, load_wrapper
 
@@ -89,7 +90,7 @@ def test_curriculum_schedule() -> None:
 
 
 def test_success_gated_curriculum_grows_only_on_success() -> None:
-    from training.curriculum import GoalCurriculum
+    from training.rl.curriculum import GoalCurriculum
 
     cb = GoalCurriculum(parse_curriculum("success:0.1:1.0:0.5"), 1000)
     from stable_baselines3.common.logger import Logger
@@ -145,7 +146,7 @@ def test_agent_trained_behind_wrapper_and_curriculum_is_evaluated_on_the_plain_e
     args += ["--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]
     assert main(args) == 0
     env = gym.make("Underactuated2R-v0")
-    policy = load_policy(f"ppo:{out / 'model.zip'}", env)
+    policy = make_policy(f"ppo:{out / 'model.zip'}", env)
     assert isinstance(policy, ActionScaledPolicy) and policy.scale == pytest.approx(0.4)  # trained at u_max = 4
     assert isinstance(policy.policy, TransformedPolicy)
     obs = np.stack([env.reset(seed=s)[0] for s in range(4)])
@@ -159,7 +160,7 @@ def test_agent_trained_behind_wrapper_and_curriculum_is_evaluated_on_the_plain_e
     expected, _ = model.predict(norm.normalize_obs(goal_relative(obs)), deterministic=True)
     np.testing.assert_allclose(policy.predict(obs, deterministic=True)[0], 0.4 * expected, rtol=1e-6)
     with pytest.raises(ValueError, match="u_max"):  # an env with less authority than the agent learned with
-        load_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0", u_max=2.0))
+        make_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0", u_max=2.0))
     assert main([*args[:7], str(tmp_path / "bad"), "--env-wrapper", "no.such.Wrapper"]) == 2
     assert main([*args[:7], str(tmp_path / "bad"), "--goal-curriculum", "1:2"]) == 2
     assert not (tmp_path / "bad").exists()

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from training.evaluate import EvalConfig, evaluate, main, parse_key_values
+from training.harness.evaluate import EvalConfig, evaluate, main, parse_key_values
 
 
 def test_reference_succeeds_on_paper_env_episodes() -> None:
@@ -115,10 +115,10 @@ def test_batched_rollout_equals_single_rollouts_for_the_controller() -> None:
 
     seeds = [3, 4, 5]
     envs = [make() for _ in seeds]
-    batch = rollout_batch(envs, ThreePhaseController.from_env(envs[0]), seeds)
+    batch = rollout_batch(envs, ThreePhaseController.from_env(envs[0], robust=False), seeds)
     for seed, traj in zip(seeds, batch, strict=True):
         env = make()
-        single = rollout(env, ThreePhaseController.from_env(env), seed=seed)
+        single = rollout(env, ThreePhaseController.from_env(env, robust=False), seed=seed)
         np.testing.assert_array_equal(traj.states, single.states)
         np.testing.assert_array_equal(traj.u, single.u)
         np.testing.assert_array_equal(traj.goal, single.goal)
@@ -127,7 +127,7 @@ def test_batched_rollout_equals_single_rollouts_for_the_controller() -> None:
 def test_batched_rollout_freezes_envs_that_end_early() -> None:
     import gymnasium as gym
 
-    from training.policies import ConstantPolicy
+    from training.harness.baselines import ConstantPolicy
     from underactuated_env.evaluation import rollout_batch
 
     # full acceleration: the base speed passes 10 rad/s after 1 s (40 steps); a 20-step episode ends first
@@ -147,7 +147,8 @@ def test_results_do_not_depend_on_the_worker_count() -> None:
 
 def test_the_tolerance_ladder_scores_a_known_error_history() -> None:
     """Errors that shrink by 10x at 10, 20 and 30 s (then stay): each rung settles when its decade starts."""
-    from training.evaluate import LADDER, EvalConfig, _record, summarize
+    from training.harness.evaluate import LADDER, EvalConfig, summarize
+    from training.harness.scoring import record_episode
     from underactuated_env.evaluation import Trajectory
 
     times = np.arange(0.0, 60.0 + 1e-9, 0.5)
@@ -157,10 +158,10 @@ def test_the_tolerance_ladder_scores_a_known_error_history() -> None:
     n = len(times) - 1
     traj = Trajectory(times, states, np.zeros(2), np.zeros(n), np.zeros(n), np.zeros(n), False, True, False)
     cfg = EvalConfig(policy="zero", horizon=60.0, hold=10.0)
-    record = _record(cfg, 0, 0, traj)
+    record = record_episode(cfg, 0, 0, traj)
     assert record.settling_time_at == {"0.1": 10.0, "0.05": 20.0, "0.01": 20.0, "0.001": 30.0}
     assert record.closest_approach == pytest.approx(7e-4)
-    late = _record(EvalConfig(policy="zero", horizon=60.0, hold=35.0), 0, 0, traj)  # 0.001 settles too late
+    late = record_episode(EvalConfig(policy="zero", horizon=60.0, hold=35.0), 0, 0, traj)  # 0.001 settles too late
     assert late.settling_time_at["0.001"] is None and late.settling_time_at["0.1"] == 10.0
     summary = summarize([record, late])
     assert list(summary["success_rate_at"]) == list(LADDER)
@@ -173,15 +174,17 @@ class _Reached(Exception):
 
 
 def _documented_evaluate_commands() -> list[str]:
-    """Every ``python -m training.evaluate ...`` in the README, the docs and the training modules' docstrings,
+    """Every ``python -m training.harness.evaluate ...`` in the README, the docs and the training modules' docstrings,
     its continuation lines joined; templates with placeholders (``{a,b}``, ``...``) left out."""
     root = Path(__file__).resolve().parents[1]
-    files = [root / "README.md", *sorted((root / "docs").glob("*.md")), *sorted((root / "training").glob("*.py"))]
+    files = [root / "README.md", *sorted((root / "docs").glob("*.md")), *sorted((root / "training").rglob("*.py"))]
     found = []
     for path in files:
         text = re.sub(r'"\s*\n\s*"', "", path.read_text())  # Python's implicit concatenation
         text = re.sub(r"\s*\\+\n\s*", " ", text).replace("\n", " ")  # continuations; prose wraps commands too
-        for match in re.finditer(r"python -m training\.evaluate (--policy [^`\"#]*?)(?=`|\"|#|  | python -m|$)", text):
+        for match in re.finditer(
+            r"python -m training\.harness\.evaluate (--policy [^`\"#]*?)(?=`|\"|#|  | python -m|$)", text
+        ):
             if "{" not in match.group(1) and "..." not in match.group(1):
                 found.append(match.group(1).strip())
     return found
@@ -190,7 +193,7 @@ def _documented_evaluate_commands() -> list[str]:
 def test_every_documented_evaluate_command_parses_and_passes_the_checks(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    import training.evaluate as module
+    import training.harness.evaluate as module
 
     def reached(*args: object, **kwargs: object) -> None:
         raise _Reached

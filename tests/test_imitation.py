@@ -1,4 +1,4 @@
-"""Demonstrations (training.collect), behaviour cloning and DAgger (training.imitation)."""
+"""Demonstrations (training.imitation.collect), behaviour cloning and DAgger (training.imitation.bc)."""
 
 from __future__ import annotations
 
@@ -10,8 +10,9 @@ import pytest
 import yaml
 
 import underactuated_env
-from training import collect, imitation
-from training.policies import load_policy
+from training.harness.registry import make_policy
+from training.imitation import bc as imitation
+from training.imitation import collect
 from underactuated_env.task import state_to_obs
 
 pytest.importorskip("minari")
@@ -125,7 +126,7 @@ def test_cloned_model_is_an_sb3_model_the_harness_loads(reference_demos: tuple, 
     _, path, _ = reference_demos
     assert imitation.main(["--dataset", str(path), "--out", str(tmp_path / "bc"), "--epochs", "1", "--net", "16"]) == 0
     env = gym.make("Underactuated2R-v0")
-    policy = load_policy(f"ppo:{tmp_path / 'bc' / 'model.zip'}", env)  # read through its config's wrapper
+    policy = make_policy(f"ppo:{tmp_path / 'bc' / 'model.zip'}", env)  # read through its config's wrapper
     from stable_baselines3 import PPO
 
     raw = PPO.load(tmp_path / "bc" / "model.zip", device="cpu")
@@ -142,7 +143,7 @@ def test_stateless_expert_answers_from_the_observation_alone() -> None:
     first = label(obs)
     assert first.shape == (5, 1) and first.dtype == np.float32
     # each row is what a fresh controller does first from that state ...
-    fresh = [load_policy("reference", env).predict(o, episode_start=np.ones(1, dtype=bool))[0] for o in obs]
+    fresh = [make_policy("reference", env).predict(o, episode_start=np.ones(1, dtype=bool))[0] for o in obs]
     np.testing.assert_array_equal(first, np.array(fresh, dtype=np.float32).reshape(5, 1))
     # ... whatever was asked before and in whatever order (no plan survives a call)
     np.testing.assert_array_equal(label(obs[::-1])[::-1], first)
@@ -167,7 +168,7 @@ def test_dagger_from_the_command_line(reference_demos: tuple, tmp_path: Path) ->
 def test_fine_tuning_starts_from_the_cloned_policy(reference_demos: tuple, tmp_path: Path) -> None:
     from stable_baselines3 import PPO
 
-    from training import train
+    from training.rl import train
 
     _, path, _ = reference_demos
     bc = tmp_path / "bc" / "model.zip"

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from training.intervals import iqm, iqm_interval, wilson
+from training.harness.intervals import iqm, iqm_interval, wilson
 
 
 def test_wilson_matches_its_closed_form() -> None:

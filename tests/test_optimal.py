@@ -167,20 +167,20 @@ def test_controller_rejects_bad_input_and_keeps_its_plans(solver: MinTimeSolver)
     ctrl = OptimalController.from_env(env, solver=solver)
     obs = env.reset(seed=1)[0]
     ctrl.predict(obs)
-    before = (list(ctrl.plans), ctrl._tracks[0].cursor)  # type: ignore[union-attr]
+    before = (list(ctrl.plans), ctrl._tracks[0].cursor)
     bads = [np.zeros(9), np.full(10, np.nan), np.array(["a"] * 10), np.r_[1, 0, 1, 0, 50.0, 0, 1, 0, 1, 0]]
     for bad in bads:
         with pytest.raises(ValueError, match="observation"):
             ctrl.predict(bad)
     with pytest.raises(ValueError, match="episode_start"):
         ctrl.predict(obs, episode_start=np.array([True, False]))
-    assert (ctrl.plans, ctrl._tracks[0].cursor) == before  # type: ignore[union-attr]
+    assert (ctrl.plans, ctrl._tracks[0].cursor) == before
     with pytest.raises(ValueError, match="another arm"):
         OptimalController(1.0, DT, U_MAX, V_MAX, solver=solver)
 
 
 def test_min_time_command_and_settle_over_t_star(tmp_path: Path) -> None:
-    from training import evaluate, min_time
+    from training.harness import evaluate, min_time
 
     out = tmp_path / "t_star.json"
     kwargs = ["max_velocity=10.0"]
@@ -204,7 +204,7 @@ def test_core_imports_do_not_need_casadi() -> None:
     import sys
 
     code = (
-        "import sys, controllers, training.policies, training.leaderboard, underactuated_env\n"
+        "import sys, controllers, training.harness.registry, training.harness.leaderboard, underactuated_env\n"
         "assert 'casadi' not in sys.modules, 'casadi imported eagerly'\n"
         "from controllers import OptimalController\n"
         "assert 'casadi' in sys.modules and OptimalController.__name__ == 'OptimalController'\n"
@@ -213,7 +213,7 @@ def test_core_imports_do_not_need_casadi() -> None:
 
 
 def test_min_time_summary_states_the_multi_start_spread() -> None:
-    from training.min_time import summarize
+    from training.harness.min_time import summarize
 
     def record(optima: list[float], seconds: float) -> dict[str, object]:
         best = min(optima)

@@ -91,12 +91,14 @@ def test_noise_settings_follow_the_declared_levels() -> None:
 
 
 def test_from_env_reads_the_declared_noise_and_explicit_settings_win() -> None:
-    quiet = ThreePhaseController.from_env(gym.make("Underactuated2R-v0"))
+    quiet = ThreePhaseController.from_env(gym.make("Underactuated2R-v0"), robust=False)
     assert quiet.config == ControllerConfig()  # nominal: the exact end game, unchanged
-    noisy = ThreePhaseController.from_env(gym.make("Underactuated2R-v0", actuator_noise=0.3))
+    noisy = ThreePhaseController.from_env(gym.make("Underactuated2R-v0", actuator_noise=0.3), robust=False)
     assert noisy.config.practical_band == pytest.approx(0.02)
     assert noisy.config.align_tolerance == pytest.approx(0.03)
-    chosen = ThreePhaseController.from_env(gym.make("Underactuated2R-v0", actuator_noise=0.3), practical_band=0.005)
+    chosen = ThreePhaseController.from_env(
+        gym.make("Underactuated2R-v0", actuator_noise=0.3), practical_band=0.005, robust=False
+    )
     assert chosen.config.practical_band == 0.005
 
 

@@ -11,8 +11,8 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 import underactuated_env  # noqa: F401
-from training.policies import load_policy
-from training.train import main
+from training.harness.registry import make_policy
+from training.rl.train import main
 from underactuated_env.wrappers import (
     CyclePrimitive,
     goal_relative,
@@ -92,7 +92,7 @@ def test_a_primitive_agent_acts_through_the_harness_as_it_did_in_training(tmp_pa
     assert main([*args, "--hyperparams", "n_steps=64", "batch_size=64", "n_epochs=1"]) == 0
     model = PPO.load(out / "model.zip", device="cpu")
     assert model.action_space.shape == (3,) and model.observation_space.shape == (9,)
-    policy = load_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
+    policy = make_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
     wrapped = CyclePrimitive(gym.make("Underactuated2R-v0"))
     norm = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: wrapped]))
     plain = gym.make("Underactuated2R-v0")

@@ -1,4 +1,4 @@
-"""training.reproducibility: a second seed set against the first's Wilson intervals."""
+"""training.harness.reproducibility: a second seed set against the first's Wilson intervals."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from training.intervals import wilson
-from training.reproducibility import compare, main
+from training.harness.intervals import wilson
+from training.harness.reproducibility import compare, main
 
 
 def _write(folder: Path, suite: str, policy: str, seed: int, n: int, successes: dict[str, int]) -> None:

@@ -1,4 +1,4 @@
-"""Residual RL (training.residual): the expert plus a correction, its vector env, its training and loading."""
+"""Residual RL (training.rl.residual): the expert plus a correction, its vector env, its training and loading."""
 
 from __future__ import annotations
 
@@ -11,9 +11,10 @@ import pytest
 import yaml
 
 import underactuated_env  # noqa: F401
-from training.evaluate import EvalConfig, evaluate
-from training.policies import load_policy
-from training.residual import (
+from training.harness.evaluate import EvalConfig, evaluate
+from training.harness.registry import make_policy
+from training.harness.robustness import CATEGORIES
+from training.rl.residual import (
     RESIDUAL_OBS_DIM,
     ResidualPolicy,
     ResidualVecEnv,
@@ -21,8 +22,7 @@ from training.residual import (
     residual_features,
     robustness_mix,
 )
-from training.robustness import CATEGORIES
-from training.train import main
+from training.rl.train import main
 from underactuated_env.wrappers import goal_relative
 
 
@@ -53,14 +53,14 @@ def _actions(policy: Any, seed: int, steps: int) -> np.ndarray:
 
 def test_zero_correction_is_the_expert_and_a_correction_is_scaled_and_clipped() -> None:
     env = gym.make("Underactuated2R-v0")
-    expert_alone = _actions(load_policy("reference", env), seed=11, steps=300)
-    zero = ResidualPolicy(load_policy("reference", env), Constant(0.0), scale=0.1, max_velocity=10.0)
+    expert_alone = _actions(make_policy("reference", env), seed=11, steps=300)
+    zero = ResidualPolicy(make_policy("reference", env), Constant(0.0), scale=0.1, max_velocity=10.0)
     np.testing.assert_array_equal(_actions(zero, seed=11, steps=300), expert_alone)
     # a saturated correction of +5 counts as +1: 0.25 above the expert's action, clipped to [-1, 1]
     agent = Constant(5.0)
-    pushed = ResidualPolicy(load_policy("reference", env), agent, scale=0.25, max_velocity=10.0)
+    pushed = ResidualPolicy(make_policy("reference", env), agent, scale=0.25, max_velocity=10.0)
     obs, _ = env.reset(seed=11)
-    expert_action, _ = load_policy("reference", env).predict(obs, episode_start=np.ones(1, dtype=bool))
+    expert_action, _ = make_policy("reference", env).predict(obs, episode_start=np.ones(1, dtype=bool))
     action, _ = pushed.predict(obs, episode_start=np.ones(1, dtype=bool))
     assert action.shape == np.asarray(expert_action).shape
     assert action[0] == pytest.approx(min(1.0, float(expert_action[0]) + 0.25), abs=1e-6)
@@ -133,12 +133,12 @@ def test_residual_training_run_loads_as_the_expert_plus_the_agent(tmp_path: Path
     assert config["residual"] == {"expert": "reference", "scale": 0.1, "penalty": 1.0}
     assert config["normalize"] is False
     env = gym.make("Underactuated2R-v0")
-    policy = load_policy(f"ppo:{out / 'model.zip'}", env)
+    policy = make_policy(f"ppo:{out / 'model.zip'}", env)
     assert isinstance(policy, ResidualPolicy)
     agent = PPO.load(out / "model.zip", device="cpu")
     obs, _ = env.reset(seed=4)
     start = np.ones(1, dtype=bool)
-    expert_action, _ = load_policy("reference", env).predict(obs, episode_start=start)
+    expert_action, _ = make_policy("reference", env).predict(obs, episode_start=start)
     correction, _ = agent.predict(residual_features(obs, expert_action, 10.0), deterministic=True)
     action, _ = policy.predict(obs, episode_start=start, deterministic=True)
     expected = np.clip(expert_action + 0.1 * np.clip(correction.reshape(1), -1, 1), -1, 1)
@@ -150,7 +150,7 @@ def test_residual_training_run_loads_as_the_expert_plus_the_agent(tmp_path: Path
 def test_an_untrained_residual_agent_corrects_nothing() -> None:
     from stable_baselines3 import PPO, SAC
 
-    from training.residual import start_as_expert
+    from training.rl.residual import start_as_expert
 
     obs = np.stack([gym.make("Underactuated2R-v0").reset(seed=s)[0] for s in range(4)])
     features = residual_features(obs, np.full((4, 1), 0.3), 10.0)
@@ -173,8 +173,8 @@ def test_residual_refuses_a_wrapper(tmp_path: Path, capsys) -> None:  # type: ig
 
 
 def test_bias_probe_scores_like_the_harness_and_refuses_bad_input(capsys) -> None:  # type: ignore[no-untyped-def]
-    from training.residual import bias_probe
-    from training.residual import main as probe_main
+    from training.rl.residual import bias_probe
+    from training.rl.residual import main as probe_main
 
     rates = bias_probe("reference", [0.0, 0.5], episodes=2, seed=10010, horizon=60.0)
     summary, _ = evaluate(EvalConfig(policy="reference", episodes=2, seed=10010, horizon=60.0, hold=10.0))

@@ -10,7 +10,7 @@ import gymnasium as gym
 import pytest
 
 import underactuated_env  # noqa: F401
-from training.robustness import CATEGORIES, main, score
+from training.harness.robustness import CATEGORIES, main, score
 
 
 def test_every_category_level_builds_a_disturbed_env() -> None:

@@ -9,7 +9,7 @@ from stable_baselines3.common.env_checker import check_env  # noqa: F401  (SB3 i
 from stable_baselines3.common.vec_env import DummyVecEnv
 
 import underactuated_env  # noqa: F401
-from training.vec_env import NativeVecEnv
+from training.rl.vec_env import NativeVecEnv
 
 
 def test_matches_dummy_vec_env_of_single_envs_through_resets() -> None:

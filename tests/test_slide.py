@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -47,9 +48,9 @@ def test_goal_1_6e_4_from_the_line_settles_through_the_slide_and_not_without_it(
     entry-speed floor through the strip and never stops; with it, it holds on the goal."""
     goal = [0.4412784917493622, -1.570639028828344]
 
-    def run(**config: float) -> tuple[float | None, ThreePhaseController]:
+    def run(**config: Any) -> tuple[float | None, ThreePhaseController]:
         env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=8000)
-        ctrl = ThreePhaseController.from_env(env, **config)
+        ctrl = ThreePhaseController.from_env(env, **config, robust=False)
         traj = rollout(env, ctrl, seed=7000, options={"goal": goal})
         return settling_time(traj.times, goal_errors(traj.states, traj.goal)), ctrl
 

@@ -61,7 +61,7 @@ def test_reference_never_reaches_the_velocity_limit_on_strong_arms(kwargs: dict[
     """Episodes that ended on the velocity limit before the limit was planned for (alignment at K = 5, a
     30 rad/s^2 input): the speeds stay below 0.8 max_velocity and the arm settles."""
     env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=8000, **kwargs)
-    ctrl = ThreePhaseController.from_env(env)
+    ctrl = ThreePhaseController.from_env(env, robust=False)
     traj = rollout(env, ctrl, seed=seed)
     assert not traj.velocity_limit_exceeded
     assert float(np.max(np.abs(traj.states[:, 2:]))) <= ctrl.config.speed_margin * ctrl.max_velocity
@@ -77,9 +77,9 @@ def test_weak_coupling_stalls_end_in_a_patient_coast_not_a_livelock() -> None:
     has not settled at 200 s (nor at 600 s). The undershoot boost and the entry floor, the defaults that
     came later, are off here so that the patient coast alone is tested; with them it settles too."""
 
-    def run(**config: float) -> tuple[np.ndarray, np.ndarray, ThreePhaseController]:
+    def run(**config: Any) -> tuple[np.ndarray, np.ndarray, ThreePhaseController]:
         env = gym.make("Underactuated2R-v0", terminate_on_success=False, max_episode_steps=8000, K=0.1)
-        ctrl = ThreePhaseController.from_env(env, **config)
+        ctrl = ThreePhaseController.from_env(env, **config, robust=False)
         traj = rollout(env, ctrl, seed=7004)
         errors = np.abs(goal_errors(traj.states, traj.goal))
         return errors, traj.times, ctrl

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from training import stress
+from training.harness import stress
 
 
 @pytest.mark.parametrize("band", [(1e-4, 1e-3), (1e-3, 1e-2)])

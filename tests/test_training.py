@@ -13,10 +13,10 @@ from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 import underactuated_env
-from training.algorithms import algorithm_class, saved_algorithm
-from training.evaluate import EvalConfig, evaluate
-from training.policies import load_policy
-from training.train import ALGOS, load_defaults, main
+from training.harness.evaluate import EvalConfig, evaluate
+from training.harness.registry import make_policy
+from training.rl.algorithms import algorithm_class, saved_algorithm
+from training.rl.train import ALGOS, load_defaults, main
 
 
 @pytest.mark.parametrize("algo", ALGOS)
@@ -51,7 +51,7 @@ def test_tiny_training_run_writes_everything_and_reloads(algo: str, tmp_path: Pa
     assert (out / "vecnormalize.pkl").is_file() == bool(config["normalize"])
     # round trip: the harness's loader gives what SB3's own load (and the saved normalization) gives
     env = gym.make("Underactuated2R-v0")
-    policy = load_policy(f"{algo}:{out / 'model.zip'}", env)
+    policy = make_policy(f"{algo}:{out / 'model.zip'}", env)
     obs = np.stack([env.reset(seed=s)[0] for s in range(5)])
     model = algorithm_class(algo).load(out / "model.zip", device="cpu")
     x: Any = obs
@@ -93,12 +93,12 @@ def test_her_on_the_goal_variant(tmp_path: Path) -> None:
     assert config["hyperparams"]["replay_buffer_class"] == "HerReplayBuffer"
     trained = SAC.load(out / "model.zip", env=env, device="cpu")  # HER needs the env to load
     assert trained.replay_buffer_class is HerReplayBuffer  # what was trained, not only what was written
-    policy = load_policy(f"sac:{out / 'model.zip'}", env)
+    policy = make_policy(f"sac:{out / 'model.zip'}", env)
     obs, _ = env.reset(seed=0)
     action, _ = policy.predict(obs, deterministic=True)
     assert env.action_space.contains(np.asarray(action, dtype=np.float32))
     with pytest.raises(ValueError, match=r"does not fit this env|observations of shape"):
-        load_policy(f"sac:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
+        make_policy(f"sac:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
 
 
 def test_goal_variant_reward_and_episodes() -> None:
@@ -118,7 +118,8 @@ def test_goal_variant_reward_and_episodes() -> None:
 def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
     """Configurations with at least three seeds are on the leaderboard, on the env each was trained on;
     single runs and two-seed configurations are not (and are listed as such)."""
-    from training.leaderboard import SUITES, committed_agents, single_runs, suite_policies
+    from training.harness.leaderboard import committed_agents, single_runs, suite_policies
+    from training.harness.suites import SUITES
 
     def run(folder: Path, env_id: str | None) -> None:
         folder.mkdir(parents=True)
@@ -155,8 +156,9 @@ def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
 def test_leaderboard_writes_one_json_per_suite_and_policy_and_one_tidy_csv(tmp_path: Path) -> None:
     import csv
 
-    from training.leaderboard import COLUMNS, SUITES
-    from training.leaderboard import main as leaderboard
+    from training.harness.leaderboard import main as leaderboard
+    from training.harness.leaderboard_report import COLUMNS
+    from training.harness.suites import SUITES
 
     out = tmp_path / "board"
     (tmp_path / "no-agents").mkdir()  # an empty agents folder: baselines only
@@ -200,7 +202,9 @@ def test_training_asks_sb3_for_the_steps_it_really_takes(tmp_path: Path) -> None
 
 
 def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_path: Path) -> None:
-    from training.leaderboard import SUITES, committed_agents, grouped_rows, policy_name, seed_groups
+    from training.harness.leaderboard import committed_agents, policy_name
+    from training.harness.leaderboard_report import grouped_rows, seed_groups
+    from training.harness.suites import SUITES
 
     out = tmp_path / "agents" / "ppo" / "tiny"
     args = ["--algo", "ppo", "--total-timesteps", "64", "--n-envs", "1", "--out", str(out), "--no-progress-bar"]
@@ -217,15 +221,18 @@ def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_p
     # interval over seeds spans the runs' range; one column per tolerance, coarsest first
     rates = [(1.0, 0.9, 0.4, 0.2), (1.0, 0.5, 0.4, 0.4), (0.7, 0.7, 0.7, 0.9)]
     summaries = [{"success_rate_at": dict(zip(("0.1", "0.05", "0.01", "0.001"), r, strict=True))} for r in rates]
-    stored: list[Any] = [(SUITES[0], f"ppo-tiny-seed-{k}", {}, s) for k, s in enumerate(summaries)]
+    stored: list[Any] = [
+        (SUITES[0], f"ppo-tiny-seed-{k}", {"policy": f"ppo:{out}/seed-{k}/model.zip"}, s)
+        for k, s in enumerate(summaries)
+    ]
     (row,) = grouped_rows(stored)
-    assert row.startswith(f"| {SUITES[0].name} | `ppo-tiny` | 3 | ")
+    assert row.startswith(f"| {SUITES[0].name} | `ppo-tiny` | end-to-end | 3 | ")
     assert row.endswith("| 90% [70%, 100%] | 70% [50%, 90%] | 50% [40%, 70%] | 50% [20%, 90%] |")
     assert main([*args, "--seeds", "1", "1"]) == 2  # repeated seeds are refused
 
 
 def tiny_native_run(out: Path, wrapper: str, steps: int, seed: int, n_envs: int) -> int:
-    """``training.train`` of a tiny PPO on the native vector env behind ``underactuated_env.wrappers.<wrapper>``."""
+    """``training.rl.train`` of a tiny PPO on the native vector env behind ``underactuated_env.wrappers.<wrapper>``."""
     args = ["--algo", "ppo", "--total-timesteps", str(steps), "--seed", str(seed), "--n-envs", str(n_envs)]
     args += ["--vec-env", "native", "--out", str(out), "--eval-freq", str(steps // 2), "--eval-episodes", "1"]
     args += ["--no-progress-bar", "--env-wrapper", f"underactuated_env.wrappers.{wrapper}"]
@@ -248,12 +255,12 @@ def test_native_vector_env_training_shows_the_wrapper_and_reloads(tmp_path: Path
     obs = np.stack([env.reset(seed=s)[0] for s in range(4)])
     x = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: GoalRelativeObservation(env)]))
     expected, _ = model.predict(x.normalize_obs(goal_relative(obs)), deterministic=True)
-    actions, _ = load_policy(f"ppo:{out / 'model.zip'}", env).predict(obs, deterministic=True)
+    actions, _ = make_policy(f"ppo:{out / 'model.zip'}", env).predict(obs, deterministic=True)
     np.testing.assert_allclose(actions, expected, rtol=0, atol=1e-6)
 
 
 def test_native_training_env_transforms_every_observation_and_monitors_episodes() -> None:
-    from training.vec_env import NativeVecEnv, native_training_env
+    from training.rl.vec_env import NativeVecEnv, native_training_env
     from underactuated_env.wrappers import GoalRelativeObservation, goal_relative
 
     kwargs = {"max_episode_steps": 3, "init_velocity_range": 0.1}
@@ -291,7 +298,7 @@ def test_clock_wrapper_counts_time_the_same_on_single_and_native_envs() -> None:
     terminations, time limits and SB3's resets (a sub-env ends at 3 steps, its next episode starts at 0)."""
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from training.vec_env import native_training_env
+    from training.rl.vec_env import native_training_env
     from underactuated_env.wrappers import CLOCK_PERIOD, GoalRelativeClockObservation
 
     env = GoalRelativeClockObservation(gym.make("Underactuated2R-v0"))
@@ -334,7 +341,7 @@ def test_a_clocked_agent_acts_through_the_harness_with_the_time_it_trained_with(
     assert tiny_native_run(out, "GoalRelativeClockObservation", steps=512, seed=2, n_envs=8) == 0
     model = PPO.load(out / "model.zip", device="cpu")
     assert model.observation_space.shape == (11,)
-    policy = load_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
+    policy = make_policy(f"ppo:{out / 'model.zip'}", gym.make("Underactuated2R-v0"))
     plain = gym.make("Underactuated2R-v0")
     wrapped = GoalRelativeClockObservation(gym.make("Underactuated2R-v0"))
     norm = VecNormalize.load(str(out / "vecnormalize.pkl"), DummyVecEnv([lambda: wrapped]))

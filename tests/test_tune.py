@@ -1,4 +1,4 @@
-"""training.tune: worker processes share one study on a journal file; a failing trial is recorded, not lost."""
+"""training.rl.tune: worker processes share one study on a journal file; a failing trial is recorded, not lost."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ TINY += ["--n-envs", "1", "--hyperparams", "n_steps=64", "batch_size=32", "--stu
 
 
 def _trials(journal: Path) -> list[Any]:
-    from training.tune import storage_for
+    from training.rl.tune import storage_for
 
     return optuna.load_study(study_name="s", storage=storage_for(str(journal))).get_trials(deepcopy=False)
 
@@ -25,7 +25,7 @@ def _trials(journal: Path) -> list[Any]:
 @pytest.mark.slow
 def test_worker_processes_join_one_study_on_a_journal_file(tmp_path: Path) -> None:
     journal = tmp_path / "study.log"
-    cmd = [sys.executable, "-m", "training.tune", *TINY, "--storage", str(journal)]
+    cmd = [sys.executable, "-m", "training.rl.tune", *TINY, "--storage", str(journal)]
     workers = [subprocess.Popen([*cmd, "--n-trials", "4", "--seed", str(s)]) for s in (0, 1)]
     assert [w.wait(timeout=300) for w in workers] == [0, 0]
     trials = _trials(journal)
@@ -44,7 +44,7 @@ def test_worker_processes_join_one_study_on_a_journal_file(tmp_path: Path) -> No
 
 
 def test_a_trial_that_raises_is_recorded_as_failed_and_the_study_goes_on(tmp_path: Path, monkeypatch: Any) -> None:
-    from training import tune
+    from training.rl import tune
 
     calls = []
     real_train = tune.train
@@ -73,7 +73,7 @@ def test_a_trial_that_raises_is_recorded_as_failed_and_the_study_goes_on(tmp_pat
 def test_bad_storage_counts_and_outputs_are_refused(
     flags: list[str], match: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from training.tune import main
+    from training.rl.tune import main
 
     argv = [*TINY, *(f.format(tmp=tmp_path) for f in flags)]
     if "--n-trials" not in argv:

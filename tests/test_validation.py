@@ -11,7 +11,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from training.evaluate import parse_key_values
+from training.common.cli import parse_key_values
 from underactuated_env import Underactuated2REnv
 from underactuated_env.vector import Underactuated2RVectorEnv
 
@@ -142,7 +142,7 @@ def test_controller_refuses_bad_arguments_and_observations_promptly() -> None:
             ThreePhaseController(**{"K": 0.5, "dt": 0.025, "u_max": 10.0, **kwargs})  # type: ignore[arg-type]
     env = Underactuated2REnv()
     obs, _ = env.reset(seed=0)
-    ctrl = ThreePhaseController.from_env(env)
+    ctrl = ThreePhaseController.from_env(env, robust=False)
     fast = obs.copy()
     fast[4] = 1e6  # a velocity no env observation can hold (the env clips to max_velocity)
     start = time.perf_counter()
@@ -186,7 +186,7 @@ def test_controller_refuses_bad_episode_starts(flags: object) -> None:
 def test_evaluate_refuses_bad_flags_in_one_line_and_writes_nothing(
     flags: list[str], tmp_path: Any, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from training.evaluate import main
+    from training.harness.evaluate import main
 
     out = tmp_path / "eval.json"
     argv = ["--policy", "zero", "--episodes", "1", "--horizon", "12", "--hold", "1", "--out", str(out), *flags]
@@ -206,7 +206,7 @@ def test_evaluate_workers_end_with_their_parent(tmp_path: Any) -> None:
 
     out = tmp_path / "eval.json"
     argv = ["--policy", "reference", "--episodes", "200", "--horizon", "200", "--workers", "2", "--out", str(out)]
-    parent = subprocess.Popen([sys.executable, "-m", "training.evaluate", *argv], stderr=subprocess.DEVNULL)
+    parent = subprocess.Popen([sys.executable, "-m", "training.harness.evaluate", *argv], stderr=subprocess.DEVNULL)
 
     def children() -> list[int]:
         tasks = Path(f"/proc/{parent.pid}/task")
@@ -234,27 +234,28 @@ def test_evaluate_workers_end_with_their_parent(tmp_path: Any) -> None:
 def test_a_model_is_refused_under_another_algorithm_and_without_its_statistics(tmp_path: Any) -> None:
     import shutil
 
-    from training.policies import load_policy, saved_algorithm
+    from training.harness.registry import make_policy
+    from training.rl.algorithms import saved_algorithm
 
     env = gym.make("Underactuated2R-v0")
     ppo, td3 = "agents/ppo/curriculum/model.zip", "agents/td3/curriculum/model.zip"
     assert saved_algorithm(Path(ppo)) == "ppo" and saved_algorithm(Path(td3)) == "td3"
     with pytest.raises(ValueError, match="is a PPO model"):
-        load_policy(f"a2c:{ppo}", env)
+        make_policy(f"a2c:{ppo}", env)
     with pytest.raises(ValueError, match="is a TD3 model"):
-        load_policy(f"ddpg:{td3}", env)
+        make_policy(f"ddpg:{td3}", env)
     run = tmp_path / "run"
     shutil.copytree("agents/ppo/random-goals", run)  # a normalized run (config.yaml: normalize: true)
-    load_policy(f"ppo:{run / 'model.zip'}", env)
+    make_policy(f"ppo:{run / 'model.zip'}", env)
     (run / "vecnormalize.pkl").unlink()
     with pytest.raises(ValueError, match=r"vecnormalize\.pkl is missing"):
-        load_policy(f"ppo:{run / 'model.zip'}", env)
+        make_policy(f"ppo:{run / 'model.zip'}", env)
 
 
 def test_robustness_refuses_bad_flags_and_two_policies_sharing_an_output(
     tmp_path: Any, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from training.robustness import main as robustness
+    from training.harness.robustness import main as robustness
 
     base = [
         "--episodes",

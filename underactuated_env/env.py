@@ -124,7 +124,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     ## Disturbances
 
     All off by default, all drawn from `self.np_random` (so `reset(seed=...)` reproduces
-    them), for robustness studies (`python -m training.robustness`). A policy is told the
+    them), for robustness studies (`python -m training.harness.robustness`). A policy is told the
     nominal model only: `env.K` and the observation never reveal `plant_K`; success and
     reward use the true state. Per episode, after the start and goal: the plant's K, then
     the impulse times and signs. Per step: the actuator noise, then the measurement noise.

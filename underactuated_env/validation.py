@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -11,7 +11,6 @@ from numpy.typing import NDArray
 from underactuated_env import integrator
 
 if TYPE_CHECKING:
-    from underactuated_env.disturbances import Disturbances
     from underactuated_env.task import Task
 
 MAX_SUBSTEPS = 10_000
@@ -23,6 +22,7 @@ MIN_DT = 1e-6
 __all__ = [
     "MAX_SUBSTEPS",
     "MIN_DT",
+    "StepDisturbances",
     "action_array",
     "boolean",
     "check_seed",
@@ -104,27 +104,76 @@ def finite_vector(name: str, value: Any, length: int) -> NDArray[np.float64]:
     return arr.copy()
 
 
-def check_step_bounds(K: float, dt: float, u_max: float, max_velocity: float, d: Disturbances, task: Task) -> None:
+class StepDisturbances(Protocol):
+    """What :func:`check_step_bounds` reads of the declared disturbances (:class:`underactuated_env.disturbances.
+    Disturbances` has it all)."""
+
+    @property
+    def impulse_count(self) -> int: ...
+    @property
+    def impulse_magnitude(self) -> float:
+        """[rad/s]"""
+
+    @property
+    def actuator_noise(self) -> float:
+        """[rad/s^2]"""
+
+    @property
+    def plant_K_range(self) -> tuple[float, float] | None: ...
+    @property
+    def elbow_friction(self) -> float:
+        """[1/s]"""
+
+
+def check_step_bounds(K: float, dt: float, u_max: float, max_velocity: float, d: StepDisturbances, task: Task) -> None:
     """Refuse settings whose step could not be computed promptly or whose reward could overflow.
 
     The fastest state a step starts from is at the velocity bound; from there one period needs
-    :func:`integrator.substeps_for` substeps (more with friction), at most :data:`MAX_SUBSTEPS`.
+    :func:`integrator.substeps_for` substeps (more with friction), at most :data:`MAX_SUBSTEPS`. The error names
+    the argument that asks for too many: the arm's (``K``, ``dt``, ``u_max``, ``max_velocity``) if the plain arm
+    already does, else the disturbance arguments that do (each alone, or together).
     """
     if dt < MIN_DT:
         raise ValueError(f"dt must be at least {MIN_DT:g} s, got {dt!r}")
-    # the fastest a step can start from: the bound, one period of input, and every impulse at once
-    speed = max_velocity + u_max * dt + d.impulse_count * d.impulse_magnitude
-    u_abs = u_max + 10.0 * d.actuator_noise  # the noise's far tail
-    K_max = max(K, d.plant_K_range[1] if d.plant_K_range else K)
-    n = max(
-        dt * float(integrator.phase_rate(speed, u_abs, K_max)) / integrator.PHASE_STEP, d.elbow_friction * dt / 0.125
-    )
+
+    def substeps(impulses: bool, noise: bool, K_range: bool, friction: bool) -> float:
+        # the fastest a step can start from: the bound, one period of input, and every impulse at once
+        speed = max_velocity + u_max * dt + (d.impulse_count * d.impulse_magnitude if impulses else 0.0)
+        u_abs = u_max + (10.0 * d.actuator_noise if noise else 0.0)  # the noise's far tail
+        K_max = max(K, d.plant_K_range[1]) if K_range and d.plant_K_range else K
+        with np.errstate(over="ignore", invalid="ignore"):
+            phase = dt * float(integrator.phase_rate(speed, u_abs, K_max)) / integrator.PHASE_STEP
+        return max(phase, d.elbow_friction * dt / 0.125 if friction else 0.0)
+
+    n = substeps(True, True, True, True)
     if not n <= MAX_SUBSTEPS:
+        if not substeps(False, False, False, False) <= MAX_SUBSTEPS:
+            raise ValueError(
+                f"K={K}, dt={dt}, u_max={u_max}, max_velocity={max_velocity} would need "
+                f"{substeps(False, False, False, False):.3g} integrator substeps per step, more than {MAX_SUBSTEPS}: "
+                "choose a smaller dt, u_max, max_velocity or K"
+            )
+        named = {
+            f"impulse_magnitude={d.impulse_magnitude!r} (with impulse_count={d.impulse_count})": (
+                True,
+                False,
+                False,
+                False,
+            ),
+            f"actuator_noise={d.actuator_noise!r}": (False, True, False, False),
+            f"plant_K_range={list(d.plant_K_range) if d.plant_K_range else None!r}": (False, False, True, False),
+            f"elbow_friction={d.elbow_friction!r}": (False, False, False, True),
+        }
+        alone = [name for name, flags in named.items() if not substeps(*flags) <= MAX_SUBSTEPS]
+        culprits = alone or [
+            name for name, flags in named.items() if substeps(*flags) > substeps(False, False, False, False)
+        ]
         raise ValueError(
-            f"K={K}, dt={dt}, u_max={u_max}, max_velocity={max_velocity} (and the disturbances) would need "
-            f"{n:.3g} integrator substeps per step, more than {MAX_SUBSTEPS}: choose a smaller dt, u_max, "
-            "max_velocity or K"
+            f"{' and '.join(culprits)} would need {n:.3g} integrator substeps per step on this arm "
+            f"(K={K}, dt={dt}, u_max={u_max}, max_velocity={max_velocity}), more than {MAX_SUBSTEPS}: choose a smaller "
+            + ("value" if len(culprits) == 1 else "value of one of them")
         )
+    speed = max_velocity + u_max * dt + d.impulse_count * d.impulse_magnitude
     worst = (
         task.angle_weight * 2.0 * math.pi**2
         + task.velocity_weight * 2.0 * speed**2

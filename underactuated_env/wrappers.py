@@ -112,7 +112,7 @@ class GoalRelativeClockObservation(GoalRelativeObservation):
     holds it there. Periodic time-varying feedback is the classical way around that obstruction.
 
     The clock is not a function of the observation: :meth:`transform` takes the steps since each
-    reset, which the vector envs (``training.vec_env``) and the harness's policy loader
+    reset, which the vector envs (``training.rl.vec_env``) and the harness's policy loader
     (``training.policies``) count themselves.
     """
 

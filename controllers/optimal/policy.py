@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 from controllers.observations import checked_arm, observation_rows
 from controllers.optimal.min_time import Maneuver, MinTimeConfig, MinTimeSolver
 from controllers.optimal.tracking import linearize, tvlqr
+from controllers.robust import declared_layers
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.task import obs_to_state
 
@@ -131,14 +132,32 @@ class OptimalController:
 
     @classmethod
     def from_env(
-        cls, env: gym.Env[Any, Any], config: OptimalConfig | None = None, solver: MinTimeSolver | None = None
-    ) -> OptimalController:
-        """Build from an ``Underactuated2R`` env's ``K``, ``dt``, ``u_max`` and ``max_velocity``."""
+        cls,
+        env: gym.Env[Any, Any],
+        config: OptimalConfig | None = None,
+        solver: MinTimeSolver | None = None,
+        *,
+        robust: bool = True,
+    ) -> Any:
+        """The controller for an ``Underactuated2R`` env's ``K``, ``dt``, ``u_max`` and ``max_velocity``, behind
+        the layers for what the env declares (:func:`controllers.robust.declared_layers`: K identified on a
+        declared range, delays predicted, noise filtered; friction is not identified). ``robust=False``
+        returns the bare :class:`OptimalController`. One planner per K is built and shared by the envs."""
         base: Any = env.unwrapped
         for name in ("K", "dt", "u_max", "max_velocity"):
             if not hasattr(base, name):
                 raise ValueError(f"env has no attribute {name!r}; expected an Underactuated2R env")
-        return cls(base.K, base.dt, base.u_max, base.max_velocity, config, solver)
+        nominal = cls(base.K, base.dt, base.u_max, base.max_velocity, config, solver)
+        if not robust:
+            return nominal
+        solvers = {nominal.K: nominal.solver}
+
+        def build(K: float, friction: float) -> OptimalController:  # friction: never identified here
+            if K not in solvers:
+                solvers[K] = cls(K, nominal.dt, nominal.u_max, nominal.max_velocity, nominal.config).solver
+            return cls(K, nominal.dt, nominal.u_max, nominal.max_velocity, nominal.config, solver=solvers[K])
+
+        return declared_layers(build, env)
 
     def reset(self) -> None:
         """Forget every plan (start of new episodes)."""

@@ -34,7 +34,7 @@ costs), :mod:`.planners`, the phases (:mod:`.transition`, :mod:`.contraction`,
 :mod:`.steering`) and :mod:`.policy` (SB3's ``predict``, single and batched).
 """
 
-from controllers.three_phase.config import ControllerConfig
+from controllers.three_phase.config import PAPER_CONFIG, ControllerConfig
 from controllers.three_phase.policy import PhaseRecord, ThreePhaseController
 
-__all__ = ["ControllerConfig", "PhaseRecord", "ThreePhaseController"]
+__all__ = ["PAPER_CONFIG", "ControllerConfig", "PhaseRecord", "ThreePhaseController"]

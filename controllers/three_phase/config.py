@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass
 from typing import Literal
 
-__all__ = ["ControllerConfig"]
+__all__ = ["PAPER_CONFIG", "ControllerConfig"]
 
 
 @dataclass(frozen=True)
@@ -174,3 +174,19 @@ class ControllerConfig:
             raise ValueError(f"ControllerConfig.planner must be 'nilpotent' or 'model', got {self.planner!r}")
         if self.alignment not in ("bang_bang", "paper"):
             raise ValueError(f"ControllerConfig.alignment must be 'bang_bang' or 'paper', got {self.alignment!r}")
+
+
+PAPER_CONFIG = ControllerConfig(
+    planner="nilpotent",
+    T2_min=1.0,
+    T2_max=1.0,
+    use_four_segment=False,
+    shape_speed=False,
+    alignment="paper",
+    undershoot_boost=1.0,
+    entry_floor=False,
+    patient_after=None,
+    slide_depth=0.0,
+)
+"""The paper's design: eqs. (7) and (9) in closed form with a constant T2 = 1 s (and none of the later
+rules that change how an approach is retried or a goal next to a singular line is reached)."""

@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from controllers.observations import checked_arm, checked_observation, episode_starts, observation_limit
+from controllers.robust import declared_layers
 from controllers.three_phase.config import ControllerConfig
 from controllers.three_phase.steering import Steering
 from controllers.three_phase.transition import EpisodeMemory
@@ -179,8 +180,18 @@ class ThreePhaseController:
         """The planning (phases, planner, cycle model); the rest of this class is the policy interface."""
 
     @classmethod
-    def from_env(cls, env: gym.Env[Any, Any], **config: Any) -> ThreePhaseController:
-        """Build from an env's ``K``, ``dt`` and ``u_max`` (read from ``env.unwrapped``)."""
+    def from_env(
+        cls, env: gym.Env[Any, Any], *, robust: bool = True, identify_friction: bool = True, **config: Any
+    ) -> Any:
+        """The controller for an env's arm (``K``, ``dt``, ``u_max``, ``max_velocity`` of ``env.unwrapped``),
+        behind the layers for what the env declares (:func:`controllers.robust.declared_layers`).
+
+        ``config`` sets :class:`ControllerConfig` fields (over the settings for the declared noise levels,
+        :func:`noise_settings`). With ``robust`` (the default) the controller is identified and rebuilt on
+        a declared K range, the elbow's friction is identified (``identify_friction``; not under declared
+        noise), delays are predicted and noise filtered: the policy the harness evaluates as ``reference``.
+        ``robust=False`` returns the bare law, a :class:`ThreePhaseController`.
+        """
         base: Any = env.unwrapped
         for name in ("K", "dt", "u_max"):
             if not hasattr(base, name):
@@ -189,7 +200,14 @@ class ThreePhaseController:
         declared = getattr(base, "disturbances", None)
         if declared is not None:
             config = {**noise_settings(declared.actuator_noise, declared.observation_noise, base.dt), **config}
-        return cls(base.K, base.dt, base.u_max, ControllerConfig(**config), max_velocity=vmax)
+        bare = cls(base.K, base.dt, base.u_max, ControllerConfig(**config), max_velocity=vmax)
+        if not robust:
+            return bare
+
+        def build(K: float, friction: float) -> ThreePhaseController:
+            return cls(K, bare.dt, bare.u_max, bare.config, max_velocity=vmax, friction=friction)
+
+        return declared_layers(build, env, identify_friction=identify_friction)
 
     def with_config(self, **changes: Any) -> ThreePhaseController:
         """A new controller with some config fields changed."""

@@ -22,5 +22,5 @@ dagger_sizes: []
 normalize: false
 env_wrapper: underactuated_env.wrappers.GoalRelativeObservation
 transitions: 145032
-command: python -m training.imitation --dataset /tmp/datasets/underactuated2r/reference-v0
+command: python -m training.imitation.bc --dataset /tmp/datasets/underactuated2r/reference-v0
   --out /tmp/apg/bc-ref --seed 0 --epochs 10 --net 128 128

@@ -24,6 +24,6 @@ eval_episodes: 5
 checkpoint_freq: 100000
 vec_env: dummy
 torch_threads: 1
-command: python -m training.train --algo ppo --env-id Underactuated2R-v0 --total-timesteps
+command: python -m training.rl.train --algo ppo --env-id Underactuated2R-v0 --total-timesteps
   1500000 --seed 0 --n-envs 8 --out agents/ppo/random-goals --eval-freq 150000
   --eval-episodes 5 --no-progress-bar

@@ -35,7 +35,7 @@ eval_episodes: 10
 checkpoint_freq: 250000
 vec_env: dummy
 torch_threads: 1
-command: python -m training.train --algo td3 --env-id Underactuated2R-v0 --total-timesteps
+command: python -m training.rl.train --algo td3 --env-id Underactuated2R-v0 --total-timesteps
   3000000 --seed 0 --n-envs 4 --out /work/runs/td3_cur --env-wrapper underactuated_env.wrappers.GoalRelativeObservation
   --goal-curriculum success:0.05:3.2:0.15 --env-kwargs angle_tolerance=0.05 velocity_tolerance=0.05
   terminate_on_success=false success_bonus=1.0 max_episode_steps=1200 u_max=4.0 --hyperparams

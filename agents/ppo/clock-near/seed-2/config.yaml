@@ -38,7 +38,7 @@ init_from: null
 disturbance_mix: null
 start_curriculum: null
 torch_threads: 1
-command: python -m training.train --algo ppo --vec-env native --n-envs 256 --total-timesteps
+command: python -m training.rl.train --algo ppo --vec-env native --n-envs 256 --total-timesteps
   6000000 --seed 2 --out /tmp/clk/clock/seed-2 --env-wrapper underactuated_env.wrappers.GoalRelativeClockObservation
   --env-kwargs goal_range=0.3 init_velocity_range=0.0 angle_tolerance=0.05 velocity_tolerance=0.05
   terminate_on_success=false success_bonus=1.0 max_episode_steps=400 velocity_limit_penalty=10

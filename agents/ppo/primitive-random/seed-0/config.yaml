@@ -36,7 +36,7 @@ init_from: null
 disturbance_mix: null
 start_curriculum: null
 torch_threads: 1
-command: python -m training.train --algo ppo --vec-env dummy --n-envs 16 --total-timesteps
+command: python -m training.rl.train --algo ppo --vec-env dummy --n-envs 16 --total-timesteps
   1200000 --seed 0 --out /tmp/prim/random-s0 --env-wrapper underactuated_env.wrappers.CyclePrimitive
   --env-kwargs angle_tolerance=0.05 velocity_tolerance=0.05 terminate_on_success=false
   success_bonus=1.0 max_episode_steps=1600 velocity_limit_penalty=10 --hyperparams

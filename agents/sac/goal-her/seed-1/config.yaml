@@ -30,5 +30,5 @@ eval_episodes: 3
 checkpoint_freq: 100000
 vec_env: dummy
 torch_threads: 1
-command: python -m training.train --algo sac --env-id Underactuated2RGoal-v0 --total-timesteps
+command: python -m training.rl.train --algo sac --env-id Underactuated2RGoal-v0 --total-timesteps
   40000 --seeds 1 --out agents/sac/goal-her --eval-freq 20000 --eval-episodes 3 --no-progress-bar

@@ -25,6 +25,6 @@ eval_episodes: 3
 checkpoint_freq: 100000
 vec_env: dummy
 torch_threads: 1
-command: python -m training.train --algo td3 --env-id Underactuated2R-v0 --total-timesteps
+command: python -m training.rl.train --algo td3 --env-id Underactuated2R-v0 --total-timesteps
   40000 --seeds 1 2 --out agents/td3/random-goals --eval-freq 20000 --eval-episodes
   3 --no-progress-bar

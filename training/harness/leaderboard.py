@@ -1,0 +1,184 @@
+"""The leaderboard: every policy on the same seeded episodes of every suite.
+
+    python -m training.harness.leaderboard [--episodes 50] [--seed 1000] [--out results/leaderboard] \\
+        [--policies optimal ...]
+
+Runs the reference controller (improved and paper designs), the minimum-time controller
+(``optimal``, when CasADi is installed), the trivial baselines and every committed agent
+configuration trained with at least :data:`MIN_SEEDS` seeds (``agents/<algo>/<run>/seed-<k>/model.zip``;
+a single run, ``agents/<algo>/<run>/model.zip``, can still be evaluated but is not on the
+leaderboard) through ``training.harness.evaluate`` on the suites of :data:`SUITES`
+(random goals, the paper's goal, near goals) and writes into ``--out``:
+``<suite>/<policy>.json`` (the evaluation: config, summary, one record per episode), one tidy
+``leaderboard.csv`` (a row per suite and policy) and ``leaderboard.md`` (the same table). A policy
+is named by its baseline name or ``<algo>-<run>``; an agent is evaluated on the env it was trained on.
+Success = all four errors below 1e-3 (rad, rad/s) from the settling
+time to the end of a 200 s episode, settled at least 10 s before the end; the "coarse"
+column applies the same test at 0.05 (from the same rollouts). ``--policies`` runs only the
+named policies (baseline names, ``<algo>-<run>`` names or specs); the table then shows every stored
+evaluation in ``--out`` made with the same episodes, seed and horizon, so adding one policy does
+not rerun the others.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shlex
+import sys
+from pathlib import Path
+
+from training.common import cli
+from training.harness.evaluate import EvalConfig, evaluate, write_json
+from training.harness.leaderboard_report import MIN_SEEDS, write_report
+from training.harness.suites import BASELINES, SUITES, Suite
+
+__all__ = ["MIN_SEEDS", "SUITES", "Suite", "committed_agents", "main", "policy_name", "single_runs", "suite_policies"]
+
+ARM_AGENTS = ("cycleclone",)
+"""Learned policies trained for the default arm rather than on one env (``<algo>/<run>/seed-<k>/model.pt``,
+loaded as ``<algo>:PATH``): they run on every suite, as the model-based baselines do."""
+GOAL_ENV_ID = "Underactuated2RGoal-v0"
+
+
+def _runs(root: Path) -> list[tuple[str, str, Path]]:
+    """``(algo, env_id, model path)`` of every ``<algo>/<run>/model.zip`` and ``<algo>/<run>/seed-<k>/model.zip``,
+    and of every seed of an :data:`ARM_AGENTS` run (``model.pt``, env id ``Underactuated2R-v0``).
+
+    The algorithm is the top folder's name; the env id comes from the run's ``config.yaml``
+    (``training.rl.train`` writes it), else from the run folder's name.
+    """
+    import yaml
+
+    found = [
+        (algo, "Underactuated2R-v0", path) for algo in ARM_AGENTS for path in root.glob(f"{algo}/*/seed-*/model.pt")
+    ]
+    for path in [*root.glob("*/*/model.zip"), *root.glob("*/*/seed-*/model.zip")]:
+        config = path.with_name("config.yaml")
+        run = path.parent.parent if path.parent.name.startswith("seed-") else path.parent
+        env_id = run.name
+        if config.is_file():
+            env_id = str((yaml.safe_load(config.read_text()) or {}).get("env_id", env_id))
+        found.append((run.parent.name, env_id, path))
+    return sorted(found)
+
+
+def committed_agents(root: Path, min_seeds: int = MIN_SEEDS) -> list[tuple[str, str, Path]]:
+    """``(algo, env_id, model path)`` of every seed of every configuration ``root/<algo>/<run>/`` trained
+    with at least ``min_seeds`` seeds (``seed-<k>/model.zip``): the leaderboard's agents."""
+    seeded = [r for r in _runs(root) if r[2].parent.name.startswith("seed-")]
+    count: dict[Path, int] = {}
+    for _, _, path in seeded:
+        count[path.parent.parent] = count.get(path.parent.parent, 0) + 1
+    return [r for r in seeded if count[r[2].parent.parent] >= min_seeds]
+
+
+def single_runs(root: Path, min_seeds: int = MIN_SEEDS) -> list[Path]:
+    """Run folders under ``root`` with a model but fewer than ``min_seeds`` seeds (not on the leaderboard)."""
+    on_board = {path.parent.parent for _, _, path in committed_agents(root, min_seeds)}
+    runs = {path.parent.parent if path.parent.name.startswith("seed-") else path.parent for _, _, path in _runs(root)}
+    return sorted(runs - on_board)
+
+
+def suite_policies(suite: Suite, agents: Path) -> list[tuple[str, str]]:
+    """``(spec, env_id)`` to run on a suite: the baselines, and every agent trained on its env id.
+
+    Agents trained on the goal variant run on it with the suite's kwargs (same episodes as
+    ``Underactuated2R-v0``), so they join the suites of that env id.
+    """
+    out = [(spec, suite.env_id) for spec in BASELINES if spec != "optimal" or _has_casadi()]
+    for algo, env_id, path in committed_agents(agents):
+        if env_id == suite.env_id or algo in ARM_AGENTS:
+            out.append((f"{algo}:{path}", suite.env_id if algo in ARM_AGENTS else env_id))
+        elif env_id == GOAL_ENV_ID and suite.env_id == "Underactuated2R-v0":
+            out.append((f"{algo}:{path}", GOAL_ENV_ID))
+    return out
+
+
+def _has_casadi() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("casadi") is not None
+
+
+def policy_name(spec: str) -> str:
+    """``reference`` -> ``reference``; ``ppo:agents/ppo/curriculum/model.zip`` -> ``ppo-curriculum``;
+    one seed of a multi-seed run, ``ppo:agents/ppo/curriculum/seed-1/model.zip`` -> ``ppo-curriculum-seed-1``."""
+    algo, sep, path = spec.partition(":")
+    if not sep:
+        return spec
+    folder = Path(path).parent
+    if folder.name.startswith("seed-"):
+        return f"{algo}-{folder.parent.name}-{folder.name}"
+    return f"{algo}-{folder.name}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m training.harness.leaderboard",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.harness.leaderboard --episodes 50 --seed 1000 --policies reference zero",
+    )
+    parser.add_argument("--episodes", type=int, default=50, help="episodes per suite (seeds seed .. seed + N - 1)")
+    parser.add_argument("--seed", type=int, default=1000, help="seed of the first episode")
+    parser.add_argument("--horizon", type=float, default=200.0, help="episode length [s]")
+    parser.add_argument(
+        "--agents",
+        type=Path,
+        default=None,
+        help="folder of agents/<algo>/<run>/model.zip (default: agents, if it exists)",
+    )
+    parser.add_argument("--out", type=Path, default=Path("results/leaderboard"), help="output folder")
+    parser.add_argument("--workers", type=int, default=2, help="processes per evaluation")
+    parser.add_argument(
+        "--policies", nargs="+", default=None, help="run only these (names or specs); the table keeps the others"
+    )
+    parser.add_argument(
+        "--no-run", action="store_true", help="evaluate nothing: rebuild the table from the stored evaluations"
+    )
+    args = parser.parse_args(argv)
+    try:
+        cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
+        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        cli.seed("--seed", args.seed, span=args.episodes)
+        if not (math.isfinite(args.horizon) and args.horizon > 10.0):
+            raise ValueError(f"--horizon must be a finite number of seconds > 10 (the hold), got {args.horizon}")
+        if args.agents is not None:  # given: it must exist (the default may be absent, e.g. outside the repo)
+            cli.existing_folder("--agents", args.agents)
+        args.agents = Path("agents") if args.agents is None else args.agents
+        cli.writable_folder("--out", args.out)
+    except ValueError as err:
+        parser.error(str(err))
+    runs = [(suite, spec, env_id) for suite in SUITES for spec, env_id in suite_policies(suite, args.agents)]
+    if args.policies is not None:
+        wanted = set(args.policies)
+        runs = [r for r in runs if r[1] in wanted or policy_name(r[1]) in wanted]
+        unknown = wanted - {r[1] for r in runs} - {policy_name(r[1]) for r in runs}
+        if unknown:
+            parser.error(f"--policies: no baseline or committed agent named {sorted(unknown)}")
+    try:  # e.g. ppo:a/model.zip and ppo:./a/model.zip would both write <suite>/a.json
+        cli.distinct_outputs([args.out / suite.slug / f"{policy_name(spec)}.json" for suite, spec, _ in runs])
+    except ValueError as err:
+        parser.error(str(err))
+    for suite, spec, env_id in [] if args.no_run else runs:
+        cfg = EvalConfig(
+            policy=spec,
+            env_id=env_id,
+            episodes=args.episodes,
+            seed=args.seed,
+            horizon=args.horizon,
+            env_kwargs=dict(suite.env_kwargs),
+        )
+        summary, records = evaluate(cfg, workers=args.workers)
+        write_json(args.out / suite.slug / f"{policy_name(spec)}.json", cfg, summary, records)
+        print(f"{suite.name}: {policy_name(spec)} {summary['success_rate']:.0%}", flush=True)
+    command = shlex.join(["python", "-m", "training.harness.leaderboard", *(sys.argv[1:] if argv is None else argv)])
+    off_board = single_runs(args.agents) if args.agents.is_dir() else []
+    write_report(args.out, args.episodes, args.seed, args.horizon, command, off_board)
+    print(f"wrote {args.out / 'leaderboard.md'} and {args.out / 'leaderboard.csv'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

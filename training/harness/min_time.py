@@ -1,0 +1,186 @@
+"""The minimum time ``T*`` of every seeded episode of a suite: the benchmark's physical yardstick.
+
+    python -m training.harness.min_time --env-id Underactuated2R-v0 --episodes 200 --seed 0 \\
+        --out results/min_time/Underactuated2R-v0.json [--workers 2]
+
+Episode ``i`` is the start and goal that ``env.reset(seed=seed + i)`` draws (the harness's
+episodes). For each, :class:`controllers.optimal.MinTimeSolver` (the ``[optimal]`` extra) returns
+the shortest free-time optimum over its multi-start (``T*``), the length of the maneuver on the
+env's grid, the replayed landing error and every local optimum found. A local solver gives an
+**upper bound** on the true minimum; the spread of the local optima says how much the start
+matters. ``training.harness.evaluate --t-star FILE`` reports ``settle / T*`` against this file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+import underactuated_env
+from training.common import cli
+from training.common.cli import parse_key_values
+from training.common.workers import worker_pool
+from underactuated_env.io import atomic_write_text
+
+__all__ = ["main", "min_times", "summarize"]
+
+
+def _solve_episodes(
+    env_id: str, env_kwargs: dict[str, Any], seeds: Sequence[int], starts: dict[str, Any]
+) -> list[dict[str, Any]]:
+    from controllers.optimal import MinTimeConfig, MinTimeSolver
+
+    env = gym.make(env_id, **env_kwargs)
+    solver = MinTimeSolver.from_env(env, MinTimeConfig(**starts))
+    out = []
+    for seed in seeds:
+        env.reset(seed=seed)
+        base: Any = env.unwrapped
+        state, goal = base.state.copy(), base.goal.copy()
+        t0 = time.perf_counter()
+        try:
+            m = solver.solve(state, goal)
+        except RuntimeError as err:
+            out.append({"seed": seed, "t_star": None, "error": str(err), "seconds": time.perf_counter() - t0})
+            continue
+        optima = np.array(m.local_optima)
+        out.append(
+            {
+                "seed": seed,
+                "start": state.tolist(),
+                "goal": goal.tolist(),
+                "t_star": m.T_free,
+                "t_grid": m.T,
+                "landing_error": m.landing_error,
+                "goal_turns": np.round((m.goal_angles - goal) / (2 * np.pi)).astype(int).tolist(),
+                "local_optima": optima.tolist(),
+                "starts_within_1pct": int(np.sum(optima <= 1.01 * m.T_free)),
+                "seconds": time.perf_counter() - t0,
+            }
+        )
+    env.close()
+    return out
+
+
+def min_times(
+    env_id: str,
+    episodes: int,
+    seed: int,
+    env_kwargs: dict[str, Any] | None = None,
+    workers: int = 1,
+    starts: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """The per-episode records and a summary (median, p90 of ``T*`` and of the solve time).
+
+    ``starts`` overrides :class:`controllers.optimal.MinTimeConfig` fields (``durations``, ``profiles``).
+    """
+    kwargs, starts = env_kwargs or {}, starts or {}
+    seeds = [seed + i for i in range(episodes)]
+    if workers <= 1:
+        records = _solve_episodes(env_id, kwargs, seeds, starts)
+    else:
+        chunks = [seeds[w::workers] for w in range(workers)]
+        with worker_pool(workers) as pool:
+            parts = list(pool.map(_solve_episodes, [env_id] * workers, [kwargs] * workers, chunks, [starts] * workers))
+        records = sorted((r for part in parts for r in part), key=lambda r: r["seed"])
+    config = {"env_id": env_id, "episodes": episodes, "seed": seed, "env_kwargs": kwargs, "starts": starts}
+    return {"config": config, "summary": summarize(records), "episodes": records}
+
+
+def summarize(records: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """Medians and 90th percentiles of ``T*`` [s] and of the solve time [s], and the multi-start spread:
+    the fraction of converged starts that land within 1% of the best, and the median local optimum
+    over the best (1.0 if every start finds the same optimum)."""
+    solved = [r for r in records if r["t_star"] is not None]
+    t = np.array([r["t_star"] for r in solved])
+    secs = np.array([r["seconds"] for r in records])
+
+    def stat(values: Any, q: float) -> float | None:
+        return float(np.percentile(values, q)) if len(values) else None
+
+    within = [r["starts_within_1pct"] / len(r["local_optima"]) for r in solved]
+    spread = [float(np.median(r["local_optima"])) / r["t_star"] for r in solved]
+    return {
+        "episodes": len(records),
+        "solved": len(solved),
+        "t_star_median": stat(t, 50),
+        "t_star_p90": stat(t, 90),
+        "t_star_min": float(t.min()) if len(t) else None,
+        "t_star_max": float(t.max()) if len(t) else None,
+        "landing_error_max": max((r["landing_error"] for r in solved), default=None),
+        "starts_within_1pct_fraction_median": stat(within, 50),
+        "median_optimum_over_best_median": stat(spread, 50),
+        "median_optimum_over_best_p90": stat(spread, 90),
+        "seconds_per_episode_median": stat(secs, 50),
+        "seconds_per_episode_p90": stat(secs, 90),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m training.harness.min_time",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="example:\n  python -m training.harness.min_time --env-id Underactuated2R-v0"
+        " --episodes 5 --seed 0 --out runs/t_star_5.json",
+    )
+    parser.add_argument("--env-id", default="Underactuated2R-v0", help="the suite whose episodes to solve")
+    parser.add_argument("--episodes", type=int, default=200, help="episodes (seeds seed .. seed + episodes - 1)")
+    parser.add_argument("--seed", type=int, default=0, help="episode i resets with seed + i")
+    parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's arguments")
+    parser.add_argument("--workers", type=int, default=1, help="processes")
+    parser.add_argument("--out", type=Path, required=True, help="results file (.json)")
+    parser.add_argument("--durations", type=float, nargs="+", default=None, help="initial-guess durations [s]")
+    parser.add_argument(
+        "--profiles", nargs="+", default=None, help="initial-guess input shapes: sinJ or bangJ, negated as neg-sinJ"
+    )
+    args = parser.parse_args(argv)
+    try:
+        cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
+        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        cli.seed("--seed", args.seed, span=args.episodes)
+        if args.env_id not in underactuated_env.ENV_IDS:
+            raise ValueError(f"--env-id must be one of {', '.join(underactuated_env.ENV_IDS)}, got {args.env_id!r}")
+        cli.writable_file("--out", args.out, (".json",))
+        kwargs = parse_key_values(args.env_kwargs)
+        gym.make(args.env_id, **kwargs).close()  # the arguments, checked before any solve
+        try:
+            import controllers.optimal  # noqa: F401
+        except ImportError as err:
+            raise ValueError(f"T* needs CasADi: pip install 'underactuated-env[optimal]' ({err})") from None
+        starts: dict[str, Any] = {}
+        if args.durations is not None:
+            from controllers.optimal import MinTimeConfig
+
+            T_max = MinTimeConfig().T_max
+            if not all(math.isfinite(d) and 0 < d <= T_max for d in args.durations):
+                raise ValueError(f"--durations must be finite numbers in (0, {T_max:g}] s, got {args.durations}")
+            starts["durations"] = tuple(args.durations)
+        if args.profiles is not None:
+            from controllers.optimal.min_time import check_profile
+
+            for name in args.profiles:
+                check_profile(name)
+            starts["profiles"] = tuple(args.profiles)
+        t0 = time.perf_counter()
+        result = min_times(args.env_id, args.episodes, args.seed, kwargs, args.workers, starts)
+    except (ValueError, TypeError, gym.error.Error) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    atomic_write_text(args.out, json.dumps(result, indent=1) + "\n")
+    print(json.dumps(result["summary"], indent=1))
+    print(f"{args.episodes} episodes in {time.perf_counter() - t0:.0f} s; wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
