@@ -15,17 +15,14 @@ markdown_extensions:
   - toc:
       permalink: true
 nav:
-  - Overview: index.md
+  - Getting started: index.md
   - Environment: environment.md
-  - Reference controller: reference-controller.md
-  - Minimum-time steering: optimal-control.md
+  - Controllers: controllers.md
+  - Benchmark: benchmark.md
+  - Training: training.md
   - Performance: performance.md
-  - RL baselines: rl-baselines.md
-  - Reverse curriculum: reverse-curriculum.md
-  - Time-varying feedback: time-varying-feedback.md
-  - Learned planners: learned-planners.md
-  - Cycle clone: cycle-clone.md
-  - Robustness: robustness.md
-  - Evaluation harness: evaluation.md
+  - Research log: research-log.md
 exclude_docs: |
   hooks.py
+  figures.py
+  README.template.md

@@ -42,7 +42,11 @@ def test_runs_are_stored_per_policy_and_tables_merge_them(tmp_path: Path) -> Non
     assert (tmp_path / "impulse.png").stat().st_size > 0 and (tmp_path / "action_delay.png").stat().st_size > 0
     results = json.loads((tmp_path / "results.json").read_text())
     assert set(results["scores"]) == {"reference", "zero"}
-    assert 0.0 <= results["scores"]["reference"]["impulse"] <= 1.0
+    for spec in ("reference", "zero"):  # the score is the mean coarse success over the category's levels
+        levels = results["categories"]["impulse"][spec]
+        assert results["scores"][spec]["impulse"] == pytest.approx(
+            sum(level["success_rate_coarse"] for level in levels) / len(levels)
+        )
     assert results["scores"]["zero"]["impulse"] == 0.0
     # a run with other episodes is kept apart: it does not mix into the table of these
     assert main(["--policies", "random", *common[:-4], "--out", str(tmp_path), "--workers", "1", "--seed", "7"]) == 0

@@ -72,9 +72,14 @@ def test_reward_weights_that_overflow_are_refused() -> None:
         Underactuated2REnv(velocity_limit_penalty=1e308, success_bonus=1e308)
 
 
-def test_documented_extreme_arms_are_accepted() -> None:
+def test_documented_extreme_arms_are_accepted_and_step_from_the_velocity_bound() -> None:
     for kwargs in ({"K": 10.0, "u_max": 30.0}, {"dt": 0.1}, {"K": 0.1, "u_max": 2.0}, {"elbow_friction": 0.1}):
-        Underactuated2REnv(**kwargs)  # type: ignore[arg-type]
+        env = Underactuated2REnv(**kwargs)  # type: ignore[arg-type]
+        vmax = env.max_velocity
+        env.reset(seed=0, options={"state": [0.0, 1.0, vmax, -vmax]})
+        obs, reward, *_ = env.step(np.array([1.0], dtype=np.float32))
+        assert np.all(np.isfinite(obs)) and np.isfinite(reward), kwargs
+        assert env.observation_space.contains(obs), kwargs
 
 
 def test_a_refused_single_env_reset_leaves_the_generator_alone() -> None:
