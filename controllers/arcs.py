@@ -14,7 +14,8 @@ that weight polish the landing to ``tolerance``. It is a local method: it finds 
 upper bounds on the minimum time, not certified optima (:mod:`controllers.optimal.min_time`, on
 CasADi/IPOPT, is the reference solver: about 10 s a maneuver against about 0.1 s here, in batches).
 Which local solution is kept depends on the random starts: two seeds agree on the first input of
-the maneuver from 62.5% of 200 states of the expert's episodes (``python -m training.label_consistency``).
+the maneuver from only part of the states of the expert's episodes (measured by ``training.label_consistency``,
+now on the research log).
 
 :func:`polish` re-fits given maneuvers, in continuous time or as the env applies them
 (:func:`sampled_inputs`: each period's input is the maneuver's average over it, integrated by the

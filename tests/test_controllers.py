@@ -301,7 +301,8 @@ def test_goals_within_0_035_rad_of_singular_lines_settle_and_stay(seed: int) -> 
     states, goal, _ = run_episode(seed, 200.0)
     assert min(abs(goal[1] - k * math.pi / 2) for k in range(-2, 3)) < 0.035
     t = settle(states, goal)
-    assert t is not None and t <= 180.0  # the slowest, 100534, settles at 169.5 s
+    # results/eval/reference_random.json and reference_random_1000.json: these six settle at 30-121 s
+    assert t is not None and t <= 180.0
 
 
 @pytest.mark.slow

@@ -18,7 +18,7 @@ from training.harness.leaderboard import committed_agents
 AGENTS = Path(__file__).resolve().parents[1] / "agents"
 
 
-def plugin_loader(argument: str, env: gym.Env, seed: int | None = None) -> ConstantPolicy:  # type: ignore[type-arg]
+def plugin_loader(argument: str, env: gym.Env, seed: int | None = None) -> ConstantPolicy:
     """A plug-in's loader: a constant action read from the spec (``const:0.5``)."""
     return ConstantPolicy(float(argument))
 
@@ -51,7 +51,7 @@ def test_unknown_specs_and_bad_registrations_are_refused_by_name() -> None:
 def test_an_entry_point_that_does_not_import_names_the_policy(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(registry, "_registry", dict(registry.registered()))
     registry.register("ghost", "no_such_module_anywhere:load", "baseline")
-    with pytest.raises(ValueError, match="policy 'ghost'.*cannot be imported"):
+    with pytest.raises(ValueError, match=r"policy 'ghost'.*cannot be imported"):
         registry.make_policy("ghost", gym.make("Underactuated2R-v0"))
 
 
@@ -59,7 +59,7 @@ def test_the_reference_is_what_from_env_returns(monkeypatch: pytest.MonkeyPatch)
     sentinel = object()
     calls = []
 
-    def from_env(env: gym.Env, **kwargs: object) -> object:  # type: ignore[type-arg]
+    def from_env(env: gym.Env, **kwargs: object) -> object:
         calls.append(kwargs)
         return sentinel
 

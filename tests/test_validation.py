@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 import warnings
 from pathlib import Path
@@ -78,7 +79,7 @@ def test_documented_extreme_arms_are_accepted_and_step_from_the_velocity_bound()
         vmax = env.max_velocity
         env.reset(seed=0, options={"state": [0.0, 1.0, vmax, -vmax]})
         obs, reward, *_ = env.step(np.array([1.0], dtype=np.float32))
-        assert np.all(np.isfinite(obs)) and np.isfinite(reward), kwargs
+        assert np.all(np.isfinite(obs)) and math.isfinite(float(reward)), kwargs
         assert env.observation_space.contains(obs), kwargs
 
 

@@ -44,7 +44,7 @@ __all__ = ["OptimalConfig", "OptimalController", "PlanRecord"]
 
 @dataclass(frozen=True)
 class OptimalConfig:
-    """Tuning of :class:`OptimalController` (chosen on seeds 1000-1019; see docs/optimal-control.md)."""
+    """Tuning of :class:`OptimalController` (chosen on seeds 1000-1019; see docs/controllers.md)."""
 
     solver: MinTimeConfig = field(default_factory=lambda: MinTimeConfig(durations=(2.0,)))
     """Multi-start of the first plan of an episode (fewer starts than the T* command uses)."""

@@ -1,34 +1,36 @@
 """Cloning a cycle-based expert segment by segment: a fixed alignment, and a network that names each coast,
-cycle or push.
+cycle or push (``python -m training.cycle_clone``).
 
     python -m training.cycle_clone --out agents/cycleclone/simulated/seed-0 --seed 0 --expert simulated \
         --rounds 12 [--memory] [--brake]
     python -m training.harness.evaluate --policy cycleclone:agents/cycleclone/simulated/seed-0/model.pt --episodes 50 \
-        --seed 7000 --horizon 200 --out results/eval/cycleclone.json
+        --seed 7000 --horizon 200 --out runs/cycleclone.json
 
-Action chunking of the reference (:mod:`training.chunking`) fails because its segments jump with the state.
+Cloning the reference's whole open-loop segments fails because they jump with the state (the research log).
 Its decision points lie on the base's alignment tolerance (1e-6 rad), where the smallest change of the base
 turns a cycle into an alignment. With the base aligned, the paper's design (eqs. 7 and 9 in closed form,
-:data:`controllers.cases.paper_case.PAPER_CONFIG`) plans only two kinds of segment, and the reference's model
+:data:`controllers.three_phase.PAPER_CONFIG`) plans only two kinds of segment, and the reference's model
 planner without four-segment cycles and speed shaping only three (:func:`expert_config`):
 
 * a **coast**: ``u = 0`` for ``n`` steps;
 * one **Fig. 2 cycle**: the eight segments ``+ - - + - + + -`` of ``m`` steps each, amplitude ``A``;
 * a **push** of the base (the model planner's only): ``k`` steps of ``+A`` then ``k`` of ``-A``.
 
-So this policy (:class:`CycleClonePolicy`, ``--policy cycleclone:PATH``) splits the work:
+So this policy (:class:`~training.cycle_clone.policy.CycleClonePolicy`, ``--policy cycleclone:PATH``) splits
+the work:
 
 * It aligns the base itself whenever ``|e1|`` or ``|dq1|`` exceeds that tolerance. It uses the fewest-steps
   exact input of the double integrator ``ddq1 = u`` (:func:`controllers.alignment.bang_bang_alignment`): a
-  fixed primitive like the hold of :mod:`training.plan_track`, not learned.
-* Otherwise it asks the network for the segment. The network is an MLP on :func:`training.chunking.features`
-  (17 numbers) and outputs the kind's logits, ``log n``, the length ``m`` or ``k``, ``log A`` and the sign.
+  fixed primitive, not learned.
+* Otherwise it asks the network for the segment. The network is an MLP on
+  :func:`training.cycle_clone.network.features` (17 numbers) and outputs the kind's logits, ``log n``, the
+  length ``m`` or ``k``, ``log A`` and the sign.
 * The segment is built exactly from them, so whatever the network's error, the base ends at rest (where it
   was, after a cycle) and only the elbow's change is off.
 
-No solver, model or expert at run time. The expert (:class:`CycleExpert`) plans from the state with a fresh
-memory and the same alignment, and labels every decision point where the base is aligned. Training is
-DAgger:
+No solver, model or expert at run time. The expert (:class:`~training.cycle_clone.expert.CycleExpert`) plans
+from the state with a fresh memory and the same alignment, and labels every decision point where the base is
+aligned. Training is DAgger:
 
 * the expert flies ``episodes`` episodes;
 * then, for ``rounds`` rounds, the network flies ``round_episodes`` and the expert labels the decision points
@@ -36,7 +38,8 @@ DAgger:
 * the network is fitted again on all labels so far.
 
 The clone can be no better than its expert. A memoryless planner repeats an approach that overshot exactly,
-since its state is the same; with ``--memory`` the policy keeps :class:`GoalCrossings` (a fixed rule that
+since its state is the same; with ``--memory`` the policy keeps
+:class:`~training.cycle_clone.expert.GoalCrossings` (a fixed rule that
 counts them) and the network and the expert see its value.
 """
 

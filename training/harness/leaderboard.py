@@ -25,7 +25,6 @@ from __future__ import annotations
 import argparse
 import math
 import shlex
-import sys
 from pathlib import Path
 
 from training.common import cli
@@ -173,7 +172,12 @@ def main(argv: list[str] | None = None) -> int:
         summary, records = evaluate(cfg, workers=args.workers)
         write_json(args.out / suite.slug / f"{policy_name(spec)}.json", cfg, summary, records)
         print(f"{suite.name}: {policy_name(spec)} {summary['success_rate']:.0%}", flush=True)
-    command = shlex.join(["python", "-m", "training.harness.leaderboard", *(sys.argv[1:] if argv is None else argv)])
+    # the command that makes every stored evaluation of the table again (a --policies or --no-run run makes part)
+    command = shlex.join(
+        ["python", "-m", "training.harness.leaderboard", "--episodes", str(args.episodes), "--seed", str(args.seed)]
+        + ([] if args.horizon == 200.0 else ["--horizon", f"{args.horizon:g}"])
+        + ([] if args.out == Path("results/leaderboard") else ["--out", str(args.out)])
+    )
     off_board = single_runs(args.agents) if args.agents.is_dir() else []
     write_report(args.out, args.episodes, args.seed, args.horizon, command, off_board)
     print(f"wrote {args.out / 'leaderboard.md'} and {args.out / 'leaderboard.csv'}")
