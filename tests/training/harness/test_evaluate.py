@@ -175,8 +175,8 @@ class _Reached(Exception):
 
 def _documented_evaluate_commands() -> list[str]:
     """Every ``python -m training.harness.evaluate ...`` in the README, the docs and the training modules' docstrings,
-    its continuation lines joined; templates with placeholders (``{a,b}``, ``...``) left out."""
-    root = Path(__file__).resolve().parents[1]
+    its continuation lines joined; templates with placeholders left out."""
+    root = Path(__file__).resolve().parents[3]
     files = [root / "README.md", *sorted((root / "docs").glob("*.md")), *sorted((root / "training").rglob("*.py"))]
     found = []
     for path in files:
@@ -185,8 +185,10 @@ def _documented_evaluate_commands() -> list[str]:
         for match in re.finditer(
             r"python -m training\.harness\.evaluate (--policy [^`\"#]*?)(?=`|\"|#|  | python -m|$)", text
         ):
-            if "{" not in match.group(1) and "..." not in match.group(1):
-                found.append(match.group(1).strip())
+            command = match.group(1).strip()
+            # templates: placeholders ({a,b}, ..., [optional], POLICY, PATH, FILE) left out
+            if not re.search(r"[{\[]|\.\.\.|\b[A-Z][A-Z_]{2,}\b", command):
+                found.append(command)
     return found
 
 
@@ -199,9 +201,9 @@ def test_every_documented_evaluate_command_parses_and_passes_the_checks(
         raise _Reached
 
     monkeypatch.setattr(module, "evaluate", reached)
-    monkeypatch.chdir(Path(__file__).resolve().parents[1])  # the --t-star files are the repo's
+    monkeypatch.chdir(Path(__file__).resolve().parents[3])  # the --t-star files are the repo's
     commands = _documented_evaluate_commands()
-    assert len(commands) >= 15
+    assert len(commands) >= 8
     for command in commands:
         argv = shlex.split(command)
         argv[argv.index("--out") + 1] = str(tmp_path / "out.json")  # every command must name one

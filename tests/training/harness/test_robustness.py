@@ -43,7 +43,7 @@ def test_runs_are_stored_per_policy_and_tables_merge_them(tmp_path: Path) -> Non
     results = json.loads((tmp_path / "results.json").read_text())
     assert set(results["scores"]) == {"reference", "zero"}
     for spec in ("reference", "zero"):  # the score is the mean coarse success over the category's levels
-        levels = results["categories"]["impulse"][spec]
+        levels = results["results"]["categories"]["impulse"][spec]
         assert results["scores"][spec]["impulse"] == pytest.approx(
             sum(level["success_rate_coarse"] for level in levels) / len(levels)
         )

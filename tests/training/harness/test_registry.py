@@ -15,7 +15,7 @@ from training.harness import registry
 from training.harness.baselines import ConstantPolicy
 from training.harness.leaderboard import committed_agents
 
-AGENTS = Path(__file__).resolve().parents[1] / "agents"
+AGENTS = Path(__file__).resolve().parents[3] / "agents"
 
 
 def plugin_loader(argument: str, env: gym.Env, seed: int | None = None) -> ConstantPolicy:
