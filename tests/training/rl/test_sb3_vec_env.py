@@ -35,9 +35,19 @@ def test_matches_dummy_vec_env_of_single_envs_through_resets() -> None:
     assert ends >= n
 
 
-def test_ppo_trains_on_it() -> None:
-    model = PPO(
-        "MlpPolicy", NativeVecEnv(num_envs=4, seed=0), n_steps=32, batch_size=64, n_epochs=1, seed=0, device="cpu"
-    )
-    model.learn(total_timesteps=256)
-    assert model.num_timesteps >= 256
+def test_ppo_trains_on_it_and_a_seeded_run_repeats_exactly() -> None:
+    """PPO's updates move the policy, and two runs from the same seed end with the same parameters."""
+
+    def trained() -> list[np.ndarray]:
+        model = PPO(
+            "MlpPolicy", NativeVecEnv(num_envs=4, seed=0), n_steps=32, batch_size=64, n_epochs=1, seed=0, device="cpu"
+        )
+        before = [p.detach().clone().numpy() for p in model.policy.parameters()]
+        model.learn(total_timesteps=256)
+        after = [p.detach().numpy() for p in model.policy.parameters()]
+        assert model.num_timesteps == 256
+        assert any(not np.array_equal(a, b) for a, b in zip(after, before, strict=True))
+        return after
+
+    for a, b in zip(trained(), trained(), strict=True):
+        np.testing.assert_array_equal(a, b)
