@@ -21,6 +21,7 @@ from numpy.typing import NDArray
 from training.harness.registry import make_policy, model_based
 from training.rl.algorithms import ALGORITHMS, algorithm_class, saved_algorithm
 from training.rl.residual import RESIDUAL_OBS_DIM, ResidualPolicy
+from training.rl.zoo import zoo_config, zoo_run
 from underactuated_env.wrappers import load_wrapper, primitive_coefficients, primitive_inputs, primitive_steps
 
 __all__ = [
@@ -31,6 +32,7 @@ __all__ = [
     "PrimitivePolicy",
     "TransformedPolicy",
     "load_sb3",
+    "run_files",
     "run_kind",
     "trained_config",
     "trained_wrapper",
@@ -40,8 +42,23 @@ SB3_ALGOS = tuple(ALGORITHMS)
 """Algorithm names of ``ALGO:PATH`` specs (:data:`training.rl.algorithms.ALGORITHMS`)."""
 
 
+def run_files(algo: str | None, path: Path) -> tuple[Path, dict[str, Any], Path]:
+    """``(model file, training configuration, normalization statistics file)`` of the run at ``path``: a model
+    saved by ``training.rl.train`` (``config.yaml`` and ``vecnormalize.pkl`` beside it), or an rl-baselines3-zoo
+    run, its folder or a model in it (:mod:`training.rl.zoo`; its settings read into the same keys).
+
+    Raises:
+        ValueError: a zoo-shaped run with files missing, or settings the harness cannot apply.
+    """
+    zoo = zoo_run(path)
+    if zoo is not None:
+        return zoo.model, zoo_config(zoo, algo), zoo.stats / "vecnormalize.pkl"
+    return path, trained_config(path), path.with_name("vecnormalize.pkl")
+
+
 def load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
     """Load a stable-baselines3 model, checking file, algorithm and spaces before any rollout."""
+    path, config, stats = run_files(algo, path)
     if not path.is_file():
         if path.is_dir():
             hint = f"; did you mean {path / 'model.zip'}?" if (path / "model.zip").is_file() else ""
@@ -69,7 +86,6 @@ def load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
             raise ValueError(f"model {path} (HER) does not fit this env: {err2}") from err2
     except Exception as err:  # SB3 raises many kinds on a wrong algorithm or a damaged archive
         raise ValueError(f"could not load {path} as a {algo.upper()} model: {err}") from err
-    config = trained_config(path)
     if config.get("residual"):
         return residual_policy(model, config["residual"], path, env)
     wrapper = trained_wrapper(config, path)
@@ -82,10 +98,9 @@ def load_sb3(algo: str, path: Path, env: gym.Env[Any, Any]) -> Any:
         )
     if model.action_space.shape != seen.action_space.shape:
         raise ValueError(f"model {path} acts in {model.action_space}, the env expects {seen.action_space}")
-    stats = path.with_name("vecnormalize.pkl")
     if config.get("normalize") and not stats.is_file():
         raise ValueError(
-            f"{path.with_name('config.yaml')} says the run normalized observations, but {stats} is missing"
+            f"the run of {path} normalized observations (its configuration says so), but {stats} is missing"
         )
     if stats.is_file():
         from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
@@ -277,7 +292,10 @@ class NormalizedPolicy:
 def run_kind(path: str) -> str:
     """``structured`` for a model trained behind a wrapper whose one action is many env steps of a hand-written
     primitive (``config.yaml``'s ``env_wrapper`` with ``acts_per_cycle``), else ``end-to-end``."""
-    name = trained_config(Path(path)).get("env_wrapper")
+    try:
+        name = run_files(None, Path(path))[1].get("env_wrapper")
+    except ValueError:
+        name = None
     wrapper = load_wrapper(str(name)) if name else None
     return "structured" if getattr(wrapper, "acts_per_cycle", False) else "end-to-end"
 
