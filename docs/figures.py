@@ -68,11 +68,17 @@ def _replace(match: re.Match[str]) -> str:
     kind, md_path, json_path, key, fmt = match.groups()
     if kind is not None:
         text = (ROOT / md_path).read_text()
-        return {"table": first_table, "file": str.strip, "tables": tables}[kind](text)
+        inserted = {"table": first_table, "file": str.strip, "tables": tables}[kind](text)
+        return _rebase_links(inserted, Path(md_path).parent.as_posix())
     found = value(json_path, key)
     if found is None:
         return "-"
     return format(found, fmt or "g")
+
+
+def _rebase_links(text: str, folder: str) -> str:
+    """Relative Markdown links of a file in ``folder`` made relative to the repository, as the pages see them."""
+    return re.sub(r"\]\((?![a-z]+://|/|#)([^)]+)\)", lambda m: f"]({folder}/{m.group(1)})", text)
 
 
 def render(text: str) -> str:

@@ -16,6 +16,16 @@ figures = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(figures)
 
 
+def on_files(files: Any, config: Any) -> Any:
+    """The committed figures of ``results/`` join the site, so the pages show them (``![...](results/...)``)."""
+    from mkdocs.structure.files import File
+
+    root = Path(__file__).resolve().parent.parent
+    for path in sorted((root / "results").rglob("*.png")):
+        files.append(File(str(path.relative_to(root)), str(root), config["site_dir"], config["use_directory_urls"]))
+    return files
+
+
 def on_page_markdown(markdown: str, page: Any, **kwargs: Any) -> str:
     markdown = figures.render(markdown)
     if ENV_DOCSTRING not in markdown:

@@ -10,6 +10,7 @@ import json
 from pathlib import Path
 from typing import Any
 
+from training.harness.aggregate import aggregate_report
 from training.harness.intervals import iqm_interval, wilson
 from training.harness.registry import kind_of
 from training.harness.scoring import LADDER
@@ -223,6 +224,9 @@ def write_report(out: Path, episodes: int, seed: int, horizon: float, command: s
             + ", ".join(f"`{p.as_posix()}`" for p in off_board)
             + ".\n"
         )
+    aggregate = aggregate_report(stored, out)
+    if aggregate:
+        table += "\n" + aggregate
     figures = tolerance_figures(stored, out)
     if figures:
         table += (
