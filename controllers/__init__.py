@@ -2,7 +2,9 @@
 
 :class:`ThreePhaseController` is the three-phase steering controller of De Luca, Mattone
 and Oriolo (1996) (alignment, transition, contraction by iterative steering on a
-nilpotent approximation), behind stable-baselines3's ``predict`` interface.
+nilpotent approximation), behind stable-baselines3's ``predict`` interface. Every controller's ``from_env(env)``
+returns it behind the layers for what the env declares (:mod:`controllers.robust`); ``robust=False`` gives the
+bare law.
 :class:`OptimalController` (minimum-time maneuvers tracked by TVLQR) is imported on first use,
 as it needs CasADi (``pip install underactuated-env[optimal]``).
 """
