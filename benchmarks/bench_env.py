@@ -315,7 +315,12 @@ def main() -> None:
     )
 
     if args.out is not None:
-        command = shlex.join(["python", "-m", "benchmarks.bench_env", *sys.argv[1:]])
+        switches = [
+            f"{k}={os.environ[k]}"
+            for k in ("UNDERACTUATED_ENV_NO_KERNELS", "UNDERACTUATED_ENV_THREADS")
+            if k in os.environ
+        ]
+        command = " ".join([*switches, shlex.join(["python", "-m", "benchmarks.bench_env", *sys.argv[1:]])])
         atomic_write_text(args.out, f"Made by `{command}`.\n\n" + "\n".join(lines) + "\n")
 
 
