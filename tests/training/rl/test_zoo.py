@@ -8,7 +8,6 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
-from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -36,29 +35,42 @@ def zoo_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return run
 
 
-def _zoo_actions(run: Path, observations: np.ndarray) -> np.ndarray:
-    """The actions the zoo's own machinery gives: its test env's VecNormalize, then the model."""
-    from rl_zoo3.utils import ALGOS, create_test_env, get_saved_hyperparams
+_ZOO_ACTIONS = """
+import sys
+import numpy as np
+import underactuated_env
+from rl_zoo3.utils import ALGOS, create_test_env, get_saved_hyperparams
 
-    stats = run / ENV_ID
-    hyperparams, stats_path = get_saved_hyperparams(str(stats), norm_reward=False, test_mode=True)
-    venv: Any = create_test_env(ENV_ID, n_envs=1, stats_path=stats_path, seed=0, hyperparams=hyperparams)
-    while not hasattr(venv, "normalize_obs"):
-        venv = venv.venv
-    model = ALGOS["ppo"].load(str(run / f"{ENV_ID}.zip"), device="cpu")
-    actions, _ = model.predict(venv.normalize_obs(observations), deterministic=True)
-    return np.asarray(actions)
+run, env_id, observations, out = sys.argv[1:]
+hyperparams, stats_path = get_saved_hyperparams(f"{run}/{env_id}", norm_reward=False, test_mode=True)
+venv = create_test_env(env_id, n_envs=1, stats_path=stats_path, seed=0, hyperparams=hyperparams)
+while not hasattr(venv, "normalize_obs"):
+    venv = venv.venv
+model = ALGOS["ppo"].load(f"{run}/{env_id}.zip", device="cpu")
+actions, _ = model.predict(venv.normalize_obs(np.load(observations)), deterministic=True)
+np.save(out, actions)
+"""
 
 
-def test_the_harness_gives_the_zoos_actions_from_the_model_or_the_run_folder(zoo_run: Path) -> None:
+def _zoo_actions(run: Path, observations: np.ndarray, tmp_path: Path) -> np.ndarray:
+    """The actions the zoo's own machinery gives: its test env's VecNormalize, then the model. In a subprocess:
+    importing rl_zoo3 replaces gymnasium's TimeLimit for the whole process (``rl_zoo3.gym_patches``)."""
+    np.save(tmp_path / "obs.npy", observations)
+    argv = [str(run), ENV_ID, str(tmp_path / "obs.npy"), str(tmp_path / "actions.npy")]
+    subprocess.run([sys.executable, "-c", _ZOO_ACTIONS, *argv], check=True, capture_output=True, timeout=300)
+    return np.asarray(np.load(tmp_path / "actions.npy"))
+
+
+def test_the_harness_gives_the_zoos_actions_from_the_model_or_the_run_folder(zoo_run: Path, tmp_path: Path) -> None:
     env = gym.make(ENV_ID)
     observations = np.stack([env.reset(seed=s)[0] for s in range(8)])
-    expected = _zoo_actions(zoo_run, observations)
+    expected = _zoo_actions(zoo_run, observations, tmp_path)
     for spec in (f"ppo:{zoo_run / f'{ENV_ID}.zip'}", f"ppo:{zoo_run}"):
         actions, _ = make_policy(spec, env).predict(observations, deterministic=True)
         np.testing.assert_array_equal(actions, expected)
     raw, _ = make_policy(f"ppo:{zoo_run / f'{ENV_ID}.zip'}", env).model.predict(observations, deterministic=True)
     assert not np.array_equal(raw, expected)  # the statistics matter: raw observations give other actions
+    assert "rl_zoo3" not in sys.modules  # the harness reads a zoo run without importing the zoo (which patches gym)
 
 
 def test_a_zoo_run_without_its_statistics_or_config_is_refused(zoo_run: Path, tmp_path: Path) -> None:
