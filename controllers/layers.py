@@ -19,7 +19,7 @@ both cleared where ``episode_start`` is set, and the hooks a layer fills in.
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -27,15 +27,7 @@ from numpy.typing import NDArray
 from controllers.observations import checked_arm, observation_rows
 from underactuated_env.task import obs_to_state, state_to_obs
 
-__all__ = ["Policy", "PolicyLayer"]
-
-
-class Policy(Protocol):
-    """SB3's policy interface, which every controller and layer implements."""
-
-    def predict(
-        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
-    ) -> tuple[NDArray[np.float32], Any]: ...
+__all__ = ["PolicyLayer"]
 
 
 class PolicyLayer:
