@@ -1,7 +1,7 @@
 """Shared fixtures. Rendering runs headless."""
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import numpy as np
@@ -34,3 +34,18 @@ def reference_worst_error() -> Callable[[dict[str, Any], int], tuple[Any, float]
         return policy, worst
 
     return run
+
+
+@pytest.fixture(scope="session")
+def dask_cluster() -> Iterator[Any]:
+    """A two-worker Dask ``LocalCluster``, for the tests to reach by its address as a remote one would be.
+    Dask retries a task once after its worker dies, then gives up on it (``KilledWorker``)."""
+    import dask
+    import distributed
+
+    with dask.config.set({"distributed.scheduler.allowed-failures": 1}):
+        cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=":0", silence_logs=50)
+    try:
+        yield cluster
+    finally:
+        cluster.close()

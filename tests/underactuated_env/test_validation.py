@@ -202,41 +202,6 @@ def test_evaluate_refuses_bad_flags_in_one_line_and_writes_nothing(
     assert not out.exists() and not out.with_suffix(".csv").exists()
 
 
-@pytest.mark.slow
-def test_evaluate_workers_end_with_their_parent(tmp_path: Any) -> None:
-    """``kill PID`` (SIGTERM) of a ``--workers 2`` evaluation leaves no worker running."""
-    import signal
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    out = tmp_path / "eval.json"
-    argv = ["--policy", "reference", "--episodes", "200", "--horizon", "200", "--workers", "2", "--out", str(out)]
-    parent = subprocess.Popen([sys.executable, "-m", "training.harness.evaluate", *argv], stderr=subprocess.DEVNULL)
-
-    def children() -> list[int]:
-        tasks = Path(f"/proc/{parent.pid}/task")
-        found: list[int] = []
-        for task in tasks.iterdir() if tasks.exists() else []:
-            found += [int(c) for c in (task / "children").read_text().split()]
-        return found
-
-    deadline = time.monotonic() + 60
-    workers: list[int] = []
-    while time.monotonic() < deadline and len(workers) < 2:
-        workers = [pid for pid in children() if "spawn_main" in Path(f"/proc/{pid}/cmdline").read_text()]
-        time.sleep(0.2)
-    assert len(workers) == 2, "the workers did not start"
-    parent.send_signal(signal.SIGTERM)
-    assert parent.wait(timeout=30) != 0
-    deadline = time.monotonic() + 15
-    while time.monotonic() < deadline and any(Path(f"/proc/{pid}").exists() for pid in workers):
-        time.sleep(0.2)
-    alive = [pid for pid in workers if Path(f"/proc/{pid}").exists()]
-    assert not alive, f"workers {alive} outlived their parent"
-    assert not out.exists()
-
-
 def test_a_model_is_refused_under_another_algorithm_and_without_its_statistics(tmp_path: Any) -> None:
     import shutil
 

@@ -28,6 +28,7 @@ import yaml
 from numpy.typing import NDArray
 
 from controllers.arc_expert import goal_frame
+from training.common import progress
 from training.cycle_clone.network import DT, U_MAX, step
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.io import atomic_path, atomic_write_text
@@ -291,6 +292,7 @@ def add_run_arguments(parser: argparse.ArgumentParser, defaults: Any) -> None:
     parser.add_argument("--horizon", type=float, default=defaults.horizon, help="episode length [s]")
     parser.add_argument("--net", type=int, nargs="+", default=list(defaults.net), help="hidden layer widths")
     parser.add_argument("--threads", type=int, default=1, help="torch threads")
+    progress.add_flag(parser)
 
 
 def check_run_arguments(args: argparse.Namespace) -> None:

@@ -56,6 +56,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from training.common import progress
 from training.cycle_clone.expert import EXPERTS, CycleExpert, aligned, parse_segment
 from training.cycle_clone.policy import LINE_BAND, CycleCloneConfig, CyclePlanner, inputs, memory_for, network_for
 from training.cycle_clone.segments import (
@@ -187,7 +188,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     cfg = run_config(CycleCloneConfig, args, **extra)
     command = "python -m training.cycle_clone " + shlex.join(sys.argv[1:] if argv is None else list(argv))
     t0 = time.perf_counter()
-    train(cfg, after_round=lambda net, history: save_run(args.out, net, cfg, command, history, t0))
+    with progress.bar("DAgger", cfg.rounds + 1, not args.no_progress_bar, unit="fit") as advance:
+
+        def after_round(net: Any, history: list[dict[str, float]]) -> None:
+            save_run(args.out, net, cfg, command, history, t0)
+            advance(1, 0)
+
+        train(cfg, after_round=after_round)
     print(f"wrote {args.out / 'model.pt'} and config.yaml")
     return 0
 

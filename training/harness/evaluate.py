@@ -5,7 +5,9 @@
 
 Episode ``i`` resets the env with ``seed + i``, so every policy meets the same starts and
 goals. Episodes run in blocks of ``batch_size`` consecutive indices, stepped together with one
-batched ``predict`` per step (the blocks do not depend on ``--workers``, so neither do the results).
+batched ``predict`` per step; each block is one task of :mod:`training.common.fanout`, run here, on
+``--workers N`` local processes or on a Dask cluster (``--scheduler ADDRESS``). The blocks do not depend
+on where they run, so neither do the results.
 Episodes run for ``--horizon`` seconds without stopping at the first success
 (``terminate_on_success=False``) so that "staying there" can be checked: an episode
 succeeds when all four errors are inside the tolerances (default 1e-3 rad, 1e-3 rad/s)
@@ -37,7 +39,7 @@ import gymnasium as gym
 import underactuated_env
 from training.common import cli
 from training.common.cli import parse_key_values
-from training.common.workers import worker_pool
+from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
 from training.harness.registry import make_policy
 from training.harness.scoring import LADDER, EpisodeRecord, record_episode, summarize
 from underactuated_env.evaluation import rollout_batch
@@ -47,8 +49,11 @@ __all__ = [
     "LADDER",
     "EpisodeRecord",
     "EvalConfig",
+    "check",
     "episode_env",
+    "episode_tasks",
     "evaluate",
+    "finish",
     "main",
     "make_env",
     "parse_key_values",
@@ -116,21 +121,26 @@ def run_episodes(cfg: EvalConfig, episodes: Sequence[int]) -> list[EpisodeRecord
     return records
 
 
-def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[EpisodeRecord]]:
-    """Run ``cfg.episodes`` seeded episodes (split over ``workers`` processes)."""
-    # fail fast, before any rollout: the policy spec, the model file, the env id and kwargs
+def episode_tasks(cfg: EvalConfig) -> list[Task[list[EpisodeRecord]]]:
+    """``cfg``'s episodes as :func:`run_episodes` tasks, one per block of ``cfg.batch_size`` indices."""
+    blocks = _blocks(range(cfg.episodes), cfg.batch_size)
+    return [Task(run_episodes, (cfg, b), _label(cfg.seed, b[0], b[-1]), len(b)) for b in blocks]
+
+
+def _label(seed: int, first: int, last: int) -> str:
+    return f"episodes {first}-{last} (seeds {seed + first}-{seed + last})"
+
+
+def check(cfg: EvalConfig) -> None:
+    """Fail fast, before any rollout, on a bad policy spec, model file, env id or env argument."""
     env = make_env(cfg)
     make_policy(cfg.policy, env, seed=cfg.seed)
     env.close()
-    indices = list(range(cfg.episodes))
-    blocks = _blocks(indices, cfg.batch_size)
-    if workers <= 1 or len(blocks) < 2:
-        records = run_episodes(cfg, indices)
-    else:
-        chunks = [[i for b in blocks[w::workers] for i in b] for w in range(workers)]
-        with worker_pool(workers) as pool:
-            parts = list(pool.map(run_episodes, [cfg] * workers, chunks))
-        records = sorted((r for part in parts for r in part), key=lambda r: r.episode)
+
+
+def finish(cfg: EvalConfig, parts: Sequence[list[EpisodeRecord]]) -> tuple[dict[str, Any], list[EpisodeRecord]]:
+    """The summary and records of :func:`episode_tasks`' results ``parts`` (with ``T*`` if ``cfg`` names a file)."""
+    records = [r for part in parts for r in part]
     if cfg.t_star_file is not None:
         t_star = load_t_star(Path(cfg.t_star_file), cfg)
         for r in records:
@@ -138,6 +148,16 @@ def evaluate(cfg: EvalConfig, workers: int = 1) -> tuple[dict[str, Any], list[Ep
             if r.t_star is not None and r.settling_time is not None:
                 r.settle_over_t_star = r.settling_time / r.t_star
     return summarize(records), records
+
+
+def evaluate(cfg: EvalConfig, pool: Pool | None = None) -> tuple[dict[str, Any], list[EpisodeRecord]]:
+    """Run ``cfg.episodes`` seeded episodes, here or on ``pool``; the summary and the records in episode order.
+
+    Raises:
+        training.common.fanout.TaskFailures: naming the blocks of episodes that raised or were lost.
+    """
+    check(cfg)
+    return finish(cfg, (pool or Pool(Options(progress=False))).run(episode_tasks(cfg), desc=cfg.policy))
 
 
 def load_t_star(path: Path, cfg: EvalConfig) -> dict[int, float]:
@@ -255,16 +275,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's arguments (true/false are booleans)"
     )
-    parser.add_argument("--workers", type=int, default=1, help="processes")
     parser.add_argument("--batch-size", type=int, default=25, help="episodes stepped together (one predict per step)")
     parser.add_argument(
         "--t-star", default=None, help="training.harness.min_time results for these episodes (settle / T*)"
     )
+    add_arguments(parser)
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
         cli.count("--batch-size", args.batch_size, cli.MAX_EPISODES)
-        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        options = options_from(args)
         cli.seed("--seed", args.seed, span=args.episodes)
         if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
             raise ValueError(f"need horizon > hold >= 0, got horizon={args.horizon}, hold={args.hold}")
@@ -291,7 +311,11 @@ def main(argv: list[str] | None = None) -> int:
         if cfg.t_star_file is not None:
             load_t_star(Path(cfg.t_star_file), cfg)  # checked before any rollout
         t0 = time.perf_counter()
-        summary, records = evaluate(cfg, workers=args.workers)
+        with open_pool(options) as pool:
+            summary, records = evaluate(cfg, pool)
+    except TaskFailures as err:
+        print(f"error: {err}; nothing written", file=sys.stderr)
+        return 1
     except (ValueError, TypeError, FileNotFoundError, gym.error.Error) as err:
         print(f"error: {err}", file=sys.stderr)  # a user's mistake: one line, no traceback
         return 2

@@ -25,10 +25,12 @@ from __future__ import annotations
 import argparse
 import math
 import shlex
+import sys
 from pathlib import Path
 
 from training.common import cli
-from training.harness.evaluate import EvalConfig, evaluate, write_json
+from training.common.fanout import Options, add_arguments, open_pool, options_from
+from training.harness.evaluate import EvalConfig, check, episode_tasks, finish, write_json
 from training.harness.leaderboard_report import MIN_SEEDS, write_report
 from training.harness.suites import BASELINES, SUITES, Suite
 
@@ -112,6 +114,33 @@ def policy_name(spec: str) -> str:
     return f"{algo}-{folder.name}"
 
 
+def _run_all(
+    configs: list[tuple[Suite, str, EvalConfig]], out: Path, options: Options, parser: argparse.ArgumentParser
+) -> list[str]:
+    """Evaluate every config on one pool (all their episode blocks at once) and write each evaluation whose
+    episodes all finished; returns the names of those that did not (each reported on stderr)."""
+    if not configs:
+        return []
+    try:
+        for _, _, cfg in configs:
+            check(cfg)
+        with open_pool(options) as pool:
+            groups = pool.run_groups([episode_tasks(cfg) for _, _, cfg in configs], desc="leaderboard")
+    except (ValueError, TypeError, FileNotFoundError) as err:
+        parser.error(str(err))
+    failed = []
+    for (suite, spec, cfg), group in zip(configs, groups, strict=True):
+        name = f"{suite.name}: {policy_name(spec)}"
+        if group.failures:
+            print(f"error: {name} not written ({group.errors})", file=sys.stderr)
+            failed.append(name)
+            continue
+        summary, records = finish(cfg, group.results)
+        write_json(out / suite.slug / f"{policy_name(spec)}.json", cfg, summary, records)
+        print(f"{name} {summary['success_rate']:.0%}", flush=True)
+    return failed
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m training.harness.leaderboard",
@@ -129,17 +158,17 @@ def main(argv: list[str] | None = None) -> int:
         help="folder of agents/<algo>/<run>/model.zip (default: agents, if it exists)",
     )
     parser.add_argument("--out", type=Path, default=Path("results/leaderboard"), help="output folder")
-    parser.add_argument("--workers", type=int, default=2, help="processes per evaluation")
     parser.add_argument(
         "--policies", nargs="+", default=None, help="run only these (names or specs); the table keeps the others"
     )
     parser.add_argument(
         "--no-run", action="store_true", help="evaluate nothing: rebuild the table from the stored evaluations"
     )
+    add_arguments(parser, workers=2)
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
-        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        options = options_from(args)
         cli.seed("--seed", args.seed, span=args.episodes)
         if not (math.isfinite(args.horizon) and args.horizon > 10.0):
             raise ValueError(f"--horizon must be a finite number of seconds > 10 (the hold), got {args.horizon}")
@@ -160,18 +189,15 @@ def main(argv: list[str] | None = None) -> int:
         cli.distinct_outputs([args.out / suite.slug / f"{policy_name(spec)}.json" for suite, spec, _ in runs])
     except ValueError as err:
         parser.error(str(err))
-    for suite, spec, env_id in [] if args.no_run else runs:
-        cfg = EvalConfig(
-            policy=spec,
-            env_id=env_id,
-            episodes=args.episodes,
-            seed=args.seed,
-            horizon=args.horizon,
-            env_kwargs=dict(suite.env_kwargs),
+    configs = [
+        (
+            suite,
+            spec,
+            EvalConfig(spec, env_id, args.episodes, args.seed, args.horizon, env_kwargs=dict(suite.env_kwargs)),
         )
-        summary, records = evaluate(cfg, workers=args.workers)
-        write_json(args.out / suite.slug / f"{policy_name(spec)}.json", cfg, summary, records)
-        print(f"{suite.name}: {policy_name(spec)} {summary['success_rate']:.0%}", flush=True)
+        for suite, spec, env_id in ([] if args.no_run else runs)
+    ]
+    failed = _run_all(configs, args.out, options, parser)  # the others are written and on the table
     # the command that makes every stored evaluation of the table again (a --policies or --no-run run makes part)
     command = shlex.join(
         ["python", "-m", "training.harness.leaderboard", "--episodes", str(args.episodes), "--seed", str(args.seed)]
@@ -181,7 +207,7 @@ def main(argv: list[str] | None = None) -> int:
     off_board = single_runs(args.agents) if args.agents.is_dir() else []
     write_report(args.out, args.episodes, args.seed, args.horizon, command, off_board)
     print(f"wrote {args.out / 'leaderboard.md'} and {args.out / 'leaderboard.csv'}")
-    return 0
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

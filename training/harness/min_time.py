@@ -1,7 +1,7 @@
 """The minimum time ``T*`` of every seeded episode of a suite: the benchmark's physical yardstick.
 
     python -m training.harness.min_time --env-id Underactuated2R-v0 --episodes 200 --seed 0 \\
-        --out results/min_time/Underactuated2R-v0.json [--workers 2]
+        --out results/min_time/Underactuated2R-v0.json [--workers 2 | --scheduler ADDRESS]
 
 Episode ``i`` is the start and goal that ``env.reset(seed=seed + i)`` draws (the harness's
 episodes). For each, :class:`controllers.optimal.MinTimeSolver` (the ``[optimal]`` extra) returns
@@ -28,47 +28,50 @@ import numpy as np
 import underactuated_env
 from training.common import cli
 from training.common.cli import parse_key_values
-from training.common.workers import worker_pool
+from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
 from underactuated_env.io import atomic_write_text
 
 __all__ = ["main", "min_times", "summarize"]
 
 
-def _solve_episodes(
-    env_id: str, env_kwargs: dict[str, Any], seeds: Sequence[int], starts: dict[str, Any]
-) -> list[dict[str, Any]]:
-    from controllers.optimal import MinTimeConfig, MinTimeSolver
+_SOLVERS: dict[str, tuple[Any, Any]] = {}
+"""This process's env and solver per (env id, env arguments, starts): built once, reused by every episode."""
 
-    env = gym.make(env_id, **env_kwargs)
-    solver = MinTimeSolver.from_env(env, MinTimeConfig(**starts))
-    out = []
-    for seed in seeds:
-        env.reset(seed=seed)
-        base: Any = env.unwrapped
-        state, goal = base.state.copy(), base.goal.copy()
-        t0 = time.perf_counter()
-        try:
-            m = solver.solve(state, goal)
-        except RuntimeError as err:
-            out.append({"seed": seed, "t_star": None, "error": str(err), "seconds": time.perf_counter() - t0})
-            continue
-        optima = np.array(m.local_optima)
-        out.append(
-            {
-                "seed": seed,
-                "start": state.tolist(),
-                "goal": goal.tolist(),
-                "t_star": m.T_free,
-                "t_grid": m.T,
-                "landing_error": m.landing_error,
-                "goal_turns": np.round((m.goal_angles - goal) / (2 * np.pi)).astype(int).tolist(),
-                "local_optima": optima.tolist(),
-                "starts_within_1pct": int(np.sum(optima <= 1.01 * m.T_free)),
-                "seconds": time.perf_counter() - t0,
-            }
-        )
-    env.close()
-    return out
+
+def _env_and_solver(env_id: str, env_kwargs: dict[str, Any], starts: dict[str, Any]) -> tuple[Any, Any]:
+    key = json.dumps([env_id, env_kwargs, starts], sort_keys=True)
+    if key not in _SOLVERS:
+        from controllers.optimal import MinTimeConfig, MinTimeSolver
+
+        env = gym.make(env_id, **env_kwargs)
+        _SOLVERS[key] = env, MinTimeSolver.from_env(env, MinTimeConfig(**starts))
+    return _SOLVERS[key]
+
+
+def _solve_episode(env_id: str, env_kwargs: dict[str, Any], seed: int, starts: dict[str, Any]) -> dict[str, Any]:
+    """The record of the episode ``seed`` (its ``seconds`` is the solve's wall time)."""
+    env, solver = _env_and_solver(env_id, env_kwargs, starts)
+    env.reset(seed=seed)
+    base: Any = env.unwrapped
+    state, goal = base.state.copy(), base.goal.copy()
+    t0 = time.perf_counter()
+    try:
+        m = solver.solve(state, goal)
+    except RuntimeError as err:
+        return {"seed": seed, "t_star": None, "error": str(err), "seconds": time.perf_counter() - t0}
+    optima = np.array(m.local_optima)
+    return {
+        "seed": seed,
+        "start": state.tolist(),
+        "goal": goal.tolist(),
+        "t_star": m.T_free,
+        "t_grid": m.T,
+        "landing_error": m.landing_error,
+        "goal_turns": np.round((m.goal_angles - goal) / (2 * np.pi)).astype(int).tolist(),
+        "local_optima": optima.tolist(),
+        "starts_within_1pct": int(np.sum(optima <= 1.01 * m.T_free)),
+        "seconds": time.perf_counter() - t0,
+    }
 
 
 def min_times(
@@ -76,22 +79,20 @@ def min_times(
     episodes: int,
     seed: int,
     env_kwargs: dict[str, Any] | None = None,
-    workers: int = 1,
+    pool: Pool | None = None,
     starts: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """The per-episode records and a summary (median, p90 of ``T*`` and of the solve time).
+    """The per-episode records (an episode a task, here if ``pool`` is None) and a summary (median, p90 of
+    ``T*`` and of the solve time).
 
     ``starts`` overrides :class:`controllers.optimal.MinTimeConfig` fields (``durations``, ``profiles``).
+
+    Raises:
+        training.common.fanout.TaskFailures: naming the episodes that were lost.
     """
     kwargs, starts = env_kwargs or {}, starts or {}
-    seeds = [seed + i for i in range(episodes)]
-    if workers <= 1:
-        records = _solve_episodes(env_id, kwargs, seeds, starts)
-    else:
-        chunks = [seeds[w::workers] for w in range(workers)]
-        with worker_pool(workers) as pool:
-            parts = list(pool.map(_solve_episodes, [env_id] * workers, [kwargs] * workers, chunks, [starts] * workers))
-        records = sorted((r for part in parts for r in part), key=lambda r: r["seed"])
+    tasks = [Task(_solve_episode, (env_id, kwargs, seed + i, starts), f"seed {seed + i}") for i in range(episodes)]
+    records = (pool or Pool(Options(progress=False))).run(tasks, desc=f"T* {env_id}")
     config = {"env_id": env_id, "episodes": episodes, "seed": seed, "env_kwargs": kwargs, "starts": starts}
     return {"config": config, "summary": summarize(records), "episodes": records}
 
@@ -137,16 +138,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, default=200, help="episodes (seeds seed .. seed + episodes - 1)")
     parser.add_argument("--seed", type=int, default=0, help="episode i resets with seed + i")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's arguments")
-    parser.add_argument("--workers", type=int, default=1, help="processes")
     parser.add_argument("--out", type=Path, required=True, help="results file (.json)")
     parser.add_argument("--durations", type=float, nargs="+", default=None, help="initial-guess durations [s]")
     parser.add_argument(
         "--profiles", nargs="+", default=None, help="initial-guess input shapes: sinJ or bangJ, negated as neg-sinJ"
     )
+    add_arguments(parser)
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
-        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        options = options_from(args)
         cli.seed("--seed", args.seed, span=args.episodes)
         if args.env_id not in underactuated_env.ENV_IDS:
             raise ValueError(f"--env-id must be one of {', '.join(underactuated_env.ENV_IDS)}, got {args.env_id!r}")
@@ -172,7 +173,11 @@ def main(argv: list[str] | None = None) -> int:
                 check_profile(name)
             starts["profiles"] = tuple(args.profiles)
         t0 = time.perf_counter()
-        result = min_times(args.env_id, args.episodes, args.seed, kwargs, args.workers, starts)
+        with open_pool(options) as pool:
+            result = min_times(args.env_id, args.episodes, args.seed, kwargs, pool, starts)
+    except TaskFailures as err:
+        print(f"error: {err}; nothing written", file=sys.stderr)
+        return 1
     except (ValueError, TypeError, gym.error.Error) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

@@ -1,7 +1,7 @@
 """The robustness benchmark: every policy under each disturbance, over a sweep of its strength.
 
     python -m training.harness.robustness [--episodes 20] [--seed 2000] [--horizon 120] \\
-        [--out results/robustness_benchmark] [--policies reference zero ...] [--workers 2]
+        [--out results/robustness_benchmark] [--policies reference zero ...] [--workers 2 | --scheduler ADDRESS]
 
 For each category (model mismatch, actuator noise, measurement noise, observation delay,
 action delay, impulses on dq2, elbow friction) and each strength level, every policy runs
@@ -34,8 +34,8 @@ from pathlib import Path
 from typing import Any
 
 from training.common import cli
-from training.common.workers import worker_pool
-from training.harness.evaluate import EvalConfig, make_env, run_episodes, summarize
+from training.common.fanout import Options, Pool, add_arguments, open_pool, options_from
+from training.harness.evaluate import EvalConfig, episode_tasks, make_env, summarize
 from training.harness.leaderboard import committed_agents, policy_name
 from training.harness.registry import make_policy
 from underactuated_env import DEFAULT_K
@@ -113,10 +113,6 @@ def score(levels: Sequence[dict[str, Any]]) -> float:
     return sum(level["success_rate_coarse"] for level in levels) / len(levels)
 
 
-def _job(cfg: EvalConfig) -> dict[str, Any]:
-    return summarize(run_episodes(cfg, range(cfg.episodes)))
-
-
 def run(
     policies: Sequence[tuple[str, str]],
     categories: Sequence[Category] = CATEGORIES,
@@ -124,11 +120,13 @@ def run(
     seed: int = 2000,
     horizon: float = 120.0,
     hold: float = 10.0,
-    workers: int = 2,
-) -> dict[str, Any]:
-    """Results ``{"nominal": {policy: summary}, "categories": {name: {policy: [summary per level]}}}``.
+    pool: Pool | None = None,
+) -> tuple[dict[str, Any], dict[str, str]]:
+    """Results ``{"nominal": {policy: summary}, "categories": {name: {policy: [summary per level]}}}`` and
+    ``{policy: error}`` for the policies left out because some of their episodes failed.
 
-    ``policies`` are ``(spec, env_id)`` pairs; every (policy, level) is one job on a shared pool.
+    ``policies`` are ``(spec, env_id)`` pairs; the episode blocks of every (policy, level) go to ``pool``
+    together (this process if None).
     """
     jobs: list[tuple[str, str, int, EvalConfig]] = []
     for spec, env_id in policies:
@@ -139,19 +137,25 @@ def run(
         jobs.append((spec, "nominal", 0, cfg({})))
         for cat in categories:
             jobs.extend((spec, cat.name, i, cfg(cat.kwargs(level))) for i, level in enumerate(cat.levels))
-    if workers <= 1:
-        summaries = [_job(j[3]) for j in jobs]
-    else:
-        with worker_pool(workers) as pool:
-            summaries = list(pool.map(_job, [j[3] for j in jobs]))
+    groups = (pool or Pool(Options(progress=False))).run_groups([episode_tasks(j[3]) for j in jobs], "robustness")
     out: dict[str, Any] = {"nominal": {}, "categories": {c.name: {} for c in categories}}
-    for (spec, name, i, _), summary in zip(jobs, summaries, strict=True):
+    errors: dict[str, list[str]] = {}
+    for (spec, name, i, _), group in zip(jobs, groups, strict=True):
+        if group.failures:
+            errors.setdefault(spec, []).append(f"{name} level {i}, {group.errors}")
+            continue
+        summary = summarize([r for part in group.results for r in part])
         if name == "nominal":
             out["nominal"][spec] = summary
         else:
             out["categories"][name].setdefault(spec, [None] * len(next(c for c in categories if c.name == name).levels))
             out["categories"][name][spec][i] = summary
-    return out
+    failed = {spec: "; ".join(lines) for spec, lines in errors.items()}
+    for spec in failed:
+        out["nominal"].pop(spec, None)
+        for by_policy in out["categories"].values():
+            by_policy.pop(spec, None)
+    return out, failed
 
 
 def _rank(name: str) -> int:
@@ -297,11 +301,11 @@ def main(argv: list[str] | None = None) -> int:
         default=Path("results/robustness_benchmark"),
         help="output folder (results.json, table.md, plots)",
     )
-    parser.add_argument("--workers", type=int, default=2, help="processes")
+    add_arguments(parser, workers=2)
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
-        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        options = options_from(args)
         cli.seed("--seed", args.seed, span=args.episodes)
         if not (math.isfinite(args.horizon) and args.horizon > args.hold >= 0):
             raise ValueError(f"need a finite --horizon > --hold >= 0, got {args.horizon} and {args.hold}")
@@ -335,10 +339,17 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     t0 = time.perf_counter()
-    results = run(policies, categories, args.episodes, args.seed, args.horizon, args.hold, args.workers)
+    try:
+        with open_pool(options) as pool:
+            results, failed = run(policies, categories, args.episodes, args.seed, args.horizon, args.hold, pool)
+    except ValueError as err:  # no Dask, or no scheduler at --scheduler
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    for spec, error in failed.items():
+        print(f"error: {policy_name(spec)} not written ({error})", file=sys.stderr)
     meta = {"episodes": args.episodes, "seed": args.seed, "horizon": args.horizon, "hold": args.hold}
     command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.harness.robustness", *sys.argv[1:]])
-    for spec, env_id in policies:
+    for spec, env_id in [p for p in policies if p[0] not in failed]:
         record = {
             "spec": spec,
             "env_id": env_id,
@@ -371,7 +382,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{time.perf_counter() - t0:.0f} s; wrote {args.out}/table.md, results.json and the plots "
         f"({len(combined['nominal'])} policies in the table)"
     )
-    return 0
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 """The stress matrix: a policy on other arms, input bounds, control periods and goals near the singular lines.
 
     python -m training.harness.stress --episodes 200 --seed 0 [--rows K=0.1 K=2 ...] [--policy reference] \\
-        [--workers 2] [--out results/stress]
+        [--workers 2 | --scheduler ADDRESS] [--out results/stress]
 
 Each row is one variation of ``Underactuated2R-v0`` (:data:`ROWS`): K in [0.1, 5], u_max in [2, 30],
 dt in [0.01, 0.1], and goals within a band of distances from the singular lines q2 = k pi/2 (drawn per
@@ -34,7 +34,7 @@ import numpy as np
 
 import underactuated_env  # noqa: F401 (registers the env ids)
 from training.common import cli
-from training.common.workers import worker_pool
+from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
 from training.harness.evaluate import EvalConfig, episode_env
 from training.harness.intervals import wilson
 from training.harness.registry import make_policy
@@ -114,27 +114,18 @@ def _episode(policy_spec: str, row: Row, seed: int, index: int, hold: float) -> 
         env.close()
 
 
-def _episodes(policy_spec: str, row: Row, seeds: Sequence[int], first: int, hold: float) -> list[dict[str, Any]]:
-    return [_episode(policy_spec, row, s, s - first, hold) for s in seeds]
-
-
 def run_row(
-    policy_spec: str, row: Row, episodes: int, seed: int, hold: float = 10.0, workers: int = 1
+    policy_spec: str, row: Row, episodes: int, seed: int, hold: float = 10.0, pool: Pool | None = None
 ) -> dict[str, Any]:
-    """Run one row; returns its summary and its failed episodes."""
+    """Run one row, an episode a task (here if ``pool`` is None); returns its summary and its failed episodes.
+
+    Raises:
+        training.common.fanout.TaskFailures: if episodes were lost (a policy's exception is counted, not raised).
+    """
     seeds = [seed + i for i in range(episodes)]
     t0 = time.perf_counter()
-    if workers <= 1:
-        results = _episodes(policy_spec, row, seeds, seed, hold)
-    else:
-        chunks = [seeds[w::workers] for w in range(workers)]
-        with worker_pool(workers) as pool:
-            parts = list(
-                pool.map(
-                    _episodes, [policy_spec] * workers, [row] * workers, chunks, [seed] * workers, [hold] * workers
-                )
-            )
-        results = sorted((r for part in parts for r in part), key=lambda r: r["seed"])
+    tasks = [Task(_episode, (policy_spec, row, s, s - seed, hold), f"seed {s}") for s in seeds]
+    results = (pool or Pool(Options(progress=False))).run(tasks, desc=row.name)
     successes = sum(r["success"] for r in results)
     low, high = wilson(successes, episodes)
     times = [r["settling_time"] for r in results if r["success"]]
@@ -187,12 +178,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="episode i resets with seed + i")
     parser.add_argument("--rows", nargs="*", default=names, choices=names, metavar="ROW", help=f"rows: {names}")
     parser.add_argument("--hold", type=float, default=10.0, help="a success must have settled this long [s]")
-    parser.add_argument("--workers", type=int, default=1, help="processes")
     parser.add_argument("--out", type=Path, default=None, help="folder for stress.json and stress.md")
+    add_arguments(parser)
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
-        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        options = options_from(args)
         cli.seed("--seed", args.seed, span=args.episodes)
         if not (math.isfinite(args.hold) and args.hold >= 0):
             raise ValueError(f"--hold must be a finite number >= 0, got {args.hold}")
@@ -203,21 +194,31 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     command = "python -m training.harness.stress " + " ".join(sys.argv[1:] if argv is None else argv)
-    summaries = []
-    for row in (r for r in ROWS if r.name in args.rows):
-        summary = run_row(args.policy, row, args.episodes, args.seed, args.hold, args.workers)
-        summaries.append(summary)
-        print(
-            f"{row.name}: {summary['successes']}/{args.episodes} settled, {summary['velocity_limit_stops']} "
-            f"velocity-limit stops, {summary['exceptions']} exceptions ({summary['seconds']:.0f} s)",
-            flush=True,
-        )
+    summaries, lost = [], []
+    try:
+        with open_pool(options) as pool:
+            for row in (r for r in ROWS if r.name in args.rows):
+                try:
+                    summary = run_row(args.policy, row, args.episodes, args.seed, args.hold, pool)
+                except TaskFailures as err:  # the row is left out of the table; the others still run
+                    print(f"error: row {row.name} left out ({err})", file=sys.stderr)
+                    lost.append(row.name)
+                    continue
+                summaries.append(summary)
+                print(
+                    f"{row.name}: {summary['successes']}/{args.episodes} settled, {summary['velocity_limit_stops']} "
+                    f"velocity-limit stops, {summary['exceptions']} exceptions ({summary['seconds']:.0f} s)",
+                    flush=True,
+                )
+    except ValueError as err:  # no Dask, or no scheduler at --scheduler
+        print(f"error: {err}", file=sys.stderr)
+        return 2
     print(table(summaries, command))
     if args.out is not None:
         payload = {"command": command, "policy": args.policy, "seed": args.seed, "rows": summaries}
         atomic_write_text(args.out / "stress.json", json.dumps(payload, indent=1) + "\n")
         atomic_write_text(args.out / "stress.md", table(summaries, command))
-    return 0
+    return 1 if lost else 0
 
 
 if __name__ == "__main__":

@@ -32,7 +32,7 @@ import yaml
 from numpy.typing import NDArray
 
 import underactuated_env
-from training.common import cli
+from training.common import cli, progress
 from training.harness.registry import make_policy, model_based
 from underactuated_env.io import atomic_path, atomic_write_text
 
@@ -109,6 +109,7 @@ def behaviour_clone(
     seed: int,
     validation: tuple[NDArray[np.float32], NDArray[np.float32]] | None = None,
     log: Callable[[str], None] | None = None,
+    progress_bar: bool = False,
 ) -> list[dict[str, float]]:
     """Fit ``model.policy`` (an SB3 actor-critic) to ``actions (M, 1)`` at ``observations (M, d)``.
 
@@ -133,25 +134,27 @@ def behaviour_clone(
             return float(((mean.clamp(-1, 1) - a) ** 2).mean())
 
     policy.set_training_mode(True)
-    for epoch in range(epochs):
-        order = torch.randperm(len(obs_t), generator=gen)
-        total = 0.0
-        for k in range(0, len(order), batch_size):
-            idx = order[k : k + batch_size]
-            _, log_prob, _ = policy.evaluate_actions(obs_t[idx], act_t[idx])
-            loss = -log_prob.mean()
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            total += float(loss.detach()) * len(idx)
-        record = {"epoch": float(epoch + 1), "loss": total / len(order), "mse": mse(obs_t, act_t)}
-        if validation is not None:
-            vo = torch.as_tensor(validation[0], dtype=torch.float32)
-            va = torch.as_tensor(validation[1], dtype=torch.float32).reshape(len(vo), -1)
-            record["val_mse"] = mse(vo, va)
-        history.append(record)
-        if log is not None:
-            log("  ".join(f"{k} {v:.4g}" for k, v in record.items()))
+    with progress.bar("behaviour cloning", epochs, progress_bar, unit="epoch") as advance:
+        for epoch in range(epochs):
+            order = torch.randperm(len(obs_t), generator=gen)
+            total = 0.0
+            for k in range(0, len(order), batch_size):
+                idx = order[k : k + batch_size]
+                _, log_prob, _ = policy.evaluate_actions(obs_t[idx], act_t[idx])
+                loss = -log_prob.mean()
+                opt.zero_grad()
+                loss.backward()
+                opt.step()
+                total += float(loss.detach()) * len(idx)
+            record = {"epoch": float(epoch + 1), "loss": total / len(order), "mse": mse(obs_t, act_t)}
+            if validation is not None:
+                vo = torch.as_tensor(validation[0], dtype=torch.float32)
+                va = torch.as_tensor(validation[1], dtype=torch.float32).reshape(len(vo), -1)
+                record["val_mse"] = mse(vo, va)
+            history.append(record)
+            advance(1, 0)
+            if log is not None:
+                log("  ".join(f"{k} {v:.4g}" for k, v in record.items()))
     policy.set_training_mode(False)
     return history
 
@@ -167,6 +170,7 @@ def dagger(
     seed: int,
     transform: Callable[[NDArray[np.float32]], NDArray[np.float32]] = lambda o: o,
     beta: float = 0.0,
+    after_round: Callable[[], None] | None = None,
     **bc: Any,
 ) -> tuple[NDArray[np.float32], NDArray[np.float32], list[int]]:
     """DAgger: ``rounds`` times, roll out ``episodes_per_round`` episodes of ``env`` (seeds from ``seed``),
@@ -199,6 +203,8 @@ def dagger(
         act_all = np.concatenate([act_all, np.asarray(label(new_obs), np.float32).reshape(-1, 1)])
         sizes.append(len(obs_all))
         behaviour_clone(model, transform(obs_all), act_all, seed=seed + r, **bc)
+        if after_round is not None:
+            after_round()
     return obs_all, act_all, sizes
 
 
@@ -255,7 +261,9 @@ def _steps(cfg: BCConfig) -> int:
     return max(1, round(cfg.dagger_horizon / dt))
 
 
-def run(cfg: BCConfig, command: str = "", log: Callable[[str], None] | None = print) -> Path:
+def run(
+    cfg: BCConfig, command: str = "", log: Callable[[str], None] | None = print, progress_bar: bool = False
+) -> Path:
     """Clone the dataset ``cfg.dataset`` into ``cfg.out``: ``model.zip``, ``config.yaml`` and ``history.yaml``."""
     from training.imitation.collect import load_demonstrations
 
@@ -274,25 +282,28 @@ def run(cfg: BCConfig, command: str = "", log: Callable[[str], None] | None = pr
         seed=cfg.seed,
         validation=validation,
         log=log,
+        progress_bar=progress_bar,
     )
     sizes: list[int] = []
     if cfg.dagger_rounds:
         assert cfg.expert is not None
         env = gym.make(cfg.env_id, max_episode_steps=_steps(cfg), **cfg.env_kwargs)
-        _, _, sizes = dagger(
-            model,
-            env,
-            stateless_expert(cfg.expert, env),
-            demos.observations[~held],
-            demos.actions[~held],
-            rounds=cfg.dagger_rounds,
-            episodes_per_round=cfg.dagger_episodes,
-            seed=cfg.seed + DAGGER_SEED_OFFSET,
-            transform=_transform(cfg, env),
-            epochs=cfg.epochs,
-            batch_size=cfg.batch_size,
-            learning_rate=cfg.learning_rate,
-        )
+        with progress.bar("DAgger", cfg.dagger_rounds, progress_bar, unit="round") as advance:
+            _, _, sizes = dagger(
+                model,
+                env,
+                stateless_expert(cfg.expert, env),
+                demos.observations[~held],
+                demos.actions[~held],
+                rounds=cfg.dagger_rounds,
+                episodes_per_round=cfg.dagger_episodes,
+                seed=cfg.seed + DAGGER_SEED_OFFSET,
+                transform=_transform(cfg, env),
+                epochs=cfg.epochs,
+                batch_size=cfg.batch_size,
+                learning_rate=cfg.learning_rate,
+                after_round=lambda: advance(1, 0),
+            )
         if log is not None:
             log(f"DAgger: {sizes} transitions after each round")
     out = Path(cfg.out)
@@ -344,6 +355,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     parser.add_argument("--dagger-episodes", type=int, default=10, help="learner episodes labelled per round")
     parser.add_argument("--dagger-horizon", type=float, default=30.0, help="their length [s]")
+    progress.add_flag(parser)
     args = parser.parse_args(argv)
     try:
         cli.seed("--seed", args.seed)
@@ -380,7 +392,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             dagger_horizon=args.dagger_horizon,
         )
         t0 = time.perf_counter()
-        path = run(cfg, command="python -m training.imitation.bc " + shlex.join(sys.argv[1:] if argv is None else argv))
+        command = "python -m training.imitation.bc " + shlex.join(sys.argv[1:] if argv is None else argv)
+        path = run(cfg, command=command, progress_bar=progress.on_terminal(not args.no_progress_bar))
     except (ValueError, FileNotFoundError, gym.error.Error) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

@@ -2,7 +2,7 @@
 
     python -m training.imitation.collect --policy optimal --episodes 100 --seed 20000 --out datasets \\
         [--env-id Underactuated2R-v0] [--horizon 30] [--settled-for 1] [--env-kwargs actuator_noise=0.1] \\
-        [--dataset-id underactuated2r/optimal-v0] [--workers 2]
+        [--dataset-id underactuated2r/optimal-v0] [--workers 2 | --scheduler ADDRESS]
 
 Episode ``i`` resets with seed ``seed + i`` and runs the policy (any spec of
 :func:`training.harness.registry.make_policy`) until its errors have stayed below 1e-3 (rad, rad/s) for
@@ -33,7 +33,7 @@ import sys
 import tempfile
 import time
 import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -45,7 +45,7 @@ from numpy.typing import NDArray
 import underactuated_env
 from training.common import cli
 from training.common.cli import parse_key_values
-from training.common.workers import worker_pool
+from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
 from training.harness.evaluate import episode_env
 from training.harness.registry import make_policy
 from underactuated_env.evaluation import goal_errors
@@ -140,27 +140,17 @@ def _collect_block(cfg: CollectConfig, indices: Sequence[int]) -> list[Episode]:
         env.close()
 
 
-def collect(
-    cfg: CollectConfig, workers: int = 1, block: int = 5, log: Callable[[str], None] | None = None
-) -> list[Episode]:
-    """Every episode of ``cfg`` in seed order, spread over ``workers`` processes in blocks of ``block``;
-    ``log`` hears of each finished block."""
+def collect(cfg: CollectConfig, pool: Pool | None = None, block: int = 5) -> list[Episode]:
+    """Every episode of ``cfg`` in seed order, in tasks of ``block`` episodes (one policy each), here or on
+    ``pool``.
+
+    Raises:
+        training.common.fanout.TaskFailures: naming the blocks of episodes that failed.
+    """
     blocks = [list(range(i, min(i + block, cfg.episodes))) for i in range(0, cfg.episodes, block)]
-    episodes: list[Episode] = []
-
-    def done(result: list[Episode]) -> None:
-        episodes.extend(result)
-        if log is not None:
-            log(f"  {len(episodes)}/{cfg.episodes} episodes, {sum(len(e.actions) for e in episodes)} steps")
-
-    if workers == 1:
-        for b in blocks:
-            done(_collect_block(cfg, b))
-        return episodes
-    with worker_pool(workers) as pool:
-        for result in pool.map(_collect_block, [cfg] * len(blocks), blocks):
-            done(result)
-    return episodes
+    tasks = [Task(_collect_block, (cfg, b), f"seeds {cfg.seed + b[0]}-{cfg.seed + b[-1]}", len(b)) for b in blocks]
+    parts = (pool or Pool(Options(progress=False))).run(tasks, desc=f"collect {cfg.policy}")
+    return [episode for part in parts for episode in part]
 
 
 def write_dataset(cfg: CollectConfig, episodes: Sequence[Episode], out: Path, dataset_id: str) -> Path:
@@ -277,11 +267,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--dataset-id", default=None, help="Minari id (default: underactuated2r/<policy>-v0, ':' and '/' made '-')"
     )
-    parser.add_argument("--workers", type=int, default=1, help="processes")
+    add_arguments(parser)
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, cli.MAX_EPISODES)
-        cli.count("--workers", args.workers, cli.MAX_WORKERS)
+        options = options_from(args)
         cli.seed("--seed", args.seed, span=args.episodes)
         cli.positive("--horizon", args.horizon)
         cli.positive("--settled-for", args.settled_for)
@@ -308,8 +298,12 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             env.close()
         t0 = time.perf_counter()
-        episodes = collect(cfg, workers=args.workers, log=lambda m: print(m, flush=True))
+        with open_pool(options) as pool:
+            episodes = collect(cfg, pool)
         target = write_dataset(cfg, episodes, args.out, dataset_id)
+    except TaskFailures as err:
+        print(f"error: {err}; nothing written", file=sys.stderr)
+        return 1
     except (ValueError, TypeError, FileNotFoundError, FileExistsError, gym.error.Error) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

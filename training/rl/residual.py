@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnvWrapper
 from stable_baselines3.common.vec_env.base_vec_env import VecEnvObs, VecEnvStepReturn
 
+from training.common import progress
 from training.harness.registry import make_policy, model_based
 from underactuated_env.wrappers import RELATIVE_OBS_DIM, goal_relative
 
@@ -199,7 +200,9 @@ class _Constant:
         return np.ones((len(np.atleast_2d(observation)), 1), dtype=np.float32), state
 
 
-def bias_probe(expert: str, biases: Sequence[float], episodes: int, seed: int, horizon: float) -> dict[float, float]:
+def bias_probe(
+    expert: str, biases: Sequence[float], episodes: int, seed: int, horizon: float, progress_bar: bool = False
+) -> dict[float, float]:
     """``{bias: success rate}``: the expert with a constant correction ``bias`` (normalized; u gains
     ``bias * u_max``) on seeded random-goal episodes, success at 0.05 held for the last 10 s. What a
     residual agent's mean correction does to the expert before any learning."""
@@ -209,15 +212,17 @@ def bias_probe(expert: str, biases: Sequence[float], episodes: int, seed: int, h
 
     scoring = EvalConfig(policy=expert, episodes=episodes, seed=seed, horizon=horizon, hold=10.0)
     rates = {}
-    for bias in biases:
-        wins = 0
-        for i in range(episodes):
-            env = episode_env("Underactuated2R-v0", horizon, {})
-            policy = make_policy(expert, env)
-            if bias:
-                policy = ResidualPolicy(policy, _Constant(), bias, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
-            wins += record_episode(scoring, i, seed + i, rollout(env, policy, seed=seed + i)).success_coarse
-        rates[float(bias)] = wins / episodes
+    with progress.bar(f"{expert} + bias", len(biases) * episodes, progress_bar) as advance:
+        for bias in biases:
+            wins = 0
+            for i in range(episodes):
+                env = episode_env("Underactuated2R-v0", horizon, {})
+                policy = make_policy(expert, env)
+                if bias:
+                    policy = ResidualPolicy(policy, _Constant(), bias, float(env.unwrapped.max_velocity))  # type: ignore[attr-defined]
+                wins += record_episode(scoring, i, seed + i, rollout(env, policy, seed=seed + i)).success_coarse
+                advance(1, 0)
+            rates[float(bias)] = wins / episodes
     return rates
 
 
@@ -236,6 +241,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--seed", type=int, default=10010)
     parser.add_argument("--horizon", type=float, default=120.0, help="[s]")
+    progress.add_flag(parser)
     args = parser.parse_args(argv)
     try:
         cli.count("--episodes", args.episodes, 100_000)
@@ -249,7 +255,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    rates = bias_probe(args.expert, args.bias, args.episodes, args.seed, args.horizon)
+    shown = progress.on_terminal(not args.no_progress_bar)
+    rates = bias_probe(args.expert, args.bias, args.episodes, args.seed, args.horizon, shown)
     head = f"{args.expert}, {args.episodes} random-goal episodes from seed {args.seed}, {args.horizon:g} s"
     print(f"{head}, success at 0.05:")
     for bias, rate in rates.items():

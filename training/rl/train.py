@@ -31,7 +31,7 @@ import yaml
 from stable_baselines3.common.callbacks import BaseCallback
 
 import underactuated_env  # noqa: F401  (registers the envs)
-from training.common import cli
+from training.common import cli, progress
 from training.common.cli import parse_key_values
 from training.rl.algorithms import TRAINABLE, algorithm_class, saved_algorithm
 from training.rl.config import TrainConfig
@@ -380,7 +380,7 @@ def main(argv: list[str] | None = None) -> int:
         help="train under the robustness benchmark's disturbances, one category per sub-env at its middle level",
     )
     parser.add_argument("--torch-threads", type=int, default=1, help="torch CPU threads")
-    parser.add_argument("--no-progress-bar", action="store_true", help="no tqdm progress bar")
+    progress.add_flag(parser)
     args = parser.parse_args(argv)
     try:
         if args.seeds is not None and len(set(args.seeds)) != len(args.seeds):
@@ -398,7 +398,7 @@ def main(argv: list[str] | None = None) -> int:
     previous = signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))  # unwinds: envs close
     try:
         for cfg in runs:
-            path = train(cfg, progress_bar=not args.no_progress_bar)
+            path = train(cfg, progress_bar=progress.on_terminal(not args.no_progress_bar))
             print(f"wrote {path} and {Path(cfg.out) / 'config.yaml'}")
     finally:
         signal.signal(signal.SIGTERM, previous)

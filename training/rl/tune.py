@@ -32,7 +32,7 @@ from typing import Any
 
 import yaml
 
-from training.common import cli
+from training.common import cli, progress
 from training.common.cli import parse_key_values
 from training.harness.evaluate import LADDER, EvalConfig, evaluate
 from training.rl.train import ALGOS, load_defaults, resolve, train
@@ -193,6 +193,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--n-envs", type=int, default=None, help="parallel training envs (default from the YAML)")
     parser.add_argument("--hyperparams", nargs="*", default=[], metavar="KEY=VALUE", help="fixed values (not searched)")
     parser.add_argument("--out", type=Path, default=None, help="write the best trial as a hyperparams YAML entry")
+    progress.add_flag(parser)
     args = parser.parse_args(argv)
     try:
         import optuna
@@ -243,6 +244,7 @@ def main(argv: list[str] | None = None) -> int:
         n_trials=args.n_trials,
         catch=(Exception,),  # a failing trial is recorded as failed; the study goes on
         callbacks=[optuna.study.MaxTrialsCallback(args.n_trials, states=finished)],
+        show_progress_bar=progress.on_terminal(not args.no_progress_bar),
     )
     complete = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE,))
     print(f"study {args.study_name}: {len(study.trials)} trials, {len(complete)} complete")

@@ -6,6 +6,7 @@ import json
 import re
 import shlex
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -139,10 +140,34 @@ def test_batched_rollout_freezes_envs_that_end_early() -> None:
 
 
 def test_results_do_not_depend_on_the_worker_count() -> None:
+    from training.common.fanout import Options, open_pool
+
     cfg = EvalConfig(policy="random", episodes=6, seed=9, horizon=3.0, hold=1.0, batch_size=2)
-    one, _ = evaluate(cfg, workers=1)
-    two, _ = evaluate(cfg, workers=2)
+    one = evaluate(cfg)
+    with open_pool(Options(workers=2, progress=False)) as pool:  # a LocalCluster of two processes
+        two = evaluate(cfg, pool)
     assert one == two
+
+
+def test_evaluate_names_the_episodes_that_failed_and_writes_nothing(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from training.harness import evaluate as module
+
+    real = module.run_episodes
+
+    def flaky(cfg: EvalConfig, episodes: Any) -> Any:
+        if 4 in episodes:
+            raise RuntimeError("the policy crashed")
+        return real(cfg, episodes)
+
+    monkeypatch.setattr(module, "run_episodes", flaky)
+    out = tmp_path / "eval.json"
+    argv = ["--policy", "zero", "--episodes", "6", "--seed", "100", "--horizon", "3", "--hold", "1"]
+    assert module.main([*argv, "--batch-size", "2", "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "1 of 3 tasks failed (episodes 4-5 (seeds 104-105): RuntimeError: the policy crashed)" in err
+    assert not out.exists() and not out.with_suffix(".csv").exists()
 
 
 def test_the_tolerance_ladder_scores_a_known_error_history() -> None:
