@@ -10,6 +10,13 @@ import pytest
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 
+# tests/functional needs the [jax] extra, which pins gymnasium < 1.4 (gymnax) and so lives in its own
+# environment: CI runs it there (.ci/run); the default suite does not collect it
+try:
+    import jax  # noqa: F401
+except ImportError:
+    collect_ignore = ["functional"]
+
 
 @pytest.fixture
 def reference_worst_error() -> Callable[[dict[str, Any], int], tuple[Any, float]]:

@@ -7,6 +7,7 @@
 * :mod:`training.rl`: SB3 and sb3-contrib training (``train``, ``tune``), its envs, curricula and residual RL.
 * :mod:`training.imitation.bc`: demonstrations as Minari datasets (``collect``), behaviour cloning and DAgger (``bc``).
 * :mod:`training.cycle_clone`: the structured learned policy (a network inside hand-written segments).
+* :mod:`training.accelerated`: training under ``jit`` on the JAX functional env (evosax's ES, rejax's PPO).
 
 A floor imports only the floors below it; the harness imports no method and builds every policy through
 :func:`training.harness.registry.make_policy`. The project's policies are registered here, by name, with
@@ -37,6 +38,18 @@ register(
     "training.cycle_clone.policy:load",
     "structured",
     "a network naming each coast, cycle or push, inside hand-written segments",
+)
+register(
+    "es:",
+    "training.accelerated.mlp:load",
+    "end-to-end",
+    "an MLP trained by evolution strategies under jit (training.accelerated.es)",
+)
+register(
+    "jaxppo:",
+    "training.accelerated.mlp:load",
+    "end-to-end",
+    "an MLP trained by rejax's PPO under jit (training.accelerated.ppo)",
 )
 register(
     "cycleexpert:",

@@ -32,6 +32,7 @@ __all__ = [
     "DEFAULT_U_MAX",
     "ENV_IDS",
     "GOAL_ENV_ID",
+    "JAX_ENV_ID",
     "MAX_EPISODE_STEPS",
     "OBS_DIM",
     "PAPER_GOAL",
@@ -54,6 +55,8 @@ PAPER_GOAL = (0.0, math.pi / 4)
 ENV_IDS = ("Underactuated2R-v0", "Underactuated2RPaper-v0")
 GOAL_ENV_ID = "Underactuated2RGoal-v0"
 """Dict-observation variant of Underactuated2R-v0 for HER (``underactuated_env.goal_env``)."""
+JAX_ENV_ID = "Underactuated2RJax-v0"
+"""Underactuated2R-v0's task as a JAX functional env (``underactuated_env.functional``; the ``[jax]`` extra)."""
 
 if "Underactuated2R-v0" not in registry:
     register(
@@ -69,6 +72,13 @@ if "Underactuated2RPaper-v0" not in registry:
         vector_entry_point="underactuated_env.vector:Underactuated2RVectorEnv",
         max_episode_steps=MAX_EPISODE_STEPS,
         kwargs={"K": DEFAULT_K, "goal": PAPER_GOAL},
+    )
+if JAX_ENV_ID not in registry:
+    register(
+        id=JAX_ENV_ID,
+        entry_point="underactuated_env.functional:Underactuated2RJaxEnv",
+        vector_entry_point="underactuated_env.functional:Underactuated2RJaxVectorEnv",
+        max_episode_steps=MAX_EPISODE_STEPS,
     )
 if GOAL_ENV_ID not in registry:
     register(

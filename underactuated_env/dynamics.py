@@ -46,6 +46,7 @@ __all__ = [
     "kinetic_energy",
     "linearizing_torque",
     "linearizing_torque_scalar",
+    "one_turn",
     "paper_to_state",
     "passive_acceleration",
     "passive_acceleration_with",
@@ -53,6 +54,7 @@ __all__ = [
     "state_to_paper",
     "wrap_angle",
     "wrap_angle_scalar",
+    "wrap_angle_with",
 ]
 
 STATE_DIM = 4
@@ -73,13 +75,25 @@ def wrap_angle(angle: ArrayLike) -> FloatArray:
     ``a + pi`` by ``2 pi``. Without ``np.where`` (slow): the one-turn move is ``- 2 pi (a >= pi) + 2 pi (a < -pi)``.
     """
     a = np.asarray(angle, dtype=np.float64)
-    r = (a - TWO_PI * (a >= math.pi)) + TWO_PI * (a < -math.pi)
-    far = ~((r >= -math.pi) & (r < math.pi))  # more than a turn out (or NaN)
+    r, far = one_turn(a)
     if far.any():
         r = np.array(r, copy=True)
         with np.errstate(invalid="ignore"):  # inf wraps to NaN
             r[far] = np.mod(a[far] + math.pi, TWO_PI) - math.pi
     return np.asarray(r)
+
+
+def one_turn(a: Any) -> tuple[Any, Any]:
+    """:func:`wrap_angle`'s one-turn move of ``a`` and where it does not suffice (more than a turn out, NaN)."""
+    r = (a - TWO_PI * (a >= math.pi)) + TWO_PI * (a < -math.pi)
+    return r, ~((r >= -math.pi) & (r < math.pi))
+
+
+def wrap_angle_with(angle: Any, xp: Any) -> Any:
+    """:func:`wrap_angle` on the array module ``xp`` without boolean indexing (``jax.numpy`` under ``jit``);
+    the same values."""
+    r, far = one_turn(angle)
+    return xp.where(far, xp.mod(angle + math.pi, TWO_PI) - math.pi, r)
 
 
 def state_to_paper(state: ArrayLike) -> FloatArray:

@@ -31,6 +31,7 @@ from underactuated_env.dynamics import KLike, passive_acceleration_with
 __all__ = [
     "PHASE_STEP",
     "backend",
+    "base_step",
     "elbow_substep",
     "get_num_threads",
     "kernels_available",
@@ -42,6 +43,8 @@ __all__ = [
     "step_rows",
     "step_runs",
     "step_scalar",
+    "step_speed",
+    "substep_count",
     "substeps_for",
 ]
 
@@ -140,14 +143,32 @@ def sincos_scalar(x: float) -> tuple[float, float]:
     return result
 
 
-def phase_rate(speed: ArrayLike, u_abs: ArrayLike, K: ArrayLike = 1.0) -> Any:
+def phase_rate(speed: Any, u_abs: Any, K: Any = 1.0, xp: Any = np) -> Any:
     """``omega = max(1, K) speed + 2 sqrt(K |u|)`` [rad/s]: the bound on the elbow dynamics' phase rate
     that :func:`substeps_for` divides a period by (``speed`` [rad/s], ``u_abs`` [rad/s^2]; elementwise).
-    ``underactuated_env.validation`` bounds a setting's substeps with it too."""
-    K_arr = np.asarray(K, dtype=np.float64)
-    return np.maximum(1.0, K_arr) * np.asarray(speed, dtype=np.float64) + 2.0 * np.sqrt(
-        K_arr * np.asarray(u_abs, dtype=np.float64)
-    )
+    ``underactuated_env.validation`` bounds a setting's substeps with it too. ``xp`` is the array module
+    (numpy, or ``jax.numpy`` for :mod:`underactuated_env.functional`)."""
+    if xp is np:
+        speed, u_abs, K = (np.asarray(v, dtype=np.float64) for v in (speed, u_abs, K))
+    return xp.maximum(1.0, K) * speed + 2.0 * xp.sqrt(K * u_abs)
+
+
+def step_speed(dq1: Any, dq2: Any, u: Any, dt: Any, xp: Any = np) -> Any:
+    """The joint speed [rad/s] the substep rule uses for a period: ``max(|dq1| + |u| dt, |dq2|)`` (the base
+    speed at the period's end, or the elbow's at its start)."""
+    return xp.maximum(xp.abs(dq1) + xp.abs(u) * dt, xp.abs(dq2))
+
+
+def substep_count(speed: Any, u_abs: Any, dt: Any, K: Any = 1.0, phase_step: float = PHASE_STEP, xp: Any = np) -> Any:
+    """:func:`substeps_for` as floats on any array module: ``ceil(dt omega / phase_step)``, at least 1, and 1
+    for a non-finite state."""
+    n = xp.ceil(dt * phase_rate(speed, u_abs, K, xp) / phase_step)
+    return xp.where((n > 1.0) & (n < 9.0e18), n, 1.0)
+
+
+def base_step(q1: Any, dq1: Any, u: Any, dt: Any) -> tuple[Any, Any]:
+    """The base joint over a period, exactly: ``(q1 + dq1 dt + u dt^2 / 2, dq1 + u dt)`` (floats or arrays)."""
+    return q1 + dq1 * dt + 0.5 * u * dt * dt, dq1 + u * dt
 
 
 def substeps_for(
@@ -167,8 +188,7 @@ def substeps_for(
     sums more of it); see the performance page. A coarser ``phase_step`` trades accuracy for speed (the
     controller's planners use 0.4).
     """
-    n = np.ceil(dt * phase_rate(speed, u_abs, K) / phase_step)
-    n = np.where((n > 1.0) & (n < 9.0e18), n, 1.0).astype(np.int64)  # a non-finite state: one substep
+    n = np.asarray(substep_count(speed, u_abs, dt, K, phase_step)).astype(np.int64)  # non-finite: one substep
     return int(n) if n.ndim == 0 else n
 
 
@@ -338,8 +358,7 @@ def _step_numpy(
     """:func:`step` in numpy on flat arrays: state ``(M, 4)``, ``u``, ``K`` ``(M,)``, substeps ``(M,)`` or None."""
     q1, q2, dq1, dq2 = flat[:, 0], flat[:, 1].copy(), flat[:, 2], flat[:, 3].copy()
     if n is None:
-        speed = np.maximum(np.abs(dq1) + np.abs(u_arr) * dt, np.abs(dq2))
-        n = np.atleast_1d(substeps_for(speed, np.abs(u_arr), dt, K_arr, phase_step))
+        n = np.atleast_1d(substeps_for(step_speed(dq1, dq2, u_arr, dt), np.abs(u_arr), dt, K_arr, phase_step))
     if c > 0:
         n = _friction_substeps(n, c, dt)
     h = dt / n
@@ -352,9 +371,8 @@ def _step_numpy(
         else:
             q2[idx], dq2[idx] = _substep_damped(q2[idx], dq2[idx], w, u_arr[idx], K_arr[idx], c, hi, np.sin, np.cos)
     out = np.empty((len(u_arr), 4))
-    out[:, 0] = q1 + dq1 * dt + 0.5 * u_arr * dt * dt
+    out[:, 0], out[:, 2] = base_step(q1, dq1, u_arr, dt)
     out[:, 1] = q2
-    out[:, 2] = dq1 + u_arr * dt
     out[:, 3] = dq2
     return out
 
@@ -427,7 +445,8 @@ def step_scalar(
     except ValueError:  # math.sin of inf: a non-finite state, which numpy carries on as NaN
         q1, q2, dq1, dq2 = step(np.array(start), u, K, dt, friction=c).tolist()
         return q1, q2, dq1, dq2
-    return q1 + dq1 * dt + 0.5 * u * dt * dt, q2, dq1 + u * dt, dq2
+    nq1, ndq1 = base_step(q1, dq1, u, dt)
+    return nq1, q2, ndq1, dq2
 
 
 if _compiled is not None:

@@ -167,10 +167,11 @@ def scale_start_and_goal(
 
 
 def clip_action(a: Any) -> Any:
-    """The normalized action clipped to ``[-1, 1]`` (a float or an array); ``u = clip_action(a) u_max``."""
+    """The normalized action clipped to ``[-1, 1]`` (a float, or a numpy or JAX array);
+    ``u = clip_action(a) u_max``."""
     if isinstance(a, float):
         return -1.0 if a < -1.0 else (1.0 if a > 1.0 else a)
-    return np.clip(a, -1.0, 1.0)
+    return np.clip(a, -1.0, 1.0) if isinstance(a, np.ndarray | np.generic) else a.clip(-1.0, 1.0)
 
 
 # --------------------------------------------------------------------------- the rules
@@ -212,10 +213,7 @@ def reward_rule(
     """``-(angle_weight (e1^2 + e2^2) + velocity_weight (w1^2 + w2^2) + action_weight a^2)``, minus
     ``velocity_limit_penalty`` where ``limit``, plus ``success_bonus`` where ``success``."""
     r = -(angle_weight * (e1 * e1 + e2 * e2) + velocity_weight * (w1 * w1 + w2 * w2) + action_weight * (a * a))
-    r = r - velocity_limit_penalty * limit
-    if success_bonus:
-        r = r + success_bonus * success
-    return r
+    return r - velocity_limit_penalty * limit + success_bonus * success
 
 
 def terminated_rule(limit: Any, success: Any, terminate_on_success: bool) -> Any:

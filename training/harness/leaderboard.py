@@ -36,15 +36,15 @@ from training.harness.suites import BASELINES, SUITES, Suite
 
 __all__ = ["MIN_SEEDS", "SUITES", "Suite", "committed_agents", "main", "policy_name", "single_runs", "suite_policies"]
 
-ARM_AGENTS = ("cycleclone",)
-"""Learned policies trained for the default arm rather than on one env (``<algo>/<run>/seed-<k>/model.pt``,
+ARM_AGENTS = {"cycleclone": "model.pt", "es": "model.npz", "jaxppo": "model.npz"}
+"""Learned policies trained for the default arm rather than on one env id (``<algo>/<run>/seed-<k>/<file>``,
 loaded as ``<algo>:PATH``): they run on every suite, as the model-based baselines do."""
 GOAL_ENV_ID = "Underactuated2RGoal-v0"
 
 
 def _runs(root: Path) -> list[tuple[str, str, Path]]:
     """``(algo, env_id, model path)`` of every ``<algo>/<run>/model.zip`` and ``<algo>/<run>/seed-<k>/model.zip``,
-    and of every seed of an :data:`ARM_AGENTS` run (``model.pt``, env id ``Underactuated2R-v0``).
+    and of every seed of an :data:`ARM_AGENTS` run (its model file, env id ``Underactuated2R-v0``).
 
     The algorithm is the top folder's name; the env id comes from the run's ``config.yaml``
     (``training.rl.train`` writes it), else from the run folder's name.
@@ -52,7 +52,9 @@ def _runs(root: Path) -> list[tuple[str, str, Path]]:
     import yaml
 
     found = [
-        (algo, "Underactuated2R-v0", path) for algo in ARM_AGENTS for path in root.glob(f"{algo}/*/seed-*/model.pt")
+        (algo, "Underactuated2R-v0", path)
+        for algo, name in ARM_AGENTS.items()
+        for path in root.glob(f"{algo}/*/seed-*/{name}")
     ]
     for path in [*root.glob("*/*/model.zip"), *root.glob("*/*/seed-*/model.zip")]:
         config = path.with_name("config.yaml")

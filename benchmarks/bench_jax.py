@@ -1,0 +1,168 @@
+"""The JAX functional env beside its peers, in one run (needs the ``[jax]`` extra).
+
+    python -m benchmarks.bench_jax [--out results/performance/bench_jax.md]
+
+Prints (and with ``--out`` writes) a Markdown report:
+
+- env-steps/s under ``jit(vmap)`` + ``lax.scan`` at 16,384 envs, random actions, through the gymnax adapter,
+  beside gymnax's ``Acrobot-v1`` the same way and our compiled native vector env (``gym.make_vec``);
+- env-steps/s through ``gym.make_vec(..., vectorization_mode="vector_entry_point")`` (one jitted step a call,
+  arrays crossing to the device and back) at 1,024 and 16,384 envs, beside ``phys2d/CartPole-v1``;
+- the float32 drift: the largest state difference of JAX's default float32 from the float64 numpy env after
+  1, 10, 100 and 1,000 steps of the same actions from the same states (5 seeds).
+
+Timings are the best of three runs after a compile; the machine and ``jax.devices()`` head the report.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+import warnings
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+import underactuated_env
+from underactuated_env.gymnax_env import Underactuated2RGymnax
+from underactuated_env.io import atomic_write_text
+
+N_SCAN, T_SCAN = 16_384, 200
+
+
+def _best(run: Callable[[int], Any], repeats: int = 3) -> float:
+    run(0)
+    best = float("inf")
+    for k in range(repeats):
+        t0 = time.perf_counter()
+        run(k + 1)
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def _scan_rate(env: Any, params: Any, sample: Callable[[Any, int], Any]) -> float:
+    @jax.jit
+    def rollout(key: Any) -> Any:
+        _, state = jax.vmap(env.reset, in_axes=(0, None))(jax.random.split(key, N_SCAN), params)
+
+        def body(carry: Any, k: Any) -> tuple[Any, None]:
+            state, total = carry
+            out = jax.vmap(env.step, in_axes=(0, 0, 0, None))(
+                jax.random.split(k, N_SCAN), state, sample(k, N_SCAN), params
+            )
+            return (out[1], total + out[2]), None
+
+        (_, total), _ = jax.lax.scan(body, (state, jnp.zeros(N_SCAN)), jax.random.split(key, T_SCAN))
+        return total
+
+    return N_SCAN * T_SCAN / _best(lambda s: rollout(jax.random.PRNGKey(s)).block_until_ready())
+
+
+def _make_vec_rate(env_id: str, n: int, steps: int, **kwargs: Any) -> float:
+    env = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", **kwargs)
+    env.reset(seed=0)
+    space = env.action_space
+    rng = np.random.default_rng(0)
+    actions = [
+        np.asarray(rng.uniform(-1, 1, space.shape), space.dtype)
+        if np.dtype(space.dtype).kind == "f"
+        else rng.integers(0, 2, space.shape)
+        for _ in range(4)
+    ]
+
+    def run(_: int) -> None:
+        for k in range(steps):
+            out = env.step(actions[k % 4])
+        np.asarray(out[0])
+
+    rate = n * steps / _best(run)
+    env.close()
+    return rate
+
+
+def _float32_drift() -> dict[int, float]:
+    worst: dict[int, float] = {}
+    for seed in range(5):
+        ours, theirs = gym.make(underactuated_env.JAX_ENV_ID).unwrapped, gym.make("Underactuated2R-v0").unwrapped
+        ours.reset(seed=seed)
+        theirs.reset(seed=seed)
+        ours.state = ours.state.at[:4].set(jnp.asarray(theirs.state, jnp.float32))  # type: ignore[attr-defined]
+        for k, a in enumerate(np.random.default_rng(seed).uniform(-0.6, 0.6, (1000, 1)).astype(np.float32)):
+            ours.step(a)
+            terminated = theirs.step(a)[2]
+            if k + 1 in (1, 10, 100, 1000):
+                d = float(np.max(np.abs(np.asarray(ours.state[:4], np.float64) - theirs.state)))  # type: ignore[attr-defined]
+                worst[k + 1] = max(worst.get(k + 1, 0.0), d)
+            if terminated:
+                break
+    return worst
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks.bench_jax", description=__doc__)
+    parser.add_argument("--out", type=Path, default=None, help="write the report here (.md)")
+    args = parser.parse_args(argv)
+    warnings.simplefilter("ignore")
+    if jax.config.jax_enable_x64:
+        raise SystemExit("run without JAX_ENABLE_X64: the benchmark measures JAX's default float32")
+    import gymnax
+
+    ours = Underactuated2RGymnax()
+    acrobot, acrobot_params = gymnax.make("Acrobot-v1")
+    ours_scan = _scan_rate(ours, ours.default_params, lambda k, n: jax.random.uniform(k, (n, 1), minval=-1, maxval=1))
+    acrobot_scan = _scan_rate(acrobot, acrobot_params, lambda k, n: jax.random.randint(k, (n,), 0, 3))
+    native = _make_vec_rate("Underactuated2R-v0", N_SCAN, 100)
+    rows = [
+        f"| `jit(vmap)` + `lax.scan`, 16,384 envs | {ours_scan / 1e6:.2f}M "
+        f"| gymnax `Acrobot-v1` {acrobot_scan / 1e6:.2f}M | {ours_scan / acrobot_scan:.2f}x |",
+        f"| the same | {ours_scan / 1e6:.2f}M | our compiled vector env (`gym.make_vec`) {native / 1e6:.2f}M "
+        f"| {ours_scan / native:.2f}x |",
+    ]
+    for n in (1024, 16_384):
+        mine = _make_vec_rate(underactuated_env.JAX_ENV_ID, n, 20)
+        cart = _make_vec_rate("phys2d/CartPole-v1", n, 20)
+        rows.append(
+            f"| `gym.make_vec(vector_entry_point)`, {n:,} envs | {mine / 1e6:.3f}M | `phys2d/CartPole-v1` "
+            f"{cart / 1e6:.3f}M | {mine / cart:.2f}x |"
+        )
+        if n == 16_384:
+            rows.append(
+                f"| the same | {mine / 1e6:.3f}M | our compiled vector env {native / 1e6:.2f}M | {mine / native:.3f}x |"
+            )
+    drift = _float32_drift()
+    lines = [
+        "# The JAX functional env beside its peers",
+        "",
+        f"Made by `python -m benchmarks.bench_jax`; {platform.processor() or platform.machine()}, "
+        f"{os.cpu_count()} cores, "
+        f"jax {jax.__version__}, devices {[str(d) for d in jax.devices()]}"
+        + ("" if any(d.platform == "gpu" for d in jax.devices()) else " (no GPU on this machine: CPU only)")
+        + ". Env-steps/s, best of three runs after the compile.",
+        "",
+        "| path | `Underactuated2RJax-v0` | peer | ratio |",
+        "|---|---:|---|---:|",
+        *rows,
+        "",
+        "float32 (JAX's default) against the float64 numpy env, the same actions from the same states (5 seeds):",
+        "",
+        "| steps | largest state difference [rad, rad/s] |",
+        "|---:|---:|",
+        *(f"| {k} | {v:.1e} |" for k, v in drift.items()),
+        "",
+    ]
+    report = "\n".join(lines)
+    print(report)
+    if args.out is not None:
+        atomic_write_text(args.out, report)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
