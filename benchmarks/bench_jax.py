@@ -9,7 +9,11 @@ Prints (and with ``--out`` writes) a Markdown report:
 - env-steps/s through ``gym.make_vec(..., vectorization_mode="vector_entry_point")`` (one jitted step a call,
   arrays crossing to the device and back) at 1,024 and 16,384 envs, beside ``phys2d/CartPole-v1``;
 - the float32 drift: the largest state difference of JAX's default float32 from the float64 numpy env after
-  1, 10, 100 and 1,000 steps of the same actions from the same states (5 seeds).
+  1, 10, 100 and 1,000 steps of the same actions from the same states (5 seeds);
+- training env-steps/s: rejax's PPO under one ``jit`` against SB3's PPO on our native vector env (the same
+  64 envs x 64 steps a rollout, 8 epochs of 8 minibatches) at 2x64 and 2x256 ``tanh`` networks, and the
+  evolution strategies' rollouts (``training.accelerated.es``, 512 members x 2 episodes of 60 s) against the
+  same SB3 PPO (2x64).
 
 Timings are the best of three runs after a compile; the machine and ``jax.devices()`` head the report.
 """
@@ -105,6 +109,39 @@ def _float32_drift() -> dict[int, float]:
     return worst
 
 
+def _rejax_ppo_rate(hidden: tuple[int, ...], steps: int) -> float:
+    from training.accelerated.agents import train
+
+    hyper: dict[str, Any] = {"num_steps": 64, "num_epochs": 8, "num_minibatches": 8}
+    train([0], steps, hidden, 64, **hyper)  # compiles
+    return steps / train([1], steps, hidden, 64, **hyper)[2]
+
+
+def _sb3_ppo_rate(hidden: tuple[int, ...], steps: int) -> float:
+    import torch
+    from stable_baselines3 import PPO
+
+    from training.rl.vec_env import NativeVecEnv
+
+    torch.set_num_threads(2)
+    venv = NativeVecEnv(num_envs=64, seed=0)
+    kwargs = {"net_arch": list(hidden), "activation_fn": torch.nn.Tanh}
+    model = PPO("MlpPolicy", venv, n_steps=64, batch_size=512, n_epochs=8, policy_kwargs=kwargs, device="cpu", seed=0)
+    model.learn(total_timesteps=4096)  # warm
+    t0 = time.perf_counter()
+    model.learn(total_timesteps=steps, reset_num_timesteps=False)
+    return steps / (time.perf_counter() - t0)
+
+
+def _es_rate(generations: int = 3) -> float:
+    from training.accelerated.es import train
+
+    train(0, 1, 512, 2, 60.0, log=None)  # compiles
+    t0 = time.perf_counter()
+    _, _, steps = train(1, generations, 512, 2, 60.0, log=None)
+    return steps / (time.perf_counter() - t0)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks.bench_jax", description=__doc__)
     parser.add_argument("--out", type=Path, default=None, help="write the report here (.md)")
@@ -137,6 +174,20 @@ def main(argv: list[str] | None = None) -> int:
                 f"| the same | {mine / 1e6:.3f}M | our compiled vector env {native / 1e6:.2f}M | {mine / native:.3f}x |"
             )
     drift = _float32_drift()
+    training_rows = []
+    sb3_small = 0.0
+    for hidden, steps in (((64, 64), 2**20), ((256, 256), 2**18)):
+        jax_rate, sb3_rate = _rejax_ppo_rate(hidden, steps), _sb3_ppo_rate(hidden, steps)
+        sb3_small = sb3_small or sb3_rate
+        training_rows.append(
+            f"| PPO {hidden[0]}x{hidden[1]}, 64 envs | rejax {jax_rate / 1e3:.1f}k | SB3 on the native vector env "
+            f"{sb3_rate / 1e3:.1f}k | {jax_rate / sb3_rate:.2f}x |"
+        )
+    es = _es_rate()
+    training_rows.append(
+        f"| ES rollouts (512 members x 2 episodes) | {es / 1e6:.2f}M | SB3 PPO 64x64 {sb3_small / 1e3:.1f}k "
+        f"| {es / sb3_small:.0f}x |"
+    )
     lines = [
         "# The JAX functional env beside its peers",
         "",
@@ -155,6 +206,13 @@ def main(argv: list[str] | None = None) -> int:
         "| steps | largest state difference [rad, rad/s] |",
         "|---:|---:|",
         *(f"| {k} | {v:.1e} |" for k, v in drift.items()),
+        "",
+        "Training, env-steps/s (a steady run after the compile; the PPO update is compute-bound on 2 cores, ES has no",
+        "backward pass):",
+        "",
+        "| trainer | JAX | peer | ratio |",
+        "|---|---:|---|---:|",
+        *training_rows,
         "",
     ]
     report = "\n".join(lines)

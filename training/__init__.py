@@ -7,7 +7,7 @@
 * :mod:`training.rl`: SB3 and sb3-contrib training (``train``, ``tune``), its envs, curricula and residual RL.
 * :mod:`training.imitation.bc`: demonstrations as Minari datasets (``collect``), behaviour cloning and DAgger (``bc``).
 * :mod:`training.cycle_clone`: the structured learned policy (a network inside hand-written segments).
-* :mod:`training.accelerated`: training under ``jit`` on the JAX functional env (evosax's ES, rejax's PPO).
+* :mod:`training.accelerated`: training under ``jit`` on the JAX functional env (evosax's ES, rejax's PPO and SAC).
 
 A floor imports only the floors below it; the harness imports no method and builds every policy through
 :func:`training.harness.registry.make_policy`. The project's policies are registered here, by name, with
@@ -45,12 +45,13 @@ register(
     "end-to-end",
     "an MLP trained by evolution strategies under jit (training.accelerated.es)",
 )
-register(
-    "jaxppo:",
-    "training.accelerated.mlp:load",
-    "end-to-end",
-    "an MLP trained by rejax's PPO under jit (training.accelerated.ppo)",
-)
+for _algo in ("ppo", "sac"):
+    register(
+        f"jax{_algo}:",
+        "training.accelerated.mlp:load",
+        "end-to-end",
+        f"an MLP trained by rejax's {_algo.upper()} under jit (training.accelerated.agents)",
+    )
 register(
     "cycleexpert:",
     "training.cycle_clone.expert:expert_policy",

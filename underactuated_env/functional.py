@@ -36,11 +36,17 @@ from __future__ import annotations
 import math
 from typing import Any, NamedTuple, cast
 
-import jax
-import jax.numpy as jnp
 import numpy as np
 from gymnasium import spaces
-from gymnasium.envs.functional_jax_env import FunctionalJaxEnv, FunctionalJaxVectorEnv
+
+try:
+    import jax
+    import jax.numpy as jnp
+    from gymnasium.envs.functional_jax_env import FunctionalJaxEnv, FunctionalJaxVectorEnv
+except ImportError as err:  # the core install has no JAX
+    raise ImportError(
+        f"Underactuated2RJax-v0 (underactuated_env.functional) needs JAX: pip install 'underactuated-env[jax]' ({err})"
+    ) from err
 from gymnasium.experimental.functional import FuncEnv
 from gymnasium.utils import EzPickle
 from gymnasium.vector import AutoresetMode

@@ -18,7 +18,13 @@ from underactuated_env.functional import Params, Underactuated2RFunctional, jax_
 from underactuated_env.gymnax_env import Underactuated2RGymnax
 from underactuated_env.task import state_to_obs
 
-jax.config.update("jax_enable_x64", True)
+
+@pytest.fixture(autouse=True, scope="module")
+def float64() -> Any:
+    """These tests compare with the numpy env in float64; the switch is process-wide, so it is undone after."""
+    jax.config.update("jax_enable_x64", True)
+    yield
+    jax.config.update("jax_enable_x64", False)
 
 
 def _numpy_env(seed: int, **kwargs: Any) -> gym.Env[Any, Any]:

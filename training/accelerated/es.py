@@ -9,6 +9,10 @@ along the centered-rank-weighted perturbations (Salimans et al. 2017) with Adam.
 return of the env's own reward. No backward pass: the CPU's cost is the rollouts, batched over members and
 episodes by ``vmap`` and over time by ``lax.scan``.
 
+``--env-params`` change the training task's reward or termination (:class:`underactuated_env.functional.Params`);
+with the defaults, a velocity-limit stop (-1000) costs less than 60 s of large errors, and ES finds that out.
+The harness evaluates on the benchmark's task whatever was trained on.
+
 Writes ``--out/model.npz`` (the mean policy, :mod:`training.accelerated.mlp`; ``es:PATH`` in the harness) with
 ``meta`` (the command, seed, generations, env steps simulated, wall time) and ``--out/history.json`` (per
 generation: mean and best return of the population, the return of the mean policy's episodes, env steps).
@@ -53,7 +57,7 @@ def episode_returns(func: Any, env_params: Any, policy: dict[str, Any], keys: An
             reward, terminated, _ = func.outcome(action, nxt, env_params)
             return (nxt, done | terminated, total + jnp.where(done, 0.0, reward)), None
 
-        start = (func.initial(key, env_params), jnp.asarray(False), jnp.zeros((), jnp.float32))
+        start = (func.initial(key, env_params), jnp.asarray(False), jnp.zeros((), jnp.result_type(float)))
         (_, _, total), _ = jax.lax.scan(body, start, None, length=steps)
         return total
 
@@ -70,8 +74,10 @@ def train(
     learning_rate: float = 0.01,
     log: Any = print,
     progress_bar: bool = False,
+    env_params: dict[str, Any] | None = None,
 ) -> tuple[dict[str, Any], list[dict[str, float]], int]:
-    """``(mean policy params, history, env steps simulated)`` of an OpenAI-ES run."""
+    """``(mean policy params, history, env steps simulated)`` of an OpenAI-ES run; ``env_params`` override the
+    functional env's :class:`~underactuated_env.functional.Params` (e.g. the reward's weights) for training."""
     import jax
     import jax.numpy as jnp
     import optax
@@ -79,9 +85,9 @@ def train(
 
     from underactuated_env.functional import Underactuated2RFunctional
 
-    func = Underactuated2RFunctional()
-    env_params = func.get_default_params()
-    steps = round(horizon / env_params.dt)
+    func = Underactuated2RFunctional(**(env_params or {}))
+    task = func.get_default_params()
+    steps = round(horizon / task.dt)
     start = {k: jnp.asarray(v) for k, v in init_params(SIZES, OBS_SCALE, seed).items()}
     frozen = start.pop("obs_scale")  # not searched
     es = Open_ES(
@@ -97,7 +103,7 @@ def train(
 
     def fitness(members: dict[str, Any], keys: Any) -> Any:
         def member(weights: dict[str, Any]) -> Any:
-            return jnp.mean(episode_returns(func, env_params, {**weights, "obs_scale": frozen}, keys, steps))
+            return jnp.mean(episode_returns(func, task, {**weights, "obs_scale": frozen}, keys, steps))
 
         return jax.vmap(member)(members)
 
@@ -108,9 +114,7 @@ def train(
         keys = jax.random.split(episode_key, episodes)
         returns = fitness(members, keys)
         state, _ = es.tell(tell_key, members, -returns, state, es_params)  # evosax minimizes
-        mean_return = jnp.mean(
-            episode_returns(func, env_params, {**es.get_mean(state), "obs_scale": frozen}, keys, steps)
-        )
+        mean_return = jnp.mean(episode_returns(func, task, {**es.get_mean(state), "obs_scale": frozen}, keys, steps))
         return state, returns, mean_return
 
     history = []
@@ -150,6 +154,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--horizon", type=float, default=60.0, help="episode length [s]")
     parser.add_argument("--sigma", type=float, default=0.05, help="perturbation scale")
     parser.add_argument("--learning-rate", type=float, default=0.01, help="Adam's step on the mean")
+    parser.add_argument(
+        "--env-params",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="training task's Params (e.g. velocity_limit_penalty=1e5 terminate_on_success=false)",
+    )
     parser.add_argument("--out", type=Path, required=True, help="run folder (model.npz, history.json)")
     progress.add_flag(parser)
     args = parser.parse_args(argv)
@@ -164,7 +175,12 @@ def main(argv: list[str] | None = None) -> int:
         cli.positive("--sigma", args.sigma)
         cli.positive("--learning-rate", args.learning_rate)
         cli.writable_folder("--out", args.out)
+        env_params = cli.parse_key_values(args.env_params)
         import evosax  # noqa: F401
+
+        from underactuated_env.functional import Underactuated2RFunctional
+
+        Underactuated2RFunctional(**env_params)  # unknown or bad parameters fail here
     except ImportError as err:
         print(
             f"error: training.accelerated.es needs the [jax] extra: pip install 'underactuated-env[jax]' ({err})",
@@ -185,16 +201,19 @@ def main(argv: list[str] | None = None) -> int:
         args.sigma,
         args.learning_rate,
         progress_bar=progress.on_terminal(not args.no_progress_bar),
+        env_params=env_params,
     )
     seconds = time.perf_counter() - t0
     meta = {
         "trainer": "evosax Open_ES",
+        "output": "tanh",
         "command": command,
         "seed": args.seed,
         "generations": args.generations,
         "population": args.population,
         "episodes": args.episodes,
         "horizon": args.horizon,
+        "env_params": env_params,
         "env_steps": env_steps,
         "seconds": seconds,
         "sizes": list(SIZES),

@@ -36,7 +36,7 @@ from training.harness.suites import BASELINES, SUITES, Suite
 
 __all__ = ["MIN_SEEDS", "SUITES", "Suite", "committed_agents", "main", "policy_name", "single_runs", "suite_policies"]
 
-ARM_AGENTS = {"cycleclone": "model.pt", "es": "model.npz", "jaxppo": "model.npz"}
+ARM_AGENTS = {"cycleclone": "model.pt", "es": "model.npz", "jaxppo": "model.npz", "jaxsac": "model.npz"}
 """Learned policies trained for the default arm rather than on one env id (``<algo>/<run>/seed-<k>/<file>``,
 loaded as ``<algo>:PATH``): they run on every suite, as the model-based baselines do."""
 GOAL_ENV_ID = "Underactuated2RGoal-v0"
