@@ -4,10 +4,12 @@
 
 Prints (and with ``--out`` writes) a Markdown report:
 
-- env-steps/s under ``jit(vmap)`` + ``lax.scan`` at 16,384 envs, random actions, through the gymnax adapter,
-  beside gymnax's ``Acrobot-v1`` the same way and our compiled native vector env (``gym.make_vec``);
-- env-steps/s through ``gym.make_vec(..., vectorization_mode="vector_entry_point")`` (one jitted step a call,
-  arrays crossing to the device and back) at 1,024 and 16,384 envs, beside ``phys2d/CartPole-v1``;
+- env-steps/s under ``jit(vmap)`` + ``lax.scan`` at 1,024, 16,384 and 65,536 envs, random actions, through the
+  gymnax adapter, beside gymnax's ``Acrobot-v1`` the same way, and our compiled native vector env
+  (``gym.make_vec``) at 16,384;
+- env-steps/s through ``gym.make`` (one env) and ``gym.make_vec(..., vectorization_mode="vector_entry_point")``
+  (one jitted step a call, arrays crossing to the device and back) at 1,024, 16,384 and 65,536 envs, beside
+  ``phys2d/CartPole-v1`` the same way;
 - the float32 drift: the largest state difference of JAX's default float32 from the float64 numpy env after
   1, 10, 100 and 1,000 steps of the same actions from the same states (5 seeds);
 - training env-steps/s: rejax's PPO under one ``jit`` against SB3's PPO on our native vector env (the same
@@ -38,7 +40,8 @@ import underactuated_env
 from underactuated_env.gymnax_env import Underactuated2RGymnax
 from underactuated_env.io import atomic_write_text
 
-N_SCAN, T_SCAN = 16_384, 200
+T_SCAN = 200
+SIZES = (1024, 16_384, 65_536)
 
 
 def _best(run: Callable[[int], Any], repeats: int = 3) -> float:
@@ -51,22 +54,36 @@ def _best(run: Callable[[int], Any], repeats: int = 3) -> float:
     return best
 
 
-def _scan_rate(env: Any, params: Any, sample: Callable[[Any, int], Any]) -> float:
+def _scan_rate(env: Any, params: Any, sample: Callable[[Any, int], Any], n: int) -> float:
     @jax.jit
     def rollout(key: Any) -> Any:
-        _, state = jax.vmap(env.reset, in_axes=(0, None))(jax.random.split(key, N_SCAN), params)
+        _, state = jax.vmap(env.reset, in_axes=(0, None))(jax.random.split(key, n), params)
 
         def body(carry: Any, k: Any) -> tuple[Any, None]:
             state, total = carry
-            out = jax.vmap(env.step, in_axes=(0, 0, 0, None))(
-                jax.random.split(k, N_SCAN), state, sample(k, N_SCAN), params
-            )
+            out = jax.vmap(env.step, in_axes=(0, 0, 0, None))(jax.random.split(k, n), state, sample(k, n), params)
             return (out[1], total + out[2]), None
 
-        (_, total), _ = jax.lax.scan(body, (state, jnp.zeros(N_SCAN)), jax.random.split(key, T_SCAN))
+        (_, total), _ = jax.lax.scan(body, (state, jnp.zeros(n)), jax.random.split(key, T_SCAN))
         return total
 
-    return N_SCAN * T_SCAN / _best(lambda s: rollout(jax.random.PRNGKey(s)).block_until_ready())
+    return n * T_SCAN / _best(lambda s: rollout(jax.random.PRNGKey(s)).block_until_ready())
+
+
+def _single_rate(env_id: str, steps: int = 300) -> float:
+    env = gym.make(env_id)
+    env.reset(seed=0)
+    space = env.action_space
+    action = np.zeros(space.shape, space.dtype) if isinstance(space, gym.spaces.Box) else 0
+
+    def run(_: int) -> None:
+        for _ in range(steps):
+            if env.step(action)[2]:
+                env.reset()
+
+    rate = steps / _best(run)
+    env.close()
+    return rate
 
 
 def _make_vec_rate(env_id: str, n: int, steps: int, **kwargs: Any) -> float:
@@ -133,13 +150,12 @@ def _sb3_ppo_rate(hidden: tuple[int, ...], steps: int) -> float:
     return steps / (time.perf_counter() - t0)
 
 
-def _es_rate(generations: int = 3) -> float:
+def _es_rate(generations: int = 6) -> float:
     from training.accelerated.es import train
 
-    train(0, 1, 512, 2, 60.0, log=None)  # compiles
-    t0 = time.perf_counter()
-    _, _, steps = train(1, generations, 512, 2, 60.0, log=None)
-    return steps / (time.perf_counter() - t0)
+    _, history, _ = train(1, generations, 512, 2, 60.0, log=None)
+    first, last = history[0], history[-1]  # the first generation holds the compile
+    return (last["env_steps"] - first["env_steps"]) / (last["seconds"] - first["seconds"])
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -153,21 +169,29 @@ def main(argv: list[str] | None = None) -> int:
 
     ours = Underactuated2RGymnax()
     acrobot, acrobot_params = gymnax.make("Acrobot-v1")
-    ours_scan = _scan_rate(ours, ours.default_params, lambda k, n: jax.random.uniform(k, (n, 1), minval=-1, maxval=1))
-    acrobot_scan = _scan_rate(acrobot, acrobot_params, lambda k, n: jax.random.randint(k, (n,), 0, 3))
-    native = _make_vec_rate("Underactuated2R-v0", N_SCAN, 100)
-    rows = [
-        f"| `jit(vmap)` + `lax.scan`, 16,384 envs | {ours_scan / 1e6:.2f}M "
-        f"| gymnax `Acrobot-v1` {acrobot_scan / 1e6:.2f}M | {ours_scan / acrobot_scan:.2f}x |",
-        f"| the same | {ours_scan / 1e6:.2f}M | our compiled vector env (`gym.make_vec`) {native / 1e6:.2f}M "
-        f"| {ours_scan / native:.2f}x |",
-    ]
-    for n in (1024, 16_384):
+    native = _make_vec_rate("Underactuated2R-v0", 16_384, 100)
+    rows = []
+    for n in SIZES:
+        mine = _scan_rate(ours, ours.default_params, lambda k, n: jax.random.uniform(k, (n, 1), minval=-1, maxval=1), n)
+        peer = _scan_rate(acrobot, acrobot_params, lambda k, n: jax.random.randint(k, (n,), 0, 3), n)
+        rows.append(
+            f"| `jit(vmap)` + `lax.scan`, {n:,} envs | {mine / 1e6:.2f}M | gymnax `Acrobot-v1` {peer / 1e6:.2f}M "
+            f"| {mine / peer:.2f}x |"
+        )
+        if n == 16_384:
+            rows.append(
+                f"| the same | {mine / 1e6:.2f}M | our compiled vector env {native / 1e6:.2f}M | {mine / native:.2f}x |"
+            )
+    mine, peer = _single_rate(underactuated_env.JAX_ENV_ID), _single_rate("phys2d/CartPole-v1")
+    rows.append(
+        f"| `gym.make`, 1 env | {mine / 1e3:.1f}k | `phys2d/CartPole-v1` {peer / 1e3:.1f}k | {mine / peer:.2f}x |"
+    )
+    for n in SIZES:
         mine = _make_vec_rate(underactuated_env.JAX_ENV_ID, n, 20)
-        cart = _make_vec_rate("phys2d/CartPole-v1", n, 20)
+        peer = _make_vec_rate("phys2d/CartPole-v1", n, 20)
         rows.append(
             f"| `gym.make_vec(vector_entry_point)`, {n:,} envs | {mine / 1e6:.3f}M | `phys2d/CartPole-v1` "
-            f"{cart / 1e6:.3f}M | {mine / cart:.2f}x |"
+            f"{peer / 1e6:.3f}M | {mine / peer:.2f}x |"
         )
         if n == 16_384:
             rows.append(

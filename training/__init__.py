@@ -1,6 +1,6 @@
 """The benchmark around the env: the harness, RL training, imitation and the cycle clone, in floors.
 
-* :mod:`training.common`: flag checks and ``key=value`` parsing, the worker pool.
+* :mod:`training.common`: flag checks and ``key=value`` parsing, the Dask fan-out, progress bars.
 * :mod:`training.harness`: suites and their sampler, scoring (the tolerance ladder, intervals), the policy
   registry, and the commands ``evaluate``, ``leaderboard``, ``robustness``, ``stress``, ``min_time``,
   ``reproducibility``.

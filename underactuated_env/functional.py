@@ -251,10 +251,24 @@ class Underactuated2RJaxEnv(FunctionalJaxEnv, EzPickle):
         EzPickle.__init__(self, render_mode=render_mode, max_substeps=max_substeps, **params)
         if render_mode is not None:
             raise ValueError(f"Underactuated2RJax-v0 does not render, got render_mode={render_mode!r}")
+        self._func = Underactuated2RFunctional(max_substeps=max_substeps, **params)
         env = Underactuated2RFunctional(max_substeps=max_substeps, **params)
         env.transform(jax.jit)
         self._initial_from_draws = jax.jit(env.initial_from_draws)
+        self._step = jax.jit(self._step_one)
         FunctionalJaxEnv.__init__(self, env, metadata=self.metadata, render_mode=None)
+
+    def _step_one(self, state: Any, key: Any, action: Any) -> tuple[Any, ...]:
+        f = self._func
+        nxt = f.transition(state, action, None)
+        reward, terminated, success = f.outcome(action, nxt)
+        return nxt, jax.random.split(key)[1], f.observation(nxt, None), reward, terminated, success
+
+    def step(self, action: Any) -> tuple[Any, float, bool, bool, dict[str, Any]]:
+        """One jitted call (transition, reward, termination, observation): the observation stays a JAX array."""
+        self.state, self.rng, obs, reward, terminated, success = self._step(self.state, self.rng, jnp.asarray(action))
+        info = {"state": self.state[ARM], "is_success": success, "velocity_limit_exceeded": self.state[LIMIT] > 0.5}
+        return obs, float(reward), bool(terminated), False, info
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
         if options:

@@ -11,12 +11,13 @@ at the end (``eval_freq`` = the whole run): the harness does the evaluation that
 
 Writes ``--out/seed-<k>/model.npz`` per seed: the actor's deterministic policy (PPO: its mean action, clipped;
 SAC: the tanh of its mean) as an MLP file of :mod:`training.accelerated.mlp` (``jaxppo:PATH`` / ``jaxsac:PATH``
-in the harness), with ``meta`` (the command, the hyperparameters, env steps, wall time).
+in the harness), with ``meta`` (the command, the hyperparameters, env steps, wall time; also ``meta.json``).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import shlex
 import sys
 import time
@@ -26,7 +27,9 @@ from typing import Any
 import numpy as np
 
 from training.accelerated.mlp import save
+from training.accelerated.options import add_env_params, checked_env_params
 from training.common import cli
+from underactuated_env.io import atomic_write_text
 
 __all__ = ["actor_to_mlp", "main", "train"]
 
@@ -52,17 +55,24 @@ def actor_to_mlp(actor_params: Any) -> dict[str, np.ndarray]:
 
 
 def train(
-    seeds: list[int], total_timesteps: int, hidden: tuple[int, ...], num_envs: int = 64, algo: str = "ppo", **hyper: Any
+    seeds: list[int],
+    total_timesteps: int,
+    hidden: tuple[int, ...],
+    num_envs: int = 64,
+    algo: str = "ppo",
+    env_params: dict[str, Any] | None = None,
+    **hyper: Any,
 ) -> Any:
     """rejax's ``algo`` trained for ``total_timesteps`` per seed, seeds batched by ``vmap``:
-    ``(algorithm, train states, seconds)`` (the seconds include the compile)."""
+    ``(algorithm, train states, seconds)`` (the seconds include the compile); ``env_params`` override the
+    training task's :class:`~underactuated_env.functional.Params`."""
     import jax
     import rejax
 
     from underactuated_env.gymnax_env import Underactuated2RGymnax
 
     algorithm = {"ppo": rejax.PPO, "sac": rejax.SAC}[algo].create(
-        env=Underactuated2RGymnax(),
+        env=Underactuated2RGymnax(**(env_params or {})),
         num_envs=num_envs,
         total_timesteps=total_timesteps,
         eval_freq=total_timesteps,
@@ -92,6 +102,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--num-steps", type=int, default=64, help="PPO: steps per env per rollout")
     parser.add_argument("--learning-rate", type=float, default=3e-4)
     parser.add_argument("--gamma", type=float, default=0.99)
+    parser.add_argument("--normalize-rewards", action="store_true", help="rejax's running reward scaling")
+    add_env_params(parser)
     parser.add_argument("--out", type=Path, required=True, help="folder for seed-<k>/model.npz")
     args = parser.parse_args(argv)
     try:
@@ -108,13 +120,7 @@ def main(argv: list[str] | None = None) -> int:
         if not 0 < args.gamma <= 1:
             raise ValueError(f"--gamma must be in (0, 1], got {args.gamma}")
         cli.writable_folder("--out", args.out)
-        import rejax  # noqa: F401
-    except ImportError as err:
-        print(
-            f"error: training.accelerated.agents needs the [jax] extra: pip install 'underactuated-env[jax]' ({err})",
-            file=sys.stderr,
-        )
-        return 2
+        env_params = checked_env_params(args.env_params, "rejax", "training.accelerated.agents")
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
@@ -124,7 +130,11 @@ def main(argv: list[str] | None = None) -> int:
     hyper: dict[str, Any] = {"learning_rate": args.learning_rate, "gamma": args.gamma}
     if args.algo == "ppo":
         hyper["num_steps"] = args.num_steps
-    _, states, seconds = train(args.seeds, args.total_timesteps, tuple(args.hidden), args.num_envs, args.algo, **hyper)
+    if args.normalize_rewards:
+        hyper["normalize_rewards"] = True
+    _, states, seconds = train(
+        args.seeds, args.total_timesteps, tuple(args.hidden), args.num_envs, args.algo, env_params, **hyper
+    )
     steps = args.total_timesteps * len(args.seeds)
     for i, seed in enumerate(args.seeds):
         actor = jax.tree.map(lambda x, i=i: x[i], states.actor_ts.params)
@@ -135,12 +145,14 @@ def main(argv: list[str] | None = None) -> int:
             "seed": seed,
             "hidden": args.hidden,
             "num_envs": args.num_envs,
+            "env_params": env_params,
             **hyper,
             "env_steps": args.total_timesteps,
             "seconds": seconds,
             "seeds_trained_together": args.seeds,
         }
         save(args.out / f"seed-{seed}" / "model.npz", actor_to_mlp(actor), meta)
+        atomic_write_text(args.out / f"seed-{seed}" / "meta.json", json.dumps(meta, indent=1) + "\n")
     print(
         f"{steps:.3g} env steps ({len(args.seeds)} seeds) in {seconds:.0f} s, compile included "
         f"({steps / seconds:.3g}/s); wrote {args.out}/seed-*/model.npz"

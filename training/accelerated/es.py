@@ -15,7 +15,8 @@ The harness evaluates on the benchmark's task whatever was trained on.
 
 Writes ``--out/model.npz`` (the mean policy, :mod:`training.accelerated.mlp`; ``es:PATH`` in the harness) with
 ``meta`` (the command, seed, generations, env steps simulated, wall time) and ``--out/history.json`` (per
-generation: mean and best return of the population, the return of the mean policy's episodes, env steps).
+generation: mean and best return of the population, the return of the mean policy's episodes, env steps, wall
+time since the start).
 Env steps count every step simulated, including those after an episode ended (masked, as ``vmap`` runs them).
 """
 
@@ -32,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from training.accelerated.mlp import forward, init_params, save
+from training.accelerated.options import add_env_params, checked_env_params
 from training.common import cli, progress
 from underactuated_env.io import atomic_write_text
 
@@ -119,6 +121,7 @@ def train(
 
     history = []
     per_generation = population * episodes * steps + episodes * steps
+    started = time.perf_counter()
     with progress.bar("ES", generations, progress_bar, unit="gen") as advance:
         for g in range(generations):
             key, sub = jax.random.split(key)
@@ -129,6 +132,7 @@ def train(
                 "population_best_return": float(jnp.max(returns)),
                 "mean_policy_return": float(mean_return),
                 "env_steps": (g + 1) * per_generation,
+                "seconds": time.perf_counter() - started,
             }
             history.append(row)
             advance(1, 0)
@@ -154,13 +158,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--horizon", type=float, default=60.0, help="episode length [s]")
     parser.add_argument("--sigma", type=float, default=0.05, help="perturbation scale")
     parser.add_argument("--learning-rate", type=float, default=0.01, help="Adam's step on the mean")
-    parser.add_argument(
-        "--env-params",
-        nargs="*",
-        default=[],
-        metavar="KEY=VALUE",
-        help="training task's Params (e.g. velocity_limit_penalty=1e5 terminate_on_success=false)",
-    )
+    add_env_params(parser)
     parser.add_argument("--out", type=Path, required=True, help="run folder (model.npz, history.json)")
     progress.add_flag(parser)
     args = parser.parse_args(argv)
@@ -175,18 +173,7 @@ def main(argv: list[str] | None = None) -> int:
         cli.positive("--sigma", args.sigma)
         cli.positive("--learning-rate", args.learning_rate)
         cli.writable_folder("--out", args.out)
-        env_params = cli.parse_key_values(args.env_params)
-        import evosax  # noqa: F401
-
-        from underactuated_env.functional import Underactuated2RFunctional
-
-        Underactuated2RFunctional(**env_params)  # unknown or bad parameters fail here
-    except ImportError as err:
-        print(
-            f"error: training.accelerated.es needs the [jax] extra: pip install 'underactuated-env[jax]' ({err})",
-            file=sys.stderr,
-        )
-        return 2
+        env_params = checked_env_params(args.env_params, "evosax", "training.accelerated.es")
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2

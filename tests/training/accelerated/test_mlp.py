@@ -64,3 +64,23 @@ def test_the_leaderboard_finds_three_seeds_of_an_es_run_for_every_suite(tmp_path
     for suite in SUITES:
         specs = dict(suite_policies(suite, tmp_path))
         assert all(specs.get(f"es:{tmp_path}/es/run/seed-{k}/model.npz") == suite.env_id for k in range(3))
+
+
+@pytest.mark.parametrize("module", ["training.accelerated.es", "training.accelerated.agents"])
+def test_the_trainers_refuse_bad_flags_and_name_the_jax_extra(
+    module: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import importlib
+    import importlib.util
+
+    main = importlib.import_module(module).main
+    assert main(["--out", str(tmp_path / "run"), "--seed" if module.endswith("es") else "--seeds", "-1"]) == 2
+    assert "must be an int between 0 and" in capsys.readouterr().err
+    argv = ["--out", str(tmp_path / "run"), "--env-params", "gravity=9.81"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    if importlib.util.find_spec("jax") is None:
+        assert "needs the [jax] extra: pip install 'underactuated-env[jax]'" in err
+    else:
+        assert "unknown parameters ['gravity']" in err
+    assert not (tmp_path / "run").exists()
