@@ -36,6 +36,7 @@ from __future__ import annotations
 import math
 from typing import Any, NamedTuple, cast
 
+import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
@@ -273,7 +274,9 @@ class Underactuated2RJaxEnv(FunctionalJaxEnv, EzPickle):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[Any, dict[str, Any]]:
         if options:
             raise ValueError(f"Underactuated2RJax-v0 takes no reset options, got {sorted(options)}")
-        super().reset(seed=seed)  # seeds np_random and the key of the transitions
+        gym.Env.reset(self, seed=seed)  # seeds np_random (FunctionalJaxEnv.reset would draw a start of its own)
+        if seed is not None:
+            self.rng = jax.random.PRNGKey(seed)  # the key of the transitions, as FunctionalJaxEnv seeds it
         draws = jnp.asarray(self.np_random.random(6), dtype=jnp.result_type(float))
         self.state = self._initial_from_draws(draws)
         obs = self.func_env.observation(self.state, self.rng)

@@ -36,7 +36,18 @@ from typing import Any, Generic, TypeVar
 
 from training.common import cli, progress
 
-__all__ = ["Failure", "Group", "Options", "Pool", "Task", "TaskFailures", "add_arguments", "open_pool", "options_from"]
+__all__ = [
+    "Failure",
+    "Group",
+    "Options",
+    "Pool",
+    "Task",
+    "TaskFailures",
+    "add_arguments",
+    "in_process",
+    "open_pool",
+    "options_from",
+]
 
 R = TypeVar("R")
 
@@ -196,6 +207,11 @@ class Pool:
         except BaseException:
             client.cancel(futures)
             raise
+
+
+def in_process() -> Pool:
+    """A :class:`Pool` that runs tasks in this process without a bar (the library functions' default)."""
+    return Pool(Options(progress=False))
 
 
 @contextmanager

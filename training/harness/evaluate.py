@@ -39,7 +39,7 @@ import gymnasium as gym
 import underactuated_env
 from training.common import cli
 from training.common.cli import parse_key_values
-from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
+from training.common.fanout import Pool, Task, TaskFailures, add_arguments, in_process, open_pool, options_from
 from training.harness.registry import make_policy
 from training.harness.scoring import LADDER, EpisodeRecord, record_episode, summarize
 from underactuated_env.evaluation import rollout_batch
@@ -157,7 +157,7 @@ def evaluate(cfg: EvalConfig, pool: Pool | None = None) -> tuple[dict[str, Any],
         training.common.fanout.TaskFailures: naming the blocks of episodes that raised or were lost.
     """
     check(cfg)
-    return finish(cfg, (pool or Pool(Options(progress=False))).run(episode_tasks(cfg), desc=cfg.policy))
+    return finish(cfg, (pool or in_process()).run(episode_tasks(cfg), desc=cfg.policy))
 
 
 def load_t_star(path: Path, cfg: EvalConfig) -> dict[int, float]:

@@ -28,7 +28,7 @@ import numpy as np
 import underactuated_env
 from training.common import cli
 from training.common.cli import parse_key_values
-from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
+from training.common.fanout import Pool, Task, TaskFailures, add_arguments, in_process, open_pool, options_from
 from underactuated_env.io import atomic_write_text
 
 __all__ = ["main", "min_times", "summarize"]
@@ -92,7 +92,7 @@ def min_times(
     """
     kwargs, starts = env_kwargs or {}, starts or {}
     tasks = [Task(_solve_episode, (env_id, kwargs, seed + i, starts), f"seed {seed + i}") for i in range(episodes)]
-    records = (pool or Pool(Options(progress=False))).run(tasks, desc=f"T* {env_id}")
+    records = (pool or in_process()).run(tasks, desc=f"T* {env_id}")
     config = {"env_id": env_id, "episodes": episodes, "seed": seed, "env_kwargs": kwargs, "starts": starts}
     return {"config": config, "summary": summarize(records), "episodes": records}
 

@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import Any
 
 from training.common import cli
-from training.common.fanout import Options, Pool, add_arguments, open_pool, options_from
+from training.common.fanout import Pool, add_arguments, in_process, open_pool, options_from
 from training.harness.evaluate import EvalConfig, episode_tasks, make_env, summarize
 from training.harness.leaderboard import committed_agents, policy_name
 from training.harness.registry import make_policy
@@ -137,7 +137,7 @@ def run(
         jobs.append((spec, "nominal", 0, cfg({})))
         for cat in categories:
             jobs.extend((spec, cat.name, i, cfg(cat.kwargs(level))) for i, level in enumerate(cat.levels))
-    groups = (pool or Pool(Options(progress=False))).run_groups([episode_tasks(j[3]) for j in jobs], "robustness")
+    groups = (pool or in_process()).run_groups([episode_tasks(j[3]) for j in jobs], "robustness")
     out: dict[str, Any] = {"nominal": {}, "categories": {c.name: {} for c in categories}}
     errors: dict[str, list[str]] = {}
     for (spec, name, i, _), group in zip(jobs, groups, strict=True):

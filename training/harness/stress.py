@@ -34,7 +34,7 @@ import numpy as np
 
 import underactuated_env  # noqa: F401 (registers the env ids)
 from training.common import cli
-from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
+from training.common.fanout import Pool, Task, TaskFailures, add_arguments, in_process, open_pool, options_from
 from training.harness.evaluate import EvalConfig, episode_env
 from training.harness.intervals import wilson
 from training.harness.registry import make_policy
@@ -125,7 +125,7 @@ def run_row(
     seeds = [seed + i for i in range(episodes)]
     t0 = time.perf_counter()
     tasks = [Task(_episode, (policy_spec, row, s, s - seed, hold), f"seed {s}") for s in seeds]
-    results = (pool or Pool(Options(progress=False))).run(tasks, desc=row.name)
+    results = (pool or in_process()).run(tasks, desc=row.name)
     successes = sum(r["success"] for r in results)
     low, high = wilson(successes, episodes)
     times = [r["settling_time"] for r in results if r["success"]]

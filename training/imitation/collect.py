@@ -45,7 +45,7 @@ from numpy.typing import NDArray
 import underactuated_env
 from training.common import cli
 from training.common.cli import parse_key_values
-from training.common.fanout import Options, Pool, Task, TaskFailures, add_arguments, open_pool, options_from
+from training.common.fanout import Pool, Task, TaskFailures, add_arguments, in_process, open_pool, options_from
 from training.harness.evaluate import episode_env
 from training.harness.registry import make_policy
 from underactuated_env.evaluation import goal_errors
@@ -149,7 +149,7 @@ def collect(cfg: CollectConfig, pool: Pool | None = None, block: int = 5) -> lis
     """
     blocks = [list(range(i, min(i + block, cfg.episodes))) for i in range(0, cfg.episodes, block)]
     tasks = [Task(_collect_block, (cfg, b), f"seeds {cfg.seed + b[0]}-{cfg.seed + b[-1]}", len(b)) for b in blocks]
-    parts = (pool or Pool(Options(progress=False))).run(tasks, desc=f"collect {cfg.policy}")
+    parts = (pool or in_process()).run(tasks, desc=f"collect {cfg.policy}")
     return [episode for part in parts for episode in part]
 
 
