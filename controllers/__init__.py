@@ -6,7 +6,8 @@ nilpotent approximation), behind stable-baselines3's ``predict`` interface. Ever
 returns it behind the layers for what the env declares (:mod:`controllers.robust`); ``robust=False`` gives the
 bare law.
 :class:`OptimalController` (minimum-time maneuvers tracked by TVLQR) is imported on first use,
-as it needs CasADi (``pip install underactuated-env[optimal]``).
+as it needs CasADi (``pip install underactuated-env[optimal]``), and :class:`MPCController` (the real-time
+minimum-time controller, :mod:`controllers.mpc`) as it needs numba (``[fast]``).
 """
 
 from typing import Any
@@ -18,6 +19,7 @@ from controllers.three_phase import ControllerConfig, PhaseRecord, ThreePhaseCon
 __all__ = [
     "ControllerConfig",
     "CycleProfile",
+    "MPCController",
     "NilpotentApproximation",
     "OptimalController",
     "PhaseRecord",
@@ -32,4 +34,8 @@ def __getattr__(name: str) -> Any:
         from controllers.optimal import OptimalController
 
         return OptimalController
+    if name == "MPCController":  # lazily: it needs numba (the [fast] extra)
+        from controllers.mpc import MPCController
+
+        return MPCController
     raise AttributeError(f"module 'controllers' has no attribute {name!r}")

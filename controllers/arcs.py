@@ -30,6 +30,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -39,7 +40,18 @@ from underactuated_env.dynamics import passive_acceleration_with, wrap_angle
 
 FloatArray = NDArray[np.float64]
 
-__all__ = ["ArcConfig", "Arcs", "advance", "final_state", "first_input", "polish", "sampled_inputs", "solve"]
+__all__ = [
+    "ArcConfig",
+    "Arcs",
+    "Fit",
+    "advance",
+    "final_state",
+    "first_input",
+    "planning_substep",
+    "polish",
+    "sampled_inputs",
+    "solve",
+]
 
 
 @dataclass(frozen=True)
@@ -82,6 +94,22 @@ class Arcs:
         return np.where(self.ok, self.durations.sum(-1), np.inf)
 
 
+def planning_substep(q2: Any, w1: Any, w2: Any, u: Any, h: Any, K: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
+    """One RK4 step of ``h`` [s] of the planning model's elbow ``(q2, w2)`` under the constant base input ``u``
+    [rad/s^2], the base's speed ``w1`` at its start (exact inside the step). Generic in its number type
+    (numpy arrays here, floats in the compiled planner :mod:`controllers.mpc.kernel`)."""
+    half = w1 + 0.5 * h * u
+    end = w1 + h * u
+    a1 = passive_acceleration_with(q2, w1, u, K, sin, cos)
+    p2, v2 = q2 + 0.5 * h * w2, w2 + 0.5 * h * a1
+    a2 = passive_acceleration_with(p2, half, u, K, sin, cos)
+    p3, v3 = q2 + 0.5 * h * v2, w2 + 0.5 * h * a2
+    a3 = passive_acceleration_with(p3, half, u, K, sin, cos)
+    p4, v4 = q2 + h * v3, w2 + h * a3
+    a4 = passive_acceleration_with(p4, end, u, K, sin, cos)
+    return q2 + (h / 6.0) * (w2 + 2.0 * v2 + 2.0 * v3 + v4), w2 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+
+
 def _rollout(
     state: FloatArray, goal2: FloatArray, sign: FloatArray, durations: FloatArray, K: float, cfg: ArcConfig
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
@@ -94,19 +122,9 @@ def _rollout(
         u = sign * cfg.level * (1.0 if k % 2 == 0 else -1.0)
         h = durations[:, k] / n
         for _ in range(n):
-            half = w1 + 0.5 * h * u
-            end = w1 + h * u
-            a1 = passive_acceleration_with(q2, w1, u, K, np.sin, np.cos)
-            p2, v2 = q2 + 0.5 * h * w2, w2 + 0.5 * h * a1
-            a2 = passive_acceleration_with(p2, half, u, K, np.sin, np.cos)
-            p3, v3 = q2 + 0.5 * h * v2, w2 + 0.5 * h * a2
-            a3 = passive_acceleration_with(p3, half, u, K, np.sin, np.cos)
-            p4, v4 = q2 + h * v3, w2 + h * a3
-            a4 = passive_acceleration_with(p4, end, u, K, np.sin, np.cos)
-            q2 = q2 + (h / 6.0) * (w2 + 2.0 * v2 + 2.0 * v3 + v4)
-            w2 = w2 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+            q2, w2 = planning_substep(q2, w1, w2, u, h, K, np.sin, np.cos)
             e1 = e1 + h * w1 + 0.5 * u * h * h
-            w1 = end
+            w1 = w1 + h * u
             peak = np.maximum(peak, np.maximum(np.abs(w1), np.abs(w2)))
             excess += (
                 np.maximum(np.abs(w1) - cfg.speed_bound, 0.0) ** 2 + np.maximum(np.abs(w2) - cfg.speed_bound, 0.0) ** 2
@@ -225,11 +243,25 @@ def _levenberg_marquardt(
     return d, np.abs(errors).max(-1), peak
 
 
-def solve(state: FloatArray, goal2: FloatArray, K: float, cfg: ArcConfig | None = None, seed: int = 0) -> Arcs:
+Fit = Callable[[FloatArray, FloatArray, FloatArray, FloatArray], tuple[FloatArray, FloatArray, FloatArray]]
+"""``(states (R, 4), goal2 (R,), signs (R,), durations (R, arcs)) -> (durations, largest final error (R,), peak
+speed (R,))``: the continuous-time fit of every row (numpy's :func:`_levenberg_marquardt` by default, the
+compiled one in :mod:`controllers.mpc.kernel`)."""
+
+
+def solve(
+    state: FloatArray,
+    goal2: FloatArray,
+    K: float,
+    cfg: ArcConfig | None = None,
+    seed: int = 0,
+    fit: Fit | None = None,
+) -> Arcs:
     """Short bang-bang maneuvers from ``state (B, 4)`` (goal's frame) to elbow goals ``goal2 (B,)``.
 
     ``cfg.restarts`` random starts per problem; the shortest maneuver that lands within ``cfg.tolerance``
-    with a peak speed below ``cfg.speed_limit`` is kept. Deterministic for a given ``seed``.
+    with a peak speed below ``cfg.speed_limit`` is kept. Deterministic for a given ``seed``. ``fit`` replaces
+    the numpy fit of the starts (:data:`Fit`).
     """
     cfg = cfg or ArcConfig()
     s = np.asarray(state, dtype=np.float64).reshape(-1, 4)
@@ -242,8 +274,11 @@ def solve(state: FloatArray, goal2: FloatArray, K: float, cfg: ArcConfig | None 
     rng = np.random.default_rng(seed)
     signs = np.tile(np.where(np.arange(r) % 2 == 0, 1.0, -1.0), b)
     d0 = rng.uniform(0.05, cfg.max_initial, (b * r, cfg.arcs))
-    residual = _continuous(np.repeat(s, r, 0), np.repeat(g, r), signs, K, cfg)
-    d, err, peak = _levenberg_marquardt(residual, d0, cfg.iterations, cfg.polish, cfg.time_weight)
+    if fit is None:
+        residual = _continuous(np.repeat(s, r, 0), np.repeat(g, r), signs, K, cfg)
+        d, err, peak = _levenberg_marquardt(residual, d0, cfg.iterations, cfg.polish, cfg.time_weight)
+    else:
+        d, err, peak = fit(np.repeat(s, r, 0), np.repeat(g, r), signs, d0)
     ok = (err < cfg.tolerance) & (peak < cfg.speed_limit)
     T = np.where(ok, d.sum(-1), np.inf).reshape(b, r)
     best = T.argmin(1)

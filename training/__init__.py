@@ -23,6 +23,7 @@ register("reference", f"{_BASELINES}:reference", "model-based", "the three-phase
 register("paper", f"{_BASELINES}:paper", "model-based", "the three-phase controller, the paper's design")
 register("optimal", f"{_BASELINES}:optimal", "model-based", "minimum-time maneuvers tracked by TVLQR (CasADi)")
 register("arcs", f"{_BASELINES}:arcs", "model-based", "short bang-bang maneuvers by batched shooting")
+register("mpc", f"{_BASELINES}:mpc", "model-based", "bang-bang maneuvers re-fitted every period (compiled)")
 register("zero", f"{_BASELINES}:zero", "baseline", "u = 0")
 register("random", f"{_BASELINES}:random", "baseline", "uniform actions")
 for _algo in ("ppo", "sac", "td3", "a2c", "ddpg", "tqc", "crossq", "recurrentppo"):

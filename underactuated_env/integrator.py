@@ -32,6 +32,8 @@ __all__ = [
     "PHASE_STEP",
     "backend",
     "base_step",
+    "damped_rk4",
+    "damped_substep",
     "elbow_substep",
     "get_num_threads",
     "kernels_available",
@@ -225,7 +227,7 @@ def elbow_substep(Q: Any, V: Any, w: Any, u: Any, K: Any, h: Any, sin: Any, cos:
     return Q + (bq + (bq - coarse_q) / 15.0), bv + (bv - coarse_v) / 15.0
 
 
-def _rk4_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
+def damped_rk4(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
     """One classical RK4 step of ``ddq2 = F(t, q2) - c dq2`` (the damped elbow; RKN does not apply)."""
 
     def accel(q: Any, velocity: Any, v: Any) -> Any:
@@ -241,11 +243,11 @@ def _rk4_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: 
     return q2 + (h / 6.0) * (dq2 + 2.0 * v2 + 2.0 * v3 + v4), dq2 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
 
 
-def _substep_damped(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
+def damped_substep(q2: Any, dq2: Any, w: Any, u: Any, K: Any, c: Any, h: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
     """Richardson-extrapolated RK4 substep (5th order) of the damped elbow."""
-    coarse_q2, coarse_dq2 = _rk4_damped(q2, dq2, w, u, K, c, h, sin, cos)
-    half_q2, half_dq2 = _rk4_damped(q2, dq2, w, u, K, c, 0.5 * h, sin, cos)
-    half_q2, half_dq2 = _rk4_damped(half_q2, half_dq2, w + 0.5 * h * u, u, K, c, 0.5 * h, sin, cos)
+    coarse_q2, coarse_dq2 = damped_rk4(q2, dq2, w, u, K, c, h, sin, cos)
+    half_q2, half_dq2 = damped_rk4(q2, dq2, w, u, K, c, 0.5 * h, sin, cos)
+    half_q2, half_dq2 = damped_rk4(half_q2, half_dq2, w + 0.5 * h * u, u, K, c, 0.5 * h, sin, cos)
     return half_q2 + (half_q2 - coarse_q2) / 15.0, half_dq2 + (half_dq2 - coarse_dq2) / 15.0
 
 
@@ -369,7 +371,7 @@ def _step_numpy(
         if c == 0:
             q2[idx], dq2[idx] = elbow_substep(q2[idx], dq2[idx], w, u_arr[idx], K_arr[idx], hi, np.sin, np.cos)
         else:
-            q2[idx], dq2[idx] = _substep_damped(q2[idx], dq2[idx], w, u_arr[idx], K_arr[idx], c, hi, np.sin, np.cos)
+            q2[idx], dq2[idx] = damped_substep(q2[idx], dq2[idx], w, u_arr[idx], K_arr[idx], c, hi, np.sin, np.cos)
     out = np.empty((len(u_arr), 4))
     out[:, 0], out[:, 2] = base_step(q1, dq1, u_arr, dt)
     out[:, 1] = q2
@@ -441,7 +443,7 @@ def step_scalar(
             if c == 0:
                 q2, dq2 = elbow_substep(q2, dq2, w, u, K, h, math.sin, math.cos)
             else:
-                q2, dq2 = _substep_damped(q2, dq2, w, u, K, c, h, math.sin, math.cos)
+                q2, dq2 = damped_substep(q2, dq2, w, u, K, c, h, math.sin, math.cos)
     except ValueError:  # math.sin of inf: a non-finite state, which numpy carries on as NaN
         q1, q2, dq1, dq2 = step(np.array(start), u, K, dt, friction=c).tolist()
         return q1, q2, dq1, dq2

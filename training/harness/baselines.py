@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 
 from controllers.three_phase import PAPER_CONFIG, ThreePhaseController
 
-__all__ = ["ConstantPolicy", "RandomPolicy", "arcs", "optimal", "paper", "random", "reference", "zero"]
+__all__ = ["ConstantPolicy", "RandomPolicy", "arcs", "mpc", "optimal", "paper", "random", "reference", "zero"]
 
 
 class ConstantPolicy:
@@ -70,6 +70,13 @@ def arcs(argument: str, env: Any, seed: int | None = None) -> Any:
     from controllers.arc_expert import ArcExpert
 
     return ArcExpert.from_env(env)
+
+
+def mpc(argument: str, env: Any, seed: int | None = None) -> Any:
+    """The real-time minimum-time controller (:meth:`controllers.mpc.MPCController.from_env`)."""
+    from controllers.mpc import MPCController
+
+    return MPCController.from_env(env)
 
 
 def zero(argument: str, env: Any, seed: int | None = None) -> ConstantPolicy:
