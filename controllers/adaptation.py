@@ -9,7 +9,8 @@ and ``y ~= -K phi`` (error O(dt^3) per period). :class:`CouplingEstimator` keeps
 ``sum phi y`` and ``sum phi^2`` per env, so ``K_hat = -sum(phi y) / sum(phi^2)``, and
 :class:`AdaptiveCoupling` rebuilds the wrapped model-based policy on ``K_hat`` once enough motion has been
 seen (``sum phi^2`` above ``excitation``) and ``K_hat`` differs from the K the policy plans with by more
-than ``tolerance`` (relative). The rebuilt policy plans from the current state, as at an episode start.
+than ``tolerance`` (relative). The rebuilt policy plans from the current state, as at an episode start; a
+policy with a ``retuned(K, friction)`` method is asked for its retuned self instead (it may keep its plan).
 The estimate is clipped into the env's declared range of K (``plant_K_range``: the designer's uncertainty
 about the arm, never the episode's realization).
 
@@ -226,7 +227,9 @@ class AdaptiveCoupling(PolicyLayer):
             if c_hat is not None and abs(c_hat - friction) > self.friction_tolerance * c_hat:
                 friction = c_hat
         if (K, friction) != (env.K, env.friction):
-            env.policy, env.K, env.friction = self.make_policy(K, friction), K, friction
+            retuned = getattr(env.policy, "retuned", None)  # a policy that can keep its plan on new estimates
+            env.policy = retuned(K, friction) if retuned is not None else self.make_policy(K, friction)
+            env.K, env.friction = K, friction
 
     def _act(
         self,
@@ -248,9 +251,15 @@ class AdaptiveCoupling(PolicyLayer):
         return (actions[0] if obs.ndim == 1 else actions), state
 
 
-def adapt(make_policy: Callable[[float, float], Any], env: gym.Env[Any, Any], identify_friction: bool = False) -> Any:
+def adapt(
+    make_policy: Callable[[float, float], Any],
+    env: gym.Env[Any, Any],
+    identify_friction: bool = False,
+    tolerance: float = 0.02,
+) -> Any:
     """``make_policy(K, friction)`` behind :class:`AdaptiveCoupling` when ``env`` declares ``plant_K_range``
-    or ``identify_friction`` is set, else ``make_policy(K, 0)``.
+    or ``identify_friction`` is set, else ``make_policy(K, 0)``. ``tolerance``: the relative change of the K
+    estimate that retunes the policy (:class:`AdaptiveCoupling`).
 
     Friction is not identified where the env declares actuator or measurement noise: there the residual
     is mostly noise, and the rebuilds it set off cost more than friction does (on the robustness
@@ -270,5 +279,6 @@ def adapt(make_policy: Callable[[float, float], Any], env: gym.Env[Any, Any], id
         base.u_max,
         base.max_velocity,
         None if K_range is None else tuple(K_range),
+        tolerance=tolerance,
         identify_friction=identify_friction,
     )

@@ -124,7 +124,18 @@ class ArcExpert:
         """Rows with every error inside ``hold_radius``, and rows whose elbow momentum is below ``hold_drift``."""
         e = np.abs(np.stack([state[:, 0], wrap_angle(state[:, 1] - goal2), state[:, 2], state[:, 3]], -1))
         momentum = np.abs((1.0 + self.K * np.cos(state[:, 1])) * state[:, 2] + state[:, 3])
-        return e.max(-1) < self.config.hold_radius, momentum < self.config.hold_drift
+        return e.max(-1) < self.config.hold_radius, self._settled(momentum)
+
+    def _settled(self, momentum: FloatArray) -> NDArray[np.bool_]:
+        """Rows whose elbow momentum ``(B,)`` [rad/s] lets the expert hold: below ``hold_drift``."""
+        return momentum < self.config.hold_drift
+
+    def _reflies(
+        self, refly: NDArray[np.int64], need: NDArray[np.bool_], inside: NDArray[np.bool_]
+    ) -> NDArray[np.int64]:
+        """The count of maneuvers begun from inside the radius after this period's fresh plans (``need``): one
+        begun from outside starts it again."""
+        return np.where(need, np.where(inside, refly + 1, 0), refly)
 
     def _near(self, state: FloatArray, goal2: FloatArray) -> NDArray[np.bool_]:
         """Rows to hold, for a state met afresh: inside the radius and without elbow momentum."""
@@ -152,7 +163,7 @@ class ArcExpert:
         if need.any():
             sign[need], d[need] = self._fresh(state[need], goal2[need])
         # counts maneuvers begun from inside the radius; one begun from outside starts the count again
-        self._refly = np.where(need, np.where(inside, self._refly + 1, 0), self._refly)
+        self._refly = self._reflies(self._refly, need, inside)
         u = np.where(d.sum(-1) > 0, first_input(sign, d, self.config.arcs.level, self.dt), self._hold(state))
         self.plan = (sign, d)  # the maneuvers this period's inputs came from (empty rows: holding)
         self._sign, self._durations = advance(sign, d, self.dt)

@@ -94,19 +94,22 @@ class Arcs:
         return np.where(self.ok, self.durations.sum(-1), np.inf)
 
 
-def planning_substep(q2: Any, w1: Any, w2: Any, u: Any, h: Any, K: Any, sin: Any, cos: Any) -> tuple[Any, Any]:
+def planning_substep(
+    q2: Any, w1: Any, w2: Any, u: Any, h: Any, K: Any, sin: Any, cos: Any, friction: Any = 0.0
+) -> tuple[Any, Any]:
     """One RK4 step of ``h`` [s] of the planning model's elbow ``(q2, w2)`` under the constant base input ``u``
-    [rad/s^2], the base's speed ``w1`` at its start (exact inside the step). Generic in its number type
-    (numpy arrays here, floats in the compiled planner :mod:`controllers.mpc.kernel`)."""
+    [rad/s^2], the base's speed ``w1`` at its start (exact inside the step), with the elbow's viscous
+    ``friction`` [1/s] (``ddq2 -= friction dq2``; 0 adds nothing). Generic in its number type (numpy arrays
+    here, floats in the compiled planner :mod:`controllers.mpc.kernel`)."""
     half = w1 + 0.5 * h * u
     end = w1 + h * u
-    a1 = passive_acceleration_with(q2, w1, u, K, sin, cos)
+    a1 = passive_acceleration_with(q2, w1, u, K, sin, cos) - friction * w2
     p2, v2 = q2 + 0.5 * h * w2, w2 + 0.5 * h * a1
-    a2 = passive_acceleration_with(p2, half, u, K, sin, cos)
+    a2 = passive_acceleration_with(p2, half, u, K, sin, cos) - friction * v2
     p3, v3 = q2 + 0.5 * h * v2, w2 + 0.5 * h * a2
-    a3 = passive_acceleration_with(p3, half, u, K, sin, cos)
+    a3 = passive_acceleration_with(p3, half, u, K, sin, cos) - friction * v3
     p4, v4 = q2 + h * v3, w2 + h * a3
-    a4 = passive_acceleration_with(p4, end, u, K, sin, cos)
+    a4 = passive_acceleration_with(p4, end, u, K, sin, cos) - friction * v4
     return q2 + (h / 6.0) * (w2 + 2.0 * v2 + 2.0 * v3 + v4), w2 + (h / 6.0) * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
 
 

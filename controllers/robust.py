@@ -22,8 +22,13 @@ __all__ = ["declared_layers"]
 
 
 def declared_layers(
-    make_policy: Callable[[float, float], Any], env: gym.Env[Any, Any], identify_friction: bool = False
+    make_policy: Callable[[float, float], Any],
+    env: gym.Env[Any, Any],
+    identify_friction: bool = False,
+    K_tolerance: float = 0.02,
 ) -> Any:
     """``make_policy(K, friction)`` (a policy planning with coupling ``K`` and elbow friction [1/s]) behind the
-    layers ``env`` declares a reason for: identification inside, then the delay predictor, then the filter."""
-    return estimate(compensate(adapt(make_policy, env, identify_friction=identify_friction), env), env)
+    layers ``env`` declares a reason for: identification inside (the policy retuned when the K estimate moves
+    by ``K_tolerance``, relative), then the delay predictor, then the filter."""
+    inner = adapt(make_policy, env, identify_friction=identify_friction, tolerance=K_tolerance)
+    return estimate(compensate(inner, env), env)

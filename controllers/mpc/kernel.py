@@ -88,10 +88,19 @@ def period(
 
 @_jit
 def rollout_continuous(
-    x: np.ndarray, goal2: float, sign: float, d: np.ndarray, K: float, level: float, substeps: int, bound: float
+    x: np.ndarray,
+    goal2: float,
+    sign: float,
+    d: np.ndarray,
+    K: float,
+    level: float,
+    substeps: int,
+    bound: float,
+    friction: float,
 ) -> tuple[np.ndarray, float, float]:
     """Final errors ``(4,)``, peak speed and squared speed excess of the maneuver ``(sign, d (arcs,))`` from
-    ``x (4,)`` (goal's frame) on the planning model (:func:`controllers.arcs.final_state`'s arithmetic)."""
+    ``x (4,)`` (goal's frame) on the planning model (:func:`controllers.arcs.final_state`'s arithmetic), the
+    elbow's viscous ``friction`` [1/s] in it."""
     e1, q2, w1, w2 = x[0], x[1], x[2], x[3]
     peak = max(abs(w1), abs(w2))
     excess = 0.0
@@ -99,7 +108,7 @@ def rollout_continuous(
         u = sign * level * (1.0 if k % 2 == 0 else -1.0)
         h = d[k] / substeps
         for _ in range(substeps):
-            q2, w2 = _planning_substep(q2, w1, w2, u, h, K, _sin, _cos)
+            q2, w2 = _planning_substep(q2, w1, w2, u, h, K, _sin, _cos, friction)
             e1 = e1 + h * w1 + 0.5 * u * h * h
             w1 = w1 + h * u
             peak = max(peak, max(abs(w1), abs(w2)))
@@ -157,7 +166,7 @@ def rollout_sampled(
 
 Model = tuple[float, float, int, float, float, int, float]
 """A residual's model: ``(K, level [rad/s^2], substeps an arc, speed bound [rad/s], dt [s], periods,
-friction [1/s])`` (``dt``, periods and friction are the sampled residual's; substeps the continuous one's)."""
+friction [1/s])`` (``dt`` and periods are the sampled residual's, substeps the continuous one's)."""
 
 
 @_jit
@@ -167,7 +176,7 @@ def _residual(
     """Fill ``r (ROWS,)``; return the final errors ``(4,)`` and the peak speed."""
     K, level, substeps, bound, dt, steps, friction = model
     if kind == CONTINUOUS:
-        errors, peak, excess = rollout_continuous(x, goal2, sign, d, K, level, substeps, bound)
+        errors, peak, excess = rollout_continuous(x, goal2, sign, d, K, level, substeps, bound, friction)
     else:
         errors, peak, excess = rollout_sampled(x, goal2, sign, d, K, level, dt, steps, bound, friction)
     for i in range(4):
@@ -244,12 +253,14 @@ def solve_batch(
     level: float,
     substeps: int,
     bound: float,
+    friction: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Fit every row of ``d (R, arcs)`` in place from ``states (R, 4)``, ``goal2 (R,)``, ``signs (R,)`` in
-    continuous time; rows run in parallel. Returns the largest final error ``(R,)`` and peak speed ``(R,)``."""
+    continuous time, the elbow's viscous ``friction`` [1/s] in the model; rows run in parallel. Returns the
+    largest final error ``(R,)`` and peak speed ``(R,)``."""
     n = d.shape[0]
     err, peak = np.empty(n), np.empty(n)
-    model = (K, level, substeps, bound, 0.0, 0, 0.0)
+    model = (K, level, substeps, bound, 0.0, 0, friction)
     for i in numba.prange(n):
         err[i], peak[i] = _levenberg_marquardt(
             CONTINUOUS, states[i], goal2[i], signs[i], d[i], iterations, polish, time_weight, model
@@ -281,11 +292,18 @@ def polish_batch(
     return err, peak
 
 
+_warm = False
+
+
 def warm_up() -> None:
-    """Compile (or load from the cache) every entry point on a tiny problem, so a controller's first step
-    does not pay it."""
+    """Compile (or load from the cache) every entry point on a tiny problem, once per process, so a
+    controller's first step does not pay it."""
+    global _warm
+    if _warm:
+        return
     x = np.array([[0.3, 0.5, 0.0, 0.0]])
     g, s, d = np.zeros(1), np.ones(1), np.full((1, 6), 0.2)
-    solve_batch(x, g, s, d.copy(), 1, 1, 1e-3, 1.0, 9.8, 2, 8.5)
+    solve_batch(x, g, s, d.copy(), 1, 1, 1e-3, 1.0, 9.8, 2, 8.5, 0.0)
     polish_batch(x, g, s, d.copy(), 1, 1.0, 9.8, 8.5, 0.025, 0.0)
     polish_batch(x, g, s, d.copy(), 1, 1.0, 9.8, 8.5, 0.025, 0.5)
+    _warm = True

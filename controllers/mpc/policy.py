@@ -18,6 +18,7 @@ from dataclasses import replace
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from controllers.arc_expert import ArcExpert, ExpertConfig
 from controllers.arcs import ArcConfig, solve
@@ -25,15 +26,36 @@ from controllers.mpc import kernel
 from controllers.robust import declared_layers
 from underactuated_env.env import DEFAULT_MAX_VELOCITY
 
-FloatArray = np.ndarray
+FloatArray = NDArray[np.float64]
 
-__all__ = ["MPCController", "mpc_config"]
+K_TOLERANCE = 0.002
+"""Relative change of the K estimate that retunes the controller (it keeps its plan, so retuning is cheap)."""
+NOISY_HOLD_RADIUS = 0.04
+"""[rad, rad/s]: the hold radius where noise is declared (:func:`mpc_config`)."""
+FINISH_TIME = 0.5
+"""[s]: a tracked plan with less than this left is flown out if it lands within :data:`FINISH_ERROR`."""
+FINISH_ERROR = 0.3
+"""[rad, rad/s]: the largest final error of a plan flown out (:data:`FINISH_TIME`)."""
+SETTLE_DRIFT = 2e-4
+"""[rad]: with friction in the model, the controller holds once the elbow would drift less than this."""
+
+__all__ = [
+    "FINISH_ERROR",
+    "FINISH_TIME",
+    "K_TOLERANCE",
+    "NOISY_HOLD_RADIUS",
+    "SETTLE_DRIFT",
+    "MPCController",
+    "mpc_config",
+]
 
 
-def mpc_config(u_max: float, max_velocity: float) -> ExpertConfig:
+def mpc_config(u_max: float, max_velocity: float, noisy: bool = False) -> ExpertConfig:
     """The controller's settings for an arm's bounds: arcs at 98% of ``u_max`` [rad/s^2], speeds kept below
     85% (refused above 95%) of ``max_velocity`` [rad/s], 12 starts of a fresh plan, 6 RK4 steps an arc,
-    3 re-fit iterations a period."""
+    3 re-fit iterations a period. ``noisy`` (the env declares actuator or measurement noise): hold inside
+    :data:`NOISY_HOLD_RADIUS` and fly no maneuver for the elbow's momentum alone (noise keeps it from ever
+    reaching ``hold_drift``, and pushes a landing out of the nominal radius again within steps)."""
     arcs = ArcConfig(
         level=0.98 * u_max,
         speed_bound=0.85 * max_velocity,
@@ -41,6 +63,8 @@ def mpc_config(u_max: float, max_velocity: float) -> ExpertConfig:
         restarts=12,
         substeps=6,
     )
+    if noisy:
+        return ExpertConfig(arcs=arcs, polish_iterations=3, hold_radius=NOISY_HOLD_RADIUS, max_refly=0)
     return ExpertConfig(arcs=arcs, polish_iterations=3)
 
 
@@ -68,9 +92,12 @@ class MPCController(ArcExpert):
     def from_env(cls, env: Any, K: float | None = None, seed: int = 0, *, robust: bool = True) -> Any:
         """The controller for ``env``'s arm and limits (:func:`mpc_config`); ``K`` overrides the env's coupling.
         With ``robust`` (the default) it runs behind the layers for what the env declares, the elbow's friction
-        identified (:func:`controllers.robust.declared_layers`); ``robust=False``: the bare controller."""
+        identified (:func:`controllers.robust.declared_layers`); ``robust=False``: the bare controller. Declared
+        noise widens the hold radius (:func:`mpc_config`)."""
         base = env.unwrapped
-        config = mpc_config(base.u_max, base.max_velocity)
+        declared = getattr(base, "disturbances", None)
+        noisy = declared is not None and (declared.actuator_noise > 0 or declared.observation_noise > 0)
+        config = mpc_config(base.u_max, base.max_velocity, noisy=noisy)
         bare = cls(base.K if K is None else K, base.dt, base.u_max, config, seed=seed)
         if not robust:
             return bare
@@ -78,7 +105,15 @@ class MPCController(ArcExpert):
         def build(K: float, friction: float) -> MPCController:
             return cls(K, bare.dt, bare.u_max, config, seed=seed, friction=friction)
 
-        return declared_layers(build, env, identify_friction=True)
+        return declared_layers(build, env, identify_friction=True, K_tolerance=K_TOLERANCE)
+
+    def retuned(self, K: float, friction: float) -> MPCController:
+        """This controller planning with coupling ``K`` and friction ``friction`` [1/s] from now on, its plans and
+        counts kept (the identification layer's hook: a new estimate re-fits the plan at the next period
+        instead of planning afresh)."""
+        twin = type(self)(K, self.dt, self.u_max, self.config, self.seed, friction)
+        twin._sign, twin._durations, twin._refly, twin.plan = self._sign, self._durations, self._refly, self.plan
+        return twin
 
     def with_arcs(self, **changes: Any) -> MPCController:
         """The same controller with some :class:`~controllers.arcs.ArcConfig` fields changed."""
@@ -92,19 +127,57 @@ class MPCController(ArcExpert):
         d = np.array(d, dtype=np.float64)
         err, peak = kernel.solve_batch(
             np.ascontiguousarray(states), np.ascontiguousarray(goal2), np.ascontiguousarray(signs), d,
-            c.iterations, c.polish, c.time_weight, self.K, c.level, c.substeps, c.speed_bound,
+            c.iterations, c.polish, c.time_weight, self.K, c.level, c.substeps, c.speed_bound, self.friction,
         )  # fmt: skip
         return d, err, peak
 
     def _fresh(self, state: FloatArray, goal2: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """The shortest maneuver found in continuous time, re-fitted at once as the env applies it (so a plan
+        the next period's re-fit would refuse is refused now); empty rows where none lands."""
         arcs = solve(state, goal2, self.K, self.config.arcs, seed=self.seed, fit=self._fit)
-        return arcs.sign, np.where(arcs.ok[:, None], arcs.durations, 0.0)
+        d = np.where(arcs.ok[:, None], arcs.durations, 0.0)
+        found = arcs.ok
+        if found.any():
+            d[found] = self._refit(
+                state[found], goal2[found], arcs.sign[found], d[found], 2 * self.config.polish_iterations
+            )
+        return arcs.sign, d
 
-    def _track(self, state: FloatArray, goal2: FloatArray, sign: FloatArray, d: FloatArray) -> FloatArray:
-        c = self.config
+    def _refit(
+        self,
+        state: FloatArray,
+        goal2: FloatArray,
+        sign: FloatArray,
+        d: FloatArray,
+        iterations: int,
+        finish: bool = False,
+    ) -> FloatArray:
+        """``d (B, arcs)`` re-fitted by ``iterations`` as the env applies it; emptied where it then lands worse
+        than ``replan_error``, unless (``finish``) less than :data:`FINISH_TIME` of it is left and it lands
+        within :data:`FINISH_ERROR`: the last arcs cannot correct every error (four final errors, fewer
+        switching times), so a plan near its end is flown out rather than replaced by a maneuver of seconds."""
         fitted = np.array(d, dtype=np.float64)
         err, _ = kernel.polish_batch(
             np.ascontiguousarray(state), np.ascontiguousarray(goal2), np.ascontiguousarray(sign), fitted,
-            c.polish_iterations, self.K, c.arcs.level, c.arcs.speed_bound, self.dt, self.friction,
+            iterations, self.K, self.config.arcs.level, self.config.arcs.speed_bound, self.dt, self.friction,
         )  # fmt: skip
-        return np.where((err < c.replan_error)[:, None], fitted, 0.0)
+        keep = err < self.config.replan_error
+        if finish:
+            keep |= (fitted.sum(-1) < FINISH_TIME) & (err < FINISH_ERROR)
+        return np.where(keep[:, None], fitted, 0.0)
+
+    def _track(self, state: FloatArray, goal2: FloatArray, sign: FloatArray, d: FloatArray) -> FloatArray:
+        return self._refit(state, goal2, sign, d, self.config.polish_iterations, finish=True)
+
+    def _settled(self, momentum: FloatArray) -> NDArray[np.bool_]:
+        """Below ``hold_drift``, or, where the model has friction, so little that the elbow comes to rest within
+        ``settle_drift`` [rad] under the hold (``momentum / friction``)."""
+        damped = momentum < self.friction * SETTLE_DRIFT
+        return np.asarray((momentum < self.config.hold_drift) | damped)
+
+    def _reflies(
+        self, refly: NDArray[np.int64], need: NDArray[np.bool_], inside: NDArray[np.bool_]
+    ) -> NDArray[np.int64]:
+        """Counts only maneuvers begun from inside the radius, per episode: a re-fly whose plan fails on the way
+        (and is replaced from outside the radius) must not start the count again."""
+        return np.where(need & inside, refly + 1, refly)

@@ -35,8 +35,10 @@ from underactuated_env.dynamics import wrap_angle
 from underactuated_env.validation import finite_vector
 
 FloatArray = NDArray[np.float64]
+Start = tuple[FloatArray, float, FloatArray]
+"""A warm start of the free-time stage: ``(goal representative (2,) [rad], T [s], u (intervals,) [rad/s^2])``."""
 
-__all__ = ["Maneuver", "MinTimeConfig", "MinTimeSolver"]
+__all__ = ["Maneuver", "MinTimeConfig", "MinTimeSolver", "Start"]
 
 
 @dataclass(frozen=True)
@@ -64,6 +66,28 @@ class MinTimeConfig:
     """Grid lengths tried after ``ceil(T* / dt)`` before giving up."""
     grid_cache: int = 24
     """Grid transcriptions kept built (one per length; a T* run over 200 episodes otherwise held ~100, 7 GB)."""
+    arcs_starts: int = 0
+    """Warm starts from bang-bang maneuvers (:meth:`MinTimeSolver.arcs_starts`, the compiled planner of
+    :mod:`controllers.mpc`, which needs numba): the shortest this many distinct ones, each on the goal
+    representative it ends at, besides the profiles above. 0: none."""
+    arcs_restarts: int = 48
+    """Random starts of the bang-bang planner behind ``arcs_starts``."""
+
+    def check(self) -> None:
+        """Raise ValueError naming the first field out of its range."""
+        c = self
+        if not 0.0 <= c.u_margin < 1.0 or not 0.0 <= c.v_margin < 1.0:
+            raise ValueError(f"margins must lie in [0, 1), got u_margin={c.u_margin}, v_margin={c.v_margin}")
+        for name in c.profiles:
+            check_profile(name)
+        if isinstance(c.grid_cache, bool) or not isinstance(c.grid_cache, int) or c.grid_cache < 1:
+            raise ValueError(f"grid_cache must be an int >= 1, got {c.grid_cache!r}")
+        if not c.turns or (c.arcs_starts == 0 and not (c.durations and c.profiles)):
+            raise ValueError("turns, and durations and profiles (unless arcs_starts > 0), must hold an entry each")
+        for name in ("arcs_starts", "arcs_restarts"):
+            value = getattr(c, name)
+            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 10_000:
+                raise ValueError(f"{name} must be an int in [0, 10000], got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -133,15 +157,8 @@ class MinTimeSolver:
     ) -> None:
         self.K, self.u_max, self.dt, self.max_velocity = float(K), float(u_max), float(dt), float(max_velocity)
         self.config = config or MinTimeConfig()
+        self.config.check()
         c = self.config
-        if not 0.0 <= c.u_margin < 1.0 or not 0.0 <= c.v_margin < 1.0:
-            raise ValueError(f"margins must lie in [0, 1), got u_margin={c.u_margin}, v_margin={c.v_margin}")
-        for name in c.profiles:
-            check_profile(name)
-        if isinstance(c.grid_cache, bool) or not isinstance(c.grid_cache, int) or c.grid_cache < 1:
-            raise ValueError(f"grid_cache must be an int >= 1, got {c.grid_cache!r}")
-        if not c.durations or not c.profiles or not c.turns:
-            raise ValueError("durations, profiles and turns must each hold at least one entry")
         self.u_bound = (1.0 - c.u_margin) * self.u_max
         self.v_bound = (1.0 - c.v_margin) * self.max_velocity
         self._free = FreeTimeNLP(
@@ -232,6 +249,43 @@ class MinTimeSolver:
         s, g = np.asarray(state, dtype=np.float64), np.asarray(goal, dtype=np.float64)
         return np.array([_nearest_turns(float(s[i]), float(g[i]))[0] for i in range(2)])
 
+    def arcs_starts(self, state: ArrayLike, goal: ArrayLike, count: int | None = None) -> list[Start]:
+        """Up to ``count`` (default ``config.arcs_starts``) warm starts ``(goal representative, T [s], u
+        (intervals,) [rad/s^2])`` from the shortest distinct bang-bang maneuvers the compiled planner finds
+        (:mod:`controllers.mpc.kernel`; ``config.arcs_restarts`` random starts), at the plan's input bound and
+        under its speed bound. Each one's representative is where it ends; its input is the maneuver's
+        average over each of the free-time stage's intervals."""
+        from controllers.arcs import ArcConfig, sampled_inputs
+        from controllers.mpc import kernel
+
+        s = finite_vector("state", state, 4)
+        g = finite_vector("goal", goal, 2)
+        n = self.config.arcs_starts if count is None else count
+        r = self.config.arcs_restarts
+        if n <= 0 or r <= 0:
+            return []
+        arcs = ArcConfig(level=self.u_bound, speed_bound=0.97 * self.v_bound, speed_limit=self.v_bound, iterations=60)
+        x = np.array([float(wrap_angle(s[0] - g[0])), s[1], s[2], s[3]])
+        signs = np.where(np.arange(r) % 2 == 0, 1.0, -1.0)
+        d = np.random.default_rng(0).uniform(0.05, arcs.max_initial, (r, arcs.arcs))
+        kernel.warm_up()
+        err, peak = kernel.solve_batch(
+            np.tile(x, (r, 1)), np.full(r, g[1]), signs, d, arcs.iterations, arcs.polish, arcs.time_weight,
+            self.K, arcs.level, arcs.substeps, arcs.speed_bound, 0.0,
+        )  # fmt: skip
+        T = np.where((err < 1e-6) & (peak < arcs.speed_limit), d.sum(-1), np.inf)
+        N = self.config.intervals
+        starts: list[Start] = []
+        for i in np.argsort(T):
+            if not np.isfinite(T[i]) or len(starts) == n:
+                break
+            u = sampled_inputs(signs[i : i + 1], d[i : i + 1], arcs.level, T[i] / N, N)[0]
+            rep = self._rollout(s, u, T[i] / N)[-1, :2]
+            rep = g + 2.0 * math.pi * np.round((rep - g) / (2.0 * math.pi))  # the goal + the turns it ends at
+            if all(abs(T[i] - t) > 0.01 * t or not np.allclose(rep, q) for q, t, _ in starts):
+                starts.append((rep, float(T[i]), u))
+        return starts
+
     def solve(
         self,
         state: ArrayLike,
@@ -242,7 +296,8 @@ class MinTimeSolver:
         """The fastest maneuver found from ``state (4,)`` to ``goal (2,)`` (any whole turns) at rest.
 
         ``guesses`` replace the configured initial guesses and ``representatives`` the goal
-        representatives (a warm-started replan passes one of each).
+        representatives (a warm-started replan passes one of each); with ``config.arcs_starts`` the
+        bang-bang warm starts (:meth:`arcs_starts`) are tried too, unless ``guesses`` are given.
 
         Raises:
             RuntimeError: if no start converges (on any goal representative) or no grid length works.
@@ -250,8 +305,11 @@ class MinTimeSolver:
         s = finite_vector("state", state, 4)
         candidates: list[tuple[Solution, FloatArray]] = []
         reps = self.goal_representatives(s, goal) if representatives is None else representatives
-        for rep in reps:
+        profiles = guesses is not None or bool(self.config.durations and self.config.profiles)
+        for rep in reps if profiles else []:
             candidates += [(sol, rep) for sol in self.free_time(s, rep, guesses)]
+        for rep, T, u in self.arcs_starts(s, goal) if guesses is None else []:
+            candidates += [(sol, rep) for sol in self.free_time(s, rep, [(T, u)])]
         if not candidates:
             raise RuntimeError(
                 f"no free-time start converged from state {s.tolist()} to goal {np.asarray(goal).tolist()}"

@@ -85,9 +85,10 @@ class _ShootingNLP:
         self.n_free = len(free)
         self.u_bound, self.v_bound = u_bound, v_bound
 
-    def _build(self, objective: Any, T_bounds: tuple[float, float] | None) -> None:
+    def _build(self, objective: Any, T_bounds: tuple[float, float] | None, expand: bool = True) -> None:
+        """The IPOPT problem; ``expand``: to scalar expressions first (a slower build, faster solves)."""
         nlp = {"x": self._z, "p": self._P, "f": objective, "g": self._g}
-        self._solver = ca.nlpsol("nlp", "ipopt", nlp, IPOPT_OPTIONS)
+        self._solver = ca.nlpsol("nlp", "ipopt", nlp, {**IPOPT_OPTIONS, "expand": expand})
         N = self.N
         lo_x = np.tile([-np.inf, -np.inf, -self.v_bound, -self.v_bound], N + 1)
         lo_x[:4] = -np.inf  # the start is pinned by an equality (and may be faster than the bound)
@@ -127,9 +128,12 @@ class FreeTimeNLP(_ShootingNLP):
 
 
 class GridNLP(_ShootingNLP):
-    """``n`` periods of exactly ``dt`` [s], ``u`` constant per period; minimum ``sum(u^2) dt``."""
+    """``n`` periods of exactly ``dt`` [s], ``u`` constant per period; minimum ``sum(u^2) dt``.
+
+    Not expanded: one is built per length, and the expansion (about 1 s at 120 periods) costs more than it
+    saves on the one or two solves a length gets (the results agree to 1e-14 s)."""
 
     def __init__(self, K: float, n: int, dt: float, u_bound: float, v_bound: float, substeps: int) -> None:
         super().__init__(n, period_function(K, substeps), dt, None, u_bound, v_bound)
         U = self._objective_inputs[1]
-        self._build(ca.sumsqr(U) * (dt / u_bound**2), None)
+        self._build(ca.sumsqr(U) * (dt / u_bound**2), None, expand=False)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -287,3 +288,38 @@ def test_the_grid_transcriptions_kept_are_bounded_and_least_recently_used_go_fir
     assert list(small._grid) == [4, 6]
     with pytest.raises(ValueError, match="grid_cache"):
         MinTimeSolver(K, U_MAX, DT, V_MAX, MinTimeConfig(grid_cache=0))
+
+
+def test_bang_bang_warm_starts_end_on_the_goal_and_seed_a_shorter_or_equal_optimum() -> None:
+    """Each warm start's input, replayed by the env's integrator on the free-time stage's intervals, ends near its
+    goal representative (whole turns from the goal) near rest; the optimum found from it is no longer."""
+    pytest.importorskip("numba")
+    arcs_only = MinTimeSolver(K, U_MAX, DT, V_MAX, MinTimeConfig(arcs_starts=3, durations=(), profiles=()))
+    env = gym.make("Underactuated2R-v0")
+    env.reset(seed=5003)
+    base: Any = env.unwrapped
+    state, goal = base.state.copy(), base.goal.copy()
+    starts = arcs_only.arcs_starts(state, goal)
+    assert 1 <= len(starts) <= 3
+    assert [T for _, T, _ in starts] == sorted(T for _, T, _ in starts)
+    for rep, T, u in starts:
+        turns = (rep - goal) / (2 * math.pi)
+        assert np.allclose(turns, np.round(turns), atol=1e-12)
+        assert np.all(np.abs(u) <= arcs_only.u_bound + 1e-12)
+        end = arcs_only._rollout(state, u, T / arcs_only.config.intervals)[-1]
+        # a guess: its switches averaged over intervals of T / 50 miss the goal by tenths, well inside a turn
+        assert np.abs(end[:2] - rep).max() < 1.0 and np.abs(end[2:]).max() < 0.5
+    m = arcs_only.solve(state, goal)
+    assert m.landing_error < 1e-8
+    assert m.T_free <= starts[0][1] + 1e-9
+
+
+def test_min_time_refuses_a_multi_start_without_starts(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from training.harness.min_time import main
+
+    out = tmp_path / "t.json"
+    assert main(["--episodes", "1", "--out", str(out), "--arcs-starts", "0", "--durations"]) == 2
+    assert "must hold an entry each" in capsys.readouterr().err
+    assert main(["--episodes", "1", "--out", str(out), "--arcs-starts", "101"]) == 2
+    assert "--arcs-starts must be in [0, 100]" in capsys.readouterr().err
+    assert not out.exists()

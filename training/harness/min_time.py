@@ -34,6 +34,12 @@ from underactuated_env.io import atomic_write_text
 __all__ = ["main", "min_times", "summarize"]
 
 
+PRESETS: dict[str, dict[str, Any]] = {
+    "fast": {"arcs_starts": 3, "durations": (2.5,), "profiles": ("sin2", "neg-sin2"), "turns": ((0, 0),)},
+    "full": {},
+}
+"""The multi-starts of ``--starts``, as :class:`controllers.optimal.MinTimeConfig` fields (``full``: its defaults)."""
+
 _SOLVERS: dict[str, tuple[Any, Any]] = {}
 """This process's env and solver per (env id, env arguments, starts): built once, reused by every episode."""
 
@@ -139,9 +145,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="episode i resets with seed + i")
     parser.add_argument("--env-kwargs", nargs="*", default=[], metavar="KEY=VALUE", help="the env's arguments")
     parser.add_argument("--out", type=Path, required=True, help="results file (.json)")
-    parser.add_argument("--durations", type=float, nargs="+", default=None, help="initial-guess durations [s]")
     parser.add_argument(
-        "--profiles", nargs="+", default=None, help="initial-guess input shapes: sinJ or bangJ, negated as neg-sinJ"
+        "--starts",
+        choices=sorted(PRESETS),
+        default="fast",
+        help="the multi-start: fast (bang-bang warm starts from the compiled planner and two profiles, ~1 s an "
+        "episode) or full (24 profile starts, ~20 s an episode); the flags below override its fields",
+    )
+    parser.add_argument("--arcs-starts", type=int, default=None, help="bang-bang warm starts (0: none)")
+    parser.add_argument("--durations", type=float, nargs="*", default=None, help="initial-guess durations [s]")
+    parser.add_argument(
+        "--profiles", nargs="*", default=None, help="initial-guess input shapes: sinJ or bangJ, negated as neg-sinJ"
     )
     add_arguments(parser)
     args = parser.parse_args(argv)
@@ -155,23 +169,32 @@ def main(argv: list[str] | None = None) -> int:
         kwargs = parse_key_values(args.env_kwargs)
         gym.make(args.env_id, **kwargs).close()  # the arguments, checked before any solve
         try:
-            import controllers.optimal  # noqa: F401
+            from controllers.optimal import MinTimeConfig
+            from controllers.optimal.min_time import check_profile
         except ImportError as err:
             raise ValueError(f"T* needs CasADi: pip install 'underactuated-env[optimal]' ({err})") from None
-        starts: dict[str, Any] = {}
+        starts: dict[str, Any] = dict(PRESETS[args.starts])
+        if args.arcs_starts is not None:
+            if not 0 <= args.arcs_starts <= 100:
+                raise ValueError(f"--arcs-starts must be in [0, 100], got {args.arcs_starts}")
+            starts["arcs_starts"] = args.arcs_starts
         if args.durations is not None:
-            from controllers.optimal import MinTimeConfig
-
             T_max = MinTimeConfig().T_max
-            if not all(math.isfinite(d) and 0 < d <= T_max for d in args.durations):
+            if not all(math.isfinite(d) and 0 < d <= T_max for d in args.durations):  # an empty list: no profile
                 raise ValueError(f"--durations must be finite numbers in (0, {T_max:g}] s, got {args.durations}")
             starts["durations"] = tuple(args.durations)
         if args.profiles is not None:
-            from controllers.optimal.min_time import check_profile
-
             for name in args.profiles:
                 check_profile(name)
             starts["profiles"] = tuple(args.profiles)
+        MinTimeConfig(**starts).check()
+        if starts.get("arcs_starts", 0) > 0:
+            try:
+                import controllers.mpc.kernel  # noqa: F401
+            except ImportError as err:
+                raise ValueError(
+                    f"bang-bang warm starts need numba: pip install 'underactuated-env[fast]' ({err})"
+                ) from None
         t0 = time.perf_counter()
         with open_pool(options) as pool:
             result = min_times(args.env_id, args.episodes, args.seed, kwargs, pool, starts)
