@@ -56,19 +56,34 @@ class CouplingEstimator:
     ``dt`` [s] is the control period; ``K_range (low, high)`` clips the estimate.
     """
 
-    def __init__(self, dt: float, K_range: tuple[float, float]) -> None:
+    def __init__(self, dt: float, K_range: tuple[float, float], K0: float | None = None) -> None:
         self.dt = positive_finite("dt", dt)
         low, high = (positive_finite("K_range", k) for k in K_range)
         if low > high:
             raise ValueError(f"K_range must be (low, high) with low <= high, got {K_range!r}")
         self.K_range = (low, high)
+        self.K0 = None if K0 is None else positive_finite("K0", K0)
+        """With a K0, the regressor is the env's integrator's own sensitivity at K0 (:meth:`add`)."""
         self.phi_y = 0.0
         self.phi_phi = 0.0
 
     def add(self, before: NDArray[np.float64], u: float, after: NDArray[np.float64]) -> None:
-        """One period: ``before``/``after (4,): q1, q2, dq1, dq2`` measured, ``u`` [rad/s^2] held between."""
-        phi = coupling_regressor(before, u, after, self.dt)
-        y = after[3] - before[3] + u * self.dt
+        """One period: ``before``/``after (4,): q1, q2, dq1, dq2`` measured, ``u`` [rad/s^2] held between.
+
+        With ``K0``, the trapezoidal regressor (biased by O(dt^2) relative, some 0.2% at the benchmark's speeds)
+        gives way to the integrator's: ``f(K)`` one period of :func:`underactuated_env.integrator.step_scalar`
+        from ``before``, ``s = d f(K)[dq2] / dK`` at K0 by a forward difference, and
+        ``dq2[k+1] ~= f(K0)[dq2] + (K - K0) s`` (first order in ``K - K0``), the same sums as ``phi = -s``,
+        ``y = dq2[k+1] - f(K0)[dq2] + K0 s``."""
+        if self.K0 is None:
+            phi = coupling_regressor(before, u, after, self.dt)
+            y = after[3] - before[3] + u * self.dt
+        else:
+            q1, q2, dq1, dq2 = (float(x) for x in before)
+            step = 1e-6 * self.K0
+            f0 = integrator.step_scalar(q1, q2, dq1, dq2, u, self.K0, self.dt)[3]
+            s = (integrator.step_scalar(q1, q2, dq1, dq2, u, self.K0 + step, self.dt)[3] - f0) / step
+            phi, y = -s, float(after[3]) - f0 + self.K0 * s
         if math.isfinite(phi) and math.isfinite(y):
             self.phi_y += phi * y
             self.phi_phi += phi * phi
@@ -178,8 +193,11 @@ class AdaptiveCoupling(PolicyLayer):
         tolerance: float = 0.02,
         identify_friction: bool = False,
         friction_tolerance: float = 0.2,
+        exact_coupling: bool = False,
     ) -> None:
         super().__init__(make_policy, K, dt, u_max, max_velocity)
+        self.exact_coupling = bool(exact_coupling)
+        """K identified on the integrator's regressor (:class:`CouplingEstimator` with ``K0`` = the nominal K)."""
         self.make_policy = make_policy
         # validated before anything is kept
         self.K_range = None if K_range is None else CouplingEstimator(dt, K_range).K_range
@@ -199,7 +217,8 @@ class AdaptiveCoupling(PolicyLayer):
         self._envs[j] = self._fresh()
 
     def _fresh(self) -> EnvIdentification:
-        coupling = None if self.K_range is None else CouplingEstimator(self.dt, self.K_range)
+        K0 = self.K if self.exact_coupling else None
+        coupling = None if self.K_range is None else CouplingEstimator(self.dt, self.K_range, K0)
         friction = FrictionEstimator(self.dt, self.K, self.K_range is not None) if self.identify_friction else None
         return EnvIdentification(coupling, friction, self.make_policy(self.K, 0.0), self.K)
 
@@ -256,10 +275,12 @@ def adapt(
     env: gym.Env[Any, Any],
     identify_friction: bool = False,
     tolerance: float = 0.02,
+    exact_coupling: bool = False,
 ) -> Any:
     """``make_policy(K, friction)`` behind :class:`AdaptiveCoupling` when ``env`` declares ``plant_K_range``
     or ``identify_friction`` is set, else ``make_policy(K, 0)``. ``tolerance``: the relative change of the K
-    estimate that retunes the policy (:class:`AdaptiveCoupling`).
+    estimate that retunes the policy; ``exact_coupling``: K identified on the integrator's regressor
+    (:class:`AdaptiveCoupling`).
 
     Friction is not identified where the env declares actuator or measurement noise: there the residual
     is mostly noise, and the rebuilds it set off cost more than friction does (on the robustness
@@ -281,4 +302,5 @@ def adapt(
         None if K_range is None else tuple(K_range),
         tolerance=tolerance,
         identify_friction=identify_friction,
+        exact_coupling=exact_coupling,
     )

@@ -26,9 +26,13 @@ def declared_layers(
     env: gym.Env[Any, Any],
     identify_friction: bool = False,
     K_tolerance: float = 0.02,
+    exact_coupling: bool = False,
 ) -> Any:
     """``make_policy(K, friction)`` (a policy planning with coupling ``K`` and elbow friction [1/s]) behind the
     layers ``env`` declares a reason for: identification inside (the policy retuned when the K estimate moves
-    by ``K_tolerance``, relative), then the delay predictor, then the filter."""
-    inner = adapt(make_policy, env, identify_friction=identify_friction, tolerance=K_tolerance)
+    by ``K_tolerance``, relative; with ``exact_coupling`` on the integrator's regressor), then the delay
+    predictor, then the filter."""
+    inner = adapt(
+        make_policy, env, identify_friction=identify_friction, tolerance=K_tolerance, exact_coupling=exact_coupling
+    )
     return estimate(compensate(inner, env), env)

@@ -32,6 +32,8 @@ K_TOLERANCE = 0.002
 """Relative change of the K estimate that retunes the controller (it keeps its plan, so retuning is cheap)."""
 NOISY_HOLD_RADIUS = 0.04
 """[rad, rad/s]: the hold radius where noise is declared (:func:`mpc_config`)."""
+NOISY_HOLD_DRIFT = 3e-4
+"""[rad/s]: the elbow momentum the controller holds with where noise is declared (a drift of 0.03 rad in 100 s)."""
 FINISH_TIME = 0.5
 """[s]: a tracked plan with less than this left is flown out if it lands within :data:`FINISH_ERROR`."""
 FINISH_ERROR = 0.3
@@ -43,6 +45,7 @@ __all__ = [
     "FINISH_ERROR",
     "FINISH_TIME",
     "K_TOLERANCE",
+    "NOISY_HOLD_DRIFT",
     "NOISY_HOLD_RADIUS",
     "SETTLE_DRIFT",
     "MPCController",
@@ -50,12 +53,18 @@ __all__ = [
 ]
 
 
-def mpc_config(u_max: float, max_velocity: float, noisy: bool = False) -> ExpertConfig:
+def mpc_config(
+    u_max: float, max_velocity: float, actuator_noise: bool = False, observation_noise: bool = False
+) -> ExpertConfig:
     """The controller's settings for an arm's bounds: arcs at 98% of ``u_max`` [rad/s^2], speeds kept below
     85% (refused above 95%) of ``max_velocity`` [rad/s], 12 starts of a fresh plan, 6 RK4 steps an arc,
-    3 re-fit iterations a period. ``noisy`` (the env declares actuator or measurement noise): hold inside
-    :data:`NOISY_HOLD_RADIUS` and fly no maneuver for the elbow's momentum alone (noise keeps it from ever
-    reaching ``hold_drift``, and pushes a landing out of the nominal radius again within steps)."""
+    3 re-fit iterations a period.
+
+    Where the env declares noise, a landing never comes to the nominal ``hold_drift`` and noise pushes it out
+    of the nominal radius within steps: the controller holds inside :data:`NOISY_HOLD_RADIUS` and flies again
+    from there only for an elbow momentum above :data:`NOISY_HOLD_DRIFT`. Under actuator noise the hold's gain
+    is 1 (the least base speed variance, which is what pumps the elbow's momentum,
+    :func:`controllers.alignment.hold_input`); under measurement noise it stays low (a noisy speed estimate)."""
     arcs = ArcConfig(
         level=0.98 * u_max,
         speed_bound=0.85 * max_velocity,
@@ -63,9 +72,12 @@ def mpc_config(u_max: float, max_velocity: float, noisy: bool = False) -> Expert
         restarts=12,
         substeps=6,
     )
-    if noisy:
-        return ExpertConfig(arcs=arcs, polish_iterations=3, hold_radius=NOISY_HOLD_RADIUS, max_refly=0)
-    return ExpertConfig(arcs=arcs, polish_iterations=3)
+    config = ExpertConfig(arcs=arcs, polish_iterations=3)
+    if actuator_noise or observation_noise:
+        config = replace(config, hold_radius=NOISY_HOLD_RADIUS, hold_drift=NOISY_HOLD_DRIFT)
+    if actuator_noise:
+        config = replace(config, hold_gain=1.0)
+    return config
 
 
 class MPCController(ArcExpert):
@@ -96,8 +108,12 @@ class MPCController(ArcExpert):
         noise widens the hold radius (:func:`mpc_config`)."""
         base = env.unwrapped
         declared = getattr(base, "disturbances", None)
-        noisy = declared is not None and (declared.actuator_noise > 0 or declared.observation_noise > 0)
-        config = mpc_config(base.u_max, base.max_velocity, noisy=noisy)
+        config = mpc_config(
+            base.u_max,
+            base.max_velocity,
+            actuator_noise=declared is not None and declared.actuator_noise > 0,
+            observation_noise=declared is not None and declared.observation_noise > 0,
+        )
         bare = cls(base.K if K is None else K, base.dt, base.u_max, config, seed=seed)
         if not robust:
             return bare
@@ -105,7 +121,7 @@ class MPCController(ArcExpert):
         def build(K: float, friction: float) -> MPCController:
             return cls(K, bare.dt, bare.u_max, config, seed=seed, friction=friction)
 
-        return declared_layers(build, env, identify_friction=True, K_tolerance=K_TOLERANCE)
+        return declared_layers(build, env, identify_friction=True, K_tolerance=K_TOLERANCE, exact_coupling=True)
 
     def retuned(self, K: float, friction: float) -> MPCController:
         """This controller planning with coupling ``K`` and friction ``friction`` [1/s] from now on, its plans and

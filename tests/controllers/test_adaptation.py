@@ -45,6 +45,26 @@ def test_estimator_recovers_the_plants_K_from_its_transitions(K: float) -> None:
     assert K_hat == pytest.approx(K, rel=2e-3)  # the trapezoidal rule's error, O(dt^2) relative
 
 
+@pytest.mark.parametrize("plant", [0.1, 0.45, 0.55, 2.0])
+def test_the_integrators_regressor_has_no_trapezoidal_bias(plant: float) -> None:
+    """Linearized at K0 = 0.5, the integrator's own regressor leaves an error second order in K - K0 (one
+    period's); the trapezoidal regressor's O(dt^2) bias stays whatever K0. Within 10% of K0 the first is
+    over 20x closer."""
+
+    def error(K0: float | None) -> float:
+        est = CouplingEstimator(DT, (0.01, 10.0), K0=K0)
+        for before, u, after in _transitions(plant, 400, seed=1):
+            est.add(before, u, after)
+        K_hat = est.estimate()
+        assert K_hat is not None
+        return abs(K_hat - plant) / plant
+
+    exact, trapezoid = error(0.5), error(None)
+    assert exact < 2e-5
+    if abs(plant - 0.5) <= 0.05:
+        assert exact < 1e-6 and exact * 20 < trapezoid
+
+
 def test_estimator_clips_into_the_declared_range_and_waits_for_motion() -> None:
     est = CouplingEstimator(DT, (0.4, 0.6))
     assert est.estimate() is None  # no data
