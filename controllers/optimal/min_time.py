@@ -72,6 +72,10 @@ class MinTimeConfig:
     representative it ends at, besides the profiles above. 0: none."""
     arcs_restarts: int = 48
     """Random starts of the bang-bang planner behind ``arcs_starts``."""
+    fallback_above: float = math.inf
+    """[s]: when no start converges, or the shortest optimum is longer than this, the default multi-start
+    (:class:`MinTimeConfig`'s own durations and profiles) runs too, on its goal representatives one after
+    the other until an optimum is no longer than this. inf: never."""
 
     def check(self) -> None:
         """Raise ValueError naming the first field out of its range."""
@@ -236,12 +240,14 @@ class MinTimeSolver:
                 return sol, float(np.max(np.abs(replay[-1] - xg)))
         return None
 
-    def goal_representatives(self, state: ArrayLike, goal: ArrayLike) -> list[FloatArray]:
-        """The goal angles + whole turns tried from ``state`` (:attr:`MinTimeConfig.turns`)."""
+    def goal_representatives(
+        self, state: ArrayLike, goal: ArrayLike, turns: tuple[tuple[int, int], ...] | None = None
+    ) -> list[FloatArray]:
+        """The goal angles + whole turns tried from ``state`` (``turns``, default :attr:`MinTimeConfig.turns`)."""
         s = finite_vector("state", state, 4)
         g = finite_vector("goal", goal, 2)
         options = [_nearest_turns(float(s[i]), float(g[i])) for i in range(2)]
-        return [np.array([options[0][i], options[1][j]]) for i, j in self.config.turns]
+        return [np.array([options[0][i], options[1][j]]) for i, j in (self.config.turns if turns is None else turns)]
 
     @staticmethod
     def nearest_representative(state: ArrayLike, goal: ArrayLike) -> FloatArray:
@@ -297,7 +303,8 @@ class MinTimeSolver:
 
         ``guesses`` replace the configured initial guesses and ``representatives`` the goal
         representatives (a warm-started replan passes one of each); with ``config.arcs_starts`` the
-        bang-bang warm starts (:meth:`arcs_starts`) are tried too, unless ``guesses`` are given.
+        bang-bang warm starts (:meth:`arcs_starts`) are tried too, unless ``guesses`` are given, and the
+        default multi-start after them where ``config.fallback_above`` says so.
 
         Raises:
             RuntimeError: if no start converges (on any goal representative) or no grid length works.
@@ -310,6 +317,14 @@ class MinTimeSolver:
             candidates += [(sol, rep) for sol in self.free_time(s, rep, guesses)]
         for rep, T, u in self.arcs_starts(s, goal) if guesses is None else []:
             candidates += [(sol, rep) for sol in self.free_time(s, rep, [(T, u)])]
+        if guesses is None and min((c[0].T for c in candidates), default=math.inf) > self.config.fallback_above:
+            default = MinTimeConfig()
+            N, bound = self.config.intervals, self.u_bound
+            fallback = [(T, _profile(name, N, bound)) for T in default.durations for name in default.profiles]
+            for rep in self.goal_representatives(s, goal, default.turns):  # nearest turns first; enough is enough
+                candidates += [(sol, rep) for sol in self.free_time(s, rep, fallback)]
+                if min((c[0].T for c in candidates), default=math.inf) <= self.config.fallback_above:
+                    break
         if not candidates:
             raise RuntimeError(
                 f"no free-time start converged from state {s.tolist()} to goal {np.asarray(goal).tolist()}"

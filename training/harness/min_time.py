@@ -35,7 +35,14 @@ __all__ = ["main", "min_times", "summarize"]
 
 
 PRESETS: dict[str, dict[str, Any]] = {
-    "fast": {"arcs_starts": 3, "durations": (2.5,), "profiles": ("sin2", "neg-sin2"), "turns": ((0, 0),)},
+    "fast": {
+        "arcs_starts": 6,
+        "arcs_restarts": 64,
+        "durations": (),
+        "profiles": (),
+        "turns": ((0, 0),),
+        "fallback_above": 6.0,
+    },
     "full": {},
 }
 """The multi-starts of ``--starts``, as :class:`controllers.optimal.MinTimeConfig` fields (``full``: its defaults)."""
@@ -149,8 +156,9 @@ def main(argv: list[str] | None = None) -> int:
         "--starts",
         choices=sorted(PRESETS),
         default="fast",
-        help="the multi-start: fast (bang-bang warm starts from the compiled planner and two profiles, ~1 s an "
-        "episode) or full (24 profile starts, ~20 s an episode); the flags below override its fields",
+        help="the multi-start: fast (six bang-bang warm starts from the compiled planner, the full one only where "
+        "they find nothing under 6 s; ~1.5 s an episode) or full (24 profile starts, ~20 s an episode); the flags "
+        "below override its fields",
     )
     parser.add_argument("--arcs-starts", type=int, default=None, help="bang-bang warm starts (0: none)")
     parser.add_argument("--durations", type=float, nargs="*", default=None, help="initial-guess durations [s]")
