@@ -164,9 +164,13 @@ class ArcExpert:
             sign[need], d[need] = self._fresh(state[need], goal2[need])
         # counts maneuvers begun from inside the radius; one begun from outside starts the count again
         self._refly = self._reflies(self._refly, need, inside)
-        u = np.where(d.sum(-1) > 0, first_input(sign, d, self.config.arcs.level, self.dt), self._hold(state))
+        active = d.sum(-1) > 0
+        u = self._hold(state)
         self.plan = (sign, d)  # the maneuvers this period's inputs came from (empty rows: holding)
-        self._sign, self._durations = advance(sign, d, self.dt)
+        if active.any():  # (an empty plan's input would be the hold's and its rest empty: skipped while all hold)
+            u = np.where(active, first_input(sign, d, self.config.arcs.level, self.dt), u)
+            sign, d = advance(sign, d, self.dt)
+        self._sign, self._durations = sign, d
         return u
 
     def label(self, observations: Any) -> NDArray[np.float32]:

@@ -13,8 +13,10 @@ env draws them). Every episode runs its row's horizon and counts:
 - **velocity-limit** stops (the env ends the episode when a joint speed would exceed ``max_velocity``);
 - **exceptions** raised by the policy (the episode counts as failed, the message is kept).
 
-Writes ``OUT/stress.json`` (config, one summary per row, the failed episodes with their start, goal and
-reason) and ``OUT/stress.md`` (the table), atomically. Episode ``i`` of every row resets with seed
+Writes ``OUT/policies/<policy>.json`` (config, one summary per row, the failed episodes with their start,
+goal and reason), then ``OUT/stress.json`` and ``OUT/stress.md`` (the table) of every policy kept under
+``OUT/policies`` with the same episodes, atomically: each policy is run by its own command and the table
+shows them all. Episode ``i`` of every row resets with seed
 ``seed + i``, so rows share starts where their draws coincide.
 """
 
@@ -42,7 +44,7 @@ from training.harness.scoring import record_episode
 from underactuated_env.evaluation import rollout
 from underactuated_env.io import atomic_write_text
 
-__all__ = ["ROWS", "Row", "main", "near_line_goal", "run_row"]
+__all__ = ["ROWS", "Row", "main", "near_line_goal", "policy_file", "run_row", "stored_runs", "table"]
 
 
 @dataclass(frozen=True)
@@ -144,26 +146,45 @@ def run_row(
     }
 
 
-def table(summaries: Sequence[dict[str, Any]], command: str) -> str:
-    """The stress matrix as Markdown."""
+def table(runs: Sequence[dict[str, Any]], commands: Sequence[str]) -> str:
+    """The stress matrix as Markdown: per row, every policy run (``{"policy", "rows"}`` payloads) that has it."""
+    made = " and ".join(f"`{c}`" for c in commands)
     lines = [
         "# Stress matrix",
         "",
-        f"Made by `{command}`. Success: all four errors below 1e-3 (rad, rad/s), settled and held to the end; "
+        f"Made by {made}. Success: all four errors below 1e-3 (rad, rad/s), settled and held to the end; "
         "95% Wilson interval in brackets.",
         "",
-        "| row | horizon [s] | success | velocity-limit stops | exceptions | median settling [s] | max speed [rad/s] |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| row | policy | horizon [s] | success | velocity-limit stops | exceptions | median settling [s] | "
+        "max speed [rad/s] |",
+        "|---|---|---:|---:|---:|---:|---:|---:|",
     ]
-    for s in summaries:
-        low, high = s["wilson_95"]
-        t = s["settling_time_median"]
-        lines.append(
-            f"| {s['row']['name']} | {s['row']['horizon']:g} | {s['successes']}/{s['episodes']} "
-            f"({s['success_rate']:.1%}) [{low:.1%}, {high:.1%}] | {s['velocity_limit_stops']} | {s['exceptions']} | "
-            f"{'-' if t is None else f'{t:.1f}'} | {s['max_speed']:.2f} |"
-        )
+    for name in [r.name for r in ROWS]:
+        for run in runs:
+            for s in (s for s in run["rows"] if s["row"]["name"] == name):
+                low, high = s["wilson_95"]
+                t = s["settling_time_median"]
+                lines.append(
+                    f"| {name} | `{run['policy']}` | {s['row']['horizon']:g} | {s['successes']}/{s['episodes']} "
+                    f"({s['success_rate']:.1%}) [{low:.1%}, {high:.1%}] | {s['velocity_limit_stops']} | "
+                    f"{s['exceptions']} | {'-' if t is None else f'{t:.1f}'} | {s['max_speed']:.2f} |"
+                )
     return "\n".join(lines) + "\n"
+
+
+def policy_file(out: Path, spec: str) -> Path:
+    """Where a policy's run is kept under ``out``: ``policies/<spec, with / and : made _>.json``."""
+    return out / "policies" / (spec.replace("/", "_").replace(":", "_") + ".json")
+
+
+def stored_runs(out: Path, seed: int, episodes: int, hold: float) -> list[dict[str, Any]]:
+    """The policy runs kept under ``out/policies`` with these episodes (the reference first, then by name)."""
+    runs = []
+    for path in sorted((out / "policies").glob("*.json")):
+        run = json.loads(path.read_text())
+        if (run.get("seed"), run.get("episodes"), run.get("hold")) == (seed, episodes, hold):
+            runs.append(run)
+    return sorted(runs, key=lambda r: (r["policy"] != "reference", r["policy"]))
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -213,11 +234,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as err:  # no Dask, or no scheduler at --scheduler
         print(f"error: {err}", file=sys.stderr)
         return 2
-    print(table(summaries, command))
+    payload = {
+        "command": command,
+        "policy": args.policy,
+        "seed": args.seed,
+        "episodes": args.episodes,
+        "hold": args.hold,
+        "rows": summaries,
+    }
+    print(table([payload], [command]))
     if args.out is not None:
-        payload = {"command": command, "policy": args.policy, "seed": args.seed, "rows": summaries}
-        atomic_write_text(args.out / "stress.json", json.dumps(payload, indent=1) + "\n")
-        atomic_write_text(args.out / "stress.md", table(summaries, command))
+        atomic_write_text(policy_file(args.out, args.policy), json.dumps(payload, indent=1) + "\n")
+        runs = stored_runs(args.out, args.seed, args.episodes, args.hold)
+        combined = {"seed": args.seed, "episodes": args.episodes, "hold": args.hold, "runs": runs}
+        atomic_write_text(args.out / "stress.json", json.dumps(combined, indent=1) + "\n")
+        atomic_write_text(args.out / "stress.md", table(runs, list(dict.fromkeys(r["command"] for r in runs))))
     return 1 if lost else 0
 
 

@@ -26,14 +26,23 @@ def test_near_line_goals_lie_in_their_band_on_both_sides_of_all_four_lines(band:
 
 def test_row_counts_successes_limits_and_exceptions_and_writes_both_files(tmp_path: Path) -> None:
     """Two short dt = 0.1 episodes of the reference (both settle) and of the zero policy (neither does)."""
-    assert stress.main(["--episodes", "2", "--seed", "7000", "--rows", "dt=0.1", "--out", str(tmp_path)]) == 0
+    argv = ["--episodes", "2", "--seed", "7000", "--rows", "dt=0.1", "--out", str(tmp_path)]
+    assert stress.main(argv) == 0
     data = json.loads((tmp_path / "stress.json").read_text())
-    (row,) = data["rows"]
+    ((row,),) = [run["rows"] for run in data["runs"]]
     assert row["row"]["name"] == "dt=0.1" and row["episodes"] == 2
     assert row["successes"] == 2 and row["velocity_limit_stops"] == 0 and row["exceptions"] == 0
-    assert "| dt=0.1 | 200 | 2/2" in (tmp_path / "stress.md").read_text()
+    assert "| dt=0.1 | `reference` | 200 | 2/2" in (tmp_path / "stress.md").read_text()
     zero = stress.run_row("zero", stress.ROWS[-3], 2, 7000)
     assert zero["successes"] == 0 and len(zero["failures"]) == 2
+    # a second policy by its own command joins the table; a run of other episodes makes a table of its own
+    assert stress.main([*argv, "--policy", "zero"]) == 0
+    table = (tmp_path / "stress.md").read_text()
+    assert "| dt=0.1 | `zero` | 200 | 0/2" in table and "| dt=0.1 | `reference` | 200 | 2/2" in table
+    assert stress.main([argv[0], "3", *argv[2:], "--policy", "random"]) == 0
+    table = (tmp_path / "stress.md").read_text()
+    assert "| dt=0.1 | `random` | 200 | 0/3" in table and "`zero`" not in table
+    assert sorted(p.name for p in (tmp_path / "policies").iterdir()) == ["random.json", "reference.json", "zero.json"]
 
 
 def test_exceptions_are_counted_per_episode(monkeypatch: pytest.MonkeyPatch) -> None:
