@@ -6,8 +6,12 @@ the state reached, as the env applies it; plan afresh when the re-fit no longer 
 radius) with its planner compiled (:mod:`controllers.mpc.kernel`) and sized for the control rate: fewer
 random starts for a fresh plan (``restarts``, in parallel over the cores), a coarser planning model
 (``substeps`` RK4 steps an arc; the re-fits use the env's own integrator, so the landing does not depend on
-it), and a few re-fit iterations a period. The re-fit's model carries the elbow's friction the layers
-identify. ``python -m benchmarks.bench_mpc`` measures its compute per period.
+it), and a few re-fit iterations a period. The planning and re-fit models carry the elbow's friction the
+layers identify; a new estimate of K or friction retunes the controller without dropping its plan
+(:meth:`MPCController.retuned`). Where it departs from ArcExpert: a fresh plan is re-fitted at once as the env
+applies it, a plan near its end is flown out (:data:`FINISH_TIME`), re-flies for the elbow's momentum are
+counted per episode, and declared noise widens the hold (:func:`mpc_config`). ``python -m
+benchmarks.bench_mpc`` measures its compute per period.
 
 State in the goal's frame: ``(e1, q2, dq1, dq2)`` [rad, rad, rad/s, rad/s]; ``goal2`` the elbow's goal.
 """
