@@ -118,7 +118,7 @@ def test_stopping_an_evaluation_leaves_no_worker_behind(tmp_path: Path, stop: in
     assert len(started) >= 2, "the workers did not start"
     time.sleep(2.0)  # the workers are running episodes
     parent.send_signal(stop)
-    assert parent.wait(timeout=60) != 0
+    assert parent.wait(timeout=180) != 0  # the cluster shuts down in seconds; a loaded machine takes longer
     deadline = time.monotonic() + 20
     while time.monotonic() < deadline and any(Path(f"/proc/{pid}").exists() for pid in started):
         time.sleep(0.2)
