@@ -90,7 +90,13 @@ def test_stopping_an_evaluation_leaves_no_worker_behind(tmp_path: Path, stop: in
     and no results file is written."""
     out = tmp_path / "eval.json"
     argv = ["--policy", "reference", "--episodes", "200", "--horizon", "200", "--workers", "2", "--out", str(out)]
-    parent = subprocess.Popen([sys.executable, "-m", "training.harness.evaluate", *argv], stderr=subprocess.DEVNULL)
+    # as from a shell: SIGINT at its default disposition (a SIG_IGN the test process may have inherited or been
+    # left with would pass to the child, and Python then installs no KeyboardInterrupt at all)
+    parent = subprocess.Popen(
+        [sys.executable, "-m", "training.harness.evaluate", *argv],
+        stderr=subprocess.DEVNULL,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
 
     def descendants(pid: int) -> list[int]:
         found: list[int] = []
