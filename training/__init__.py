@@ -26,6 +26,7 @@ register("arcs", f"{_BASELINES}:arcs", "model-based", "short bang-bang maneuvers
 register("mpc", f"{_BASELINES}:mpc", "model-based", "bang-bang maneuvers re-fitted every period (compiled)")
 register("zero", f"{_BASELINES}:zero", "baseline", "u = 0")
 register("random", f"{_BASELINES}:random", "baseline", "uniform actions")
+register("pd", f"{_BASELINES}:pd", "baseline", "a PD law on the base alone (first-order control, no steering)")
 for _algo in ("ppo", "sac", "td3", "a2c", "ddpg", "tqc", "crossq", "recurrentppo"):
     register(
         f"{_algo}:",

@@ -118,7 +118,11 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     Unless fixed by `reset(options=...)` or the `goal` kwarg, drawn from `self.np_random`:
     `q1, q2 ~ U[-pi, pi)` rad, `dq1, dq2 ~ U[-init_velocity_range, init_velocity_range]`
     rad/s, and the goal `q1_goal, q2_goal ~ U[-pi, pi)` rad (goal velocities are zero), or
-    with `goal_range=r` `q_i_goal = q_i + U[-r, r]` (a curriculum on goal distance).
+    with `goal_range=r` `q_i_goal = q_i + U[-r, r]` (a curriculum on goal distance). With
+    `steering_range=s` too, the base travels `a ~ U[-r, r]` and `q2_goal = q2 - (1 + K cos q2) a + U[-s, s]`:
+    `s` bounds how far the goal lies off the line the linearization at rest can move along (the
+    difficulty ladder of `training.harness.suites`). With `options["state"]` the drawn offsets apply
+    to the given start (the line is the drawn start's).
     `options={"state": [q1, q2, dq1, dq2], "goal": [q1_goal, q2_goal]}` fixes either.
 
     ## Disturbances
@@ -163,6 +167,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     | `action_weight` | 0.01 | - | reward weight of the squared normalized action |
     | `velocity_limit_penalty` | 1000.0 | - | subtracted on the step that hits the velocity limit |
     | `goal_range` | None | rad | draw goals within this of the start angles (a curriculum); None: anywhere |
+    | `steering_range` | None | rad | with `goal_range`: the elbow goal's largest offset from the first-order line |
     | `success_bonus` | 0.0 | - | added to the reward on every step inside the success tolerances |
     | `plant_K_range` | None | - | model mismatch: the plant's K ~ U[low, high] per episode; `env.K` stays nominal |
     | `actuator_noise` | 0.0 | rad/s^2 | std of Gaussian noise added to the applied u every step |
@@ -209,6 +214,7 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         action_weight: float = 0.01,
         velocity_limit_penalty: float = 1000.0,
         goal_range: float | None = None,
+        steering_range: float | None = None,
         success_bonus: float = 0.0,
         plant_K_range: Sequence[float] | None = None,
         actuator_noise: float = 0.0,
@@ -246,6 +252,11 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.velocity_limit_penalty = nonnegative_finite("velocity_limit_penalty", velocity_limit_penalty)
         self.goal_range: float | None = None
         self.set_goal_range(goal_range)
+        if steering_range is not None:
+            if goal_range is None:
+                raise ValueError("steering_range needs goal_range (the base's travel it is measured from)")
+            steering_range = nonnegative_finite("steering_range", steering_range)
+        self.steering_range: float | None = steering_range
         self.success_bonus = nonnegative_finite("success_bonus", success_bonus)
         self.task = Task(
             max_velocity=self.max_velocity,
@@ -350,7 +361,9 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     def scale_draws(self, *r: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
         """This env's start and goal from uniform draws (:func:`underactuated_env.task.scale_start_and_goal`)."""
-        return scale_start_and_goal(r, self.init_velocity_range, self.goal_range, self._fixed_goal)
+        return scale_start_and_goal(
+            r, self.init_velocity_range, self.goal_range, self._fixed_goal, self.steering_range, self.K
+        )
 
     # ------------------------------------------------------------------ API
     def reset(
@@ -370,11 +383,12 @@ class Underactuated2REnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         super().reset(seed=seed)
 
         drawn_state, drawn_goal = self.sample_start_and_goal(self.np_random)
+        given_state = state is not None
         if state is None:
             state = drawn_state
         if goal is None:
             goal = drawn_goal
-            if self.goal_range is not None and self._fixed_goal is None:  # relative to the start actually used
+            if given_state and self.goal_range is not None and self._fixed_goal is None:  # relative to the given start
                 goal = state[:2] + (drawn_goal - drawn_state[:2])
         self.state = state
         self.state[:2] = dynamics.wrap_angle(self.state[:2])

@@ -140,7 +140,12 @@ def obs_to_state(obs: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float6
 
 
 def scale_start_and_goal(
-    r: Sequence[Any], init_velocity_range: float, goal_range: float | None, fixed_goal: NDArray[np.float64] | None
+    r: Sequence[Any],
+    init_velocity_range: float,
+    goal_range: float | None,
+    fixed_goal: NDArray[np.float64] | None,
+    steering_range: float | None = None,
+    K: float = 1.0,
 ) -> tuple[Any, Any, Any, Any, Any, Any]:
     """Start and goal ``(q1, q2, dq1, dq2, g1, g2)`` from uniform draws ``r`` in [0, 1) (floats or arrays).
 
@@ -149,6 +154,12 @@ def scale_start_and_goal(
     draws with a fixed goal, else 6. ``Generator.uniform(low, high)`` is ``low + (high - low) * random()``,
     one double each: drawing the doubles at once and scaling them here gives the same numbers, bit for
     bit (tested), at a fraction of the cost, and the vector env scales many sub-envs' draws at once.
+
+    With ``goal_range`` and ``steering_range`` [rad] (the difficulty ladder), the base travels ``a ~
+    U[-goal_range, goal_range]`` and the elbow's goal lies ``U[-steering_range, steering_range]`` off where
+    that travel drags it at first order, ``q2 - (1 + K cos q2) a``: at rest the linearization moves the two
+    joints only along that line (``ddq2 = -(1 + K cos q2) ddq1``), so the offset is the part of the elbow's
+    travel that only steering (the base's cycles) produces. ``K`` is the arm's coupling.
     """
     pi, v = math.pi, init_velocity_range
     q1 = -pi + (pi - -pi) * r[0]
@@ -160,9 +171,14 @@ def scale_start_and_goal(
     elif goal_range is None:
         g1 = -pi + (pi - -pi) * r[4]
         g2 = -pi + (pi - -pi) * r[5]
-    else:
+    elif steering_range is None:
         g1 = q1 + (-goal_range + (goal_range - -goal_range) * r[4])
         g2 = q2 + (-goal_range + (goal_range - -goal_range) * r[5])
+    else:
+        travel = -goal_range + (goal_range - -goal_range) * r[4]
+        cos_q2 = sincos_scalar(q2)[1] if isinstance(q2, float) else sincos(q2)[1]
+        g1 = q1 + travel
+        g2 = q2 - (1.0 + K * cos_q2) * travel + (-steering_range + (steering_range - -steering_range) * r[5])
     return q1, q2, dq1, dq2, g1, g2
 
 

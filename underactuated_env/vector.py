@@ -240,7 +240,7 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         advance = self._advance_compiled if vector_kernel.AVAILABLE else self._advance_numpy
         obs, e, reward, limit, success, terminated = advance(a_clipped)
         truncated = self._truncated()
-        self._autoreset(resetting, reward, terminated, truncated, success, limit)
+        self._autoreset(resetting, reward, terminated, truncated, limit)
         info = {"is_success": success, "errors": e, "velocity_limit_exceeded": limit}
         return obs, reward, terminated, truncated, info
 
@@ -325,19 +325,19 @@ class Underactuated2RVectorEnv(VectorEnv[NDArray[np.float32], NDArray[np.float32
         reward: NDArray[np.float64],
         terminated: NDArray[np.bool_],
         truncated: NDArray[np.bool_],
-        success: NDArray[np.bool_],
         limit: NDArray[np.bool_],
     ) -> None:
         """NEXT_STEP autoreset: the envs that ended last step restart now, with nothing else happening.
 
         ``resetting`` were redrawn before the step, which kept their new start (their errors are its
-        errors); here their rows of this step's outputs become those of a first observation.
+        errors); here their rows of this step's outputs become those of a first observation. ``success`` stays
+        as scored on the new start, as the single env's ``reset`` reports ``is_success`` (a start may lie inside
+        the tolerances); a reset never terminates.
         """
         if len(resetting):
             self.steps[resetting] = 0
             reward[resetting] = 0.0
             terminated[resetting] = False
             truncated[resetting] = False
-            success[resetting] = False
             limit[resetting] = False
         self._needs_reset = terminated | truncated

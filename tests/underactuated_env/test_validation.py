@@ -30,6 +30,9 @@ from underactuated_env.vector import Underactuated2RVectorEnv
         ({"goal": ["0.1", "0.2"]}, "goal"),
         ({"observation_delay": 10**12}, "observation_delay"),
         ({"action_delay": 2.0}, "action_delay"),
+        ({"goal_range": 0.2, "steering_range": -0.1}, "steering_range"),
+        ({"goal_range": 0.2, "steering_range": math.nan}, "steering_range"),
+        ({"steering_range": 0.1}, "steering_range needs goal_range"),
     ],
 )
 def test_constructor_refuses_coercible_values_by_name(kwargs: dict[str, object], name: str) -> None:

@@ -23,7 +23,15 @@ def make_vec(n: int, **kwargs: Any) -> Any:
     return gym.make_vec("Underactuated2R-v0", num_envs=n, vectorization_mode="vector_entry_point", **kwargs)
 
 
-@pytest.mark.parametrize("env_kwargs", [{}, {"angle_tolerance": 0.3, "velocity_tolerance": 0.5}, {"max_velocity": 1.0}])
+@pytest.mark.parametrize(
+    "env_kwargs",
+    [
+        {},
+        {"angle_tolerance": 0.3, "velocity_tolerance": 0.5},
+        {"max_velocity": 1.0},
+        {"goal_range": 0.2, "steering_range": 0.1, "K": 0.7, "angle_tolerance": 0.3, "velocity_tolerance": 0.5},
+    ],
+)
 def test_identical_to_single_envs_with_autoreset(env_kwargs: dict[str, Any]) -> None:
     """Sub-env i with seed + i follows the single env bit for bit, through terminations, truncations
     and NEXT_STEP autoresets, over more resets than the vector env draws ahead."""

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from training.harness.suites import SUITES, Suite
+from training.harness.suites import Suite
 from underactuated_env.io import atomic_path, atomic_write_text
 
 __all__ = ["REPS", "aggregate_report", "score_matrices"]
@@ -57,7 +57,7 @@ def score_matrices(
         groups.setdefault(base if sep and k.isdigit() else name, []).append(name)
     kept = {base: sorted(runs) for base, runs in groups.items() if runs == [base] or len(runs) >= min_runs}
     shared = set.intersection(*(set(by_name[r]) for runs in kept.values() for r in runs)) if kept else set()
-    slugs = [s.slug for s in SUITES if s.slug in shared]
+    slugs = [slug for slug in dict.fromkeys(suite.slug for suite, *_ in stored) if slug in shared]  # table order
     if not slugs:
         return [], {}
     return slugs, {

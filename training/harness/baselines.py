@@ -14,7 +14,19 @@ from numpy.typing import NDArray
 
 from controllers.three_phase import PAPER_CONFIG, ThreePhaseController
 
-__all__ = ["ConstantPolicy", "RandomPolicy", "arcs", "mpc", "optimal", "paper", "random", "reference", "zero"]
+__all__ = [
+    "BasePD",
+    "ConstantPolicy",
+    "RandomPolicy",
+    "arcs",
+    "mpc",
+    "optimal",
+    "paper",
+    "pd",
+    "random",
+    "reference",
+    "zero",
+]
 
 
 class ConstantPolicy:
@@ -43,6 +55,33 @@ class RandomPolicy:
         obs = np.asarray(observation)
         shape = (1,) if obs.ndim == 1 else (obs.shape[0], 1)
         return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32), state
+
+
+class BasePD:
+    """A smooth static feedback on the base alone: ``u = -(wn^2 e1 + 2 wn dq1)`` [rad/s^2], clipped to ``u_max``.
+
+    ``e1`` the base's wrapped error [rad], ``wn`` [rad/s] the natural frequency (critically damped). It
+    moves the arm along the line the linearization at rest can move along (the elbow follows passively)
+    and never steers: the difficulty ladder's first-order yardstick (:data:`training.harness.suites.DIFFICULTY_LADDER`).
+    """
+
+    def __init__(self, u_max: float, wn: float = 1.0) -> None:
+        if not (np.isfinite(u_max) and u_max > 0 and np.isfinite(wn) and wn > 0):
+            raise ValueError(f"u_max and wn must be finite numbers > 0, got {u_max!r} and {wn!r}")
+        self.u_max, self.wn = float(u_max), float(wn)
+
+    def predict(
+        self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
+    ) -> tuple[NDArray[np.float32], Any]:
+        obs = np.asarray(observation, dtype=np.float64)
+        rows = obs.reshape(-1, obs.shape[-1])
+        # wrapped q1 - q1_goal from the (cos, sin) columns: sin and cos of the difference
+        sin_e = rows[:, 1] * rows[:, 6] - rows[:, 0] * rows[:, 7]
+        cos_e = rows[:, 0] * rows[:, 6] + rows[:, 1] * rows[:, 7]
+        e1 = np.arctan2(sin_e, cos_e)
+        u = -(self.wn**2 * e1 + 2.0 * self.wn * rows[:, 4])
+        a = np.clip(u / self.u_max, -1.0, 1.0).astype(np.float32).reshape(-1, 1)
+        return (a[0] if obs.ndim == 1 else a), state
 
 
 def reference(argument: str, env: Any, seed: int | None = None) -> Any:
@@ -87,3 +126,8 @@ def zero(argument: str, env: Any, seed: int | None = None) -> ConstantPolicy:
 def random(argument: str, env: Any, seed: int | None = None) -> RandomPolicy:
     """Uniform actions, seeded with the first episode's seed."""
     return RandomPolicy(seed)
+
+
+def pd(argument: str, env: Any, seed: int | None = None) -> BasePD:
+    """The base's PD law (:class:`BasePD`, ``wn`` = 1 rad/s) for the env's ``u_max``."""
+    return BasePD(env.unwrapped.u_max)

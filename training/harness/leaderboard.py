@@ -8,7 +8,9 @@ Runs the reference controller (improved and paper designs), the minimum-time con
 configuration trained with at least :data:`MIN_SEEDS` seeds (``agents/<algo>/<run>/seed-<k>/model.zip``;
 a single run, ``agents/<algo>/<run>/model.zip``, can still be evaluated but is not on the
 leaderboard) through ``training.harness.evaluate`` on the suites of :data:`SUITES`
-(random goals, the paper's goal, near goals) and writes into ``--out``:
+(random goals, the paper's goal, near goals), or with ``--suites ladder`` on the difficulty ladder
+(:data:`training.harness.suites.DIFFICULTY_LADDER`, rungs L0-L4, with ``success_vs_difficulty.png``), and
+writes into ``--out``:
 ``<suite>/<policy>.json`` (the evaluation: config, summary, one record per episode), one tidy
 ``leaderboard.csv`` (a row per suite and policy) and ``leaderboard.md`` (the same table). A policy
 is named by its baseline name or ``<algo>-<run>``; an agent is evaluated on the env it was trained on.
@@ -32,7 +34,7 @@ from training.common import cli
 from training.common.fanout import Options, add_arguments, open_pool, options_from
 from training.harness.evaluate import EvalConfig, check, episode_tasks, finish, write_json
 from training.harness.leaderboard_report import MIN_SEEDS, write_report
-from training.harness.suites import BASELINES, SUITES, Suite
+from training.harness.suites import BASELINES, SUITE_GROUPS, SUITES, Suite
 
 __all__ = ["MIN_SEEDS", "SUITES", "Suite", "committed_agents", "main", "policy_name", "single_runs", "suite_policies"]
 
@@ -166,6 +168,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--no-run", action="store_true", help="evaluate nothing: rebuild the table from the stored evaluations"
     )
+    parser.add_argument(
+        "--suites",
+        choices=sorted(SUITE_GROUPS),
+        default="benchmark",
+        help="the table: the benchmark's suites (random, paper and near goals) or the difficulty ladder (L0-L4)",
+    )
     add_arguments(parser, workers=2)
     args = parser.parse_args(argv)
     try:
@@ -180,7 +188,8 @@ def main(argv: list[str] | None = None) -> int:
         cli.writable_folder("--out", args.out)
     except ValueError as err:
         parser.error(str(err))
-    runs = [(suite, spec, env_id) for suite in SUITES for spec, env_id in suite_policies(suite, args.agents)]
+    suites = SUITE_GROUPS[args.suites]
+    runs = [(suite, spec, env_id) for suite in suites for spec, env_id in suite_policies(suite, args.agents)]
     if args.policies is not None:
         wanted = set(args.policies)
         runs = [r for r in runs if r[1] in wanted or policy_name(r[1]) in wanted]
@@ -205,9 +214,12 @@ def main(argv: list[str] | None = None) -> int:
         ["python", "-m", "training.harness.leaderboard", "--episodes", str(args.episodes), "--seed", str(args.seed)]
         + ([] if args.horizon == 200.0 else ["--horizon", f"{args.horizon:g}"])
         + ([] if args.out == Path("results/leaderboard") else ["--out", str(args.out)])
+        + ([] if args.suites == "benchmark" else ["--suites", args.suites])
     )
     off_board = single_runs(args.agents) if args.agents.is_dir() else []
-    write_report(args.out, args.episodes, args.seed, args.horizon, command, off_board)
+    write_report(
+        args.out, args.episodes, args.seed, args.horizon, command, off_board, suites, difficulty=args.suites == "ladder"
+    )
     print(f"wrote {args.out / 'leaderboard.md'} and {args.out / 'leaderboard.csv'}")
     return 1 if failed else 0
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -43,12 +44,14 @@ def seed_groups(names: list[str]) -> dict[str, list[str]]:
     return {base: sorted(runs) for base, runs in groups.items() if len(runs) >= 2}
 
 
-def grouped_rows(stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]]) -> list[str]:
+def grouped_rows(
+    stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]], suites: Sequence[Suite] = SUITES
+) -> list[str]:
     """Markdown rows, per suite and multi-seed configuration: at each tolerance of the ladder
     (``summary["success_rate_at"]``), the IQM over seeds of the success rate with its 95% bootstrap
     interval over seeds (``training.harness.intervals``)."""
     rows = []
-    for suite in SUITES:
+    for suite in suites:
         here = {name: summary for s, name, _, summary in stored if s == suite}
         specs = {name: cfg["policy"] for s, name, cfg, _ in stored if s == suite}
         for base, runs in sorted(seed_groups(list(here)).items()):
@@ -79,12 +82,12 @@ COLUMNS = (
 
 
 def stored_results(
-    out: Path, episodes: int, seed: int, horizon: float
+    out: Path, episodes: int, seed: int, horizon: float, suites: Sequence[Suite] = SUITES
 ) -> list[tuple[Suite, str, dict[str, Any], dict[str, Any]]]:
     """``(suite, policy name, config, summary)`` of every ``out/<suite>/<policy>.json`` made with these
     episodes, seed and horizon: baselines first (in :data:`BASELINES` order), then agents by name."""
     found = []
-    for suite in SUITES:
+    for index, suite in enumerate(suites):
         for path in sorted((out / suite.slug).glob("*.json")):
             try:
                 data = json.loads(path.read_text())
@@ -95,11 +98,13 @@ def stored_results(
                 continue
             name = path.stem
             rank = BASELINES.index(name) if name in BASELINES else len(BASELINES)
-            found.append((SUITES.index(suite), rank, name, suite, cfg, summary))
+            found.append((index, rank, name, suite, cfg, summary))
     return [(suite, name, cfg, summary) for _, _, name, suite, cfg, summary in sorted(found, key=lambda f: f[:3])]
 
 
-def tolerance_figures(stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]], out: Path) -> list[Path]:
+def tolerance_figures(
+    stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]], out: Path, suites: Sequence[Suite] = SUITES
+) -> list[Path]:
     """One ``<suite>/success_vs_tolerance.png`` per suite: each policy's success rate at every rung of the
     ladder with its 95% Wilson interval over episodes (policies whose file predates the ladder are left
     out). Returns the figures written; none without matplotlib (the ``[plots]`` extra)."""
@@ -111,7 +116,7 @@ def tolerance_figures(stored: list[tuple[Suite, str, dict[str, Any], dict[str, A
     except ImportError:
         return []
     written = []
-    for suite in SUITES:
+    for suite in suites:
         lines = [(name, summary) for s, name, _, summary in stored if s == suite and summary.get("success_rate_at")]
         if not lines:
             continue
@@ -148,6 +153,66 @@ def tolerance_figures(stored: list[tuple[Suite, str, dict[str, Any], dict[str, A
     return written
 
 
+def difficulty_figure(
+    stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]], out: Path, suites: Sequence[Suite], rung: str
+) -> Path | None:
+    """``out/success_vs_difficulty.png``: each policy's success rate at tolerance ``rung`` on every suite of
+    ``suites`` in order (the difficulty ladder), a configuration of several seeds as its IQM over them with the
+    95% bootstrap interval, a single policy with its 95% Wilson interval over episodes. None without
+    matplotlib or results."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    rates: dict[str, dict[str, float]] = {}
+    counts: dict[str, int] = {}
+    for suite, name, _, summary in stored:
+        if rung in (summary.get("success_rate_at") or {}):
+            rates.setdefault(name, {})[suite.slug] = float(summary["success_rate_at"][rung])
+            counts[name] = int(summary["episodes"])
+    groups = seed_groups(list(rates))
+    grouped = {r for runs in groups.values() for r in runs}
+    lines = {name: [name] for name in rates if name not in grouped} | groups
+    x = list(range(len(suites)))
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    drawn = 0
+    for k, (name, runs) in enumerate(sorted(lines.items())):
+        points, lows, highs, xs = [], [], [], []
+        for i, suite in enumerate(suites):
+            if not all(suite.slug in rates[r] for r in runs):
+                continue
+            if len(runs) == 1:
+                point = rates[runs[0]][suite.slug]
+                low, high = wilson(round(point * counts[runs[0]]), counts[runs[0]])
+            else:
+                point, low, high = iqm_interval([[rates[r][suite.slug] for r in runs]])
+            points.append(point)
+            lows.append(point - low)
+            highs.append(high - point)
+            xs.append(i + 0.03 * (k - len(lines) / 2))
+        if points:
+            label = name if len(runs) == 1 else f"{name} (IQM of {len(runs)} seeds)"
+            ax.errorbar(xs, points, yerr=[lows, highs], marker="o", capsize=3, label=label)
+            drawn += 1
+    if not drawn:
+        plt.close(fig)
+        return None
+    ax.set_xticks(x, [s.name.replace("ladder ", "") for s in suites])
+    ax.set_xlabel("difficulty (steering the goal asks for, see the page)")
+    ax.set_ylabel(f"success rate at {rung} (95% interval)")
+    ax.set_ylim(-0.03, 1.03)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    fig.tight_layout()
+    path = out / "success_vs_difficulty.png"
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png", dpi=110)
+    plt.close(fig)
+    return path
+
+
 def _ladder(summary: dict[str, Any]) -> str:
     rates = summary.get("success_rate_at")
     if not rates:
@@ -159,15 +224,25 @@ def _fmt(value: Any, unit: str = "") -> str:
     return "-" if value is None else f"{value:.1f}{unit}"
 
 
-def write_report(out: Path, episodes: int, seed: int, horizon: float, command: str, off_board: list[Path]) -> None:
+def write_report(
+    out: Path,
+    episodes: int,
+    seed: int,
+    horizon: float,
+    command: str,
+    off_board: list[Path],
+    suites: Sequence[Suite] = SUITES,
+    difficulty: bool = False,
+) -> None:
     """``out/leaderboard.md``, ``out/leaderboard.csv`` and the figures, from every stored evaluation in ``out`` made
     with these ``episodes``, ``seed`` and ``horizon`` [s]; ``command`` is quoted as what made them, ``off_board``
-    listed as the runs with too few seeds."""
+    listed as the runs with too few seeds; ``suites`` the table's suites (the benchmark's, or the difficulty ladder,
+    with ``difficulty`` drawn as :func:`difficulty_figure`)."""
     rows: list[str] = []
     tidy = io.StringIO()
     writer = csv.writer(tidy)
     writer.writerow(COLUMNS)
-    stored = stored_results(out, episodes, seed, horizon)
+    stored = stored_results(out, episodes, seed, horizon, suites)
     for suite, name, cfg_stored, summary in stored:
         writer.writerow(
             [suite.name, name, cfg_stored["policy"], cfg_stored["env_id"], episodes, seed]
@@ -181,14 +256,14 @@ def write_report(out: Path, episodes: int, seed: int, horizon: float, command: s
             f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
             f"| {_ladder(summary)} | {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
         )
-    groups = grouped_rows(stored)
+    groups = grouped_rows(stored, suites)
     table = "\n".join(
         [
             "# Leaderboard",
             "",
             f"Made by `{command}`: {episodes} episodes per suite from seed {seed}, "
             f"{horizon:.0f} s each, the same episodes for every policy. Suites: "
-            + "; ".join(f"{s.name} = `{s.env_id}` {s.env_kwargs or ''}".rstrip() for s in SUITES)
+            + "; ".join(f"{s.name} = `{s.env_id}` {s.env_kwargs or ''}".rstrip() for s in suites)
             + ". Agents trained on the goal variant run on it with the same episodes. "
             "Kind: *model-based* (a controller built from the env's model), "
             "*end-to-end* (one network, observation to action at every step), "
@@ -227,12 +302,15 @@ def write_report(out: Path, episodes: int, seed: int, horizon: float, command: s
     aggregate = aggregate_report(stored, out)
     if aggregate:
         table += "\n" + aggregate
-    figures = tolerance_figures(stored, out)
+    figures = tolerance_figures(stored, out, suites)
     if figures:
         table += (
             "\nSuccess against tolerance, per suite: "
             + ", ".join(f"[{p.parent.name}]({p.parent.name}/{p.name})" for p in figures)
             + ".\n"
         )
+    ladder = difficulty_figure(stored, out, suites, "0.05") if difficulty else None
+    if ladder is not None:
+        table += f"\nSuccess at 0.05 against difficulty: [{ladder.name}]({ladder.name}).\n"
     atomic_write_text(out / "leaderboard.csv", tidy.getvalue())
     atomic_write_text(out / "leaderboard.md", table)

@@ -17,7 +17,20 @@ from numpy.typing import NDArray
 
 from underactuated_env.dynamics import wrap_angle
 
-__all__ = ["BASELINES", "NEAR_GOALS", "PAPER_GOAL", "RANDOM_GOALS", "SUITES", "Suite", "draw_problems", "suite_named"]
+__all__ = [
+    "BASELINES",
+    "DIFFICULTY_LADDER",
+    "LADDER_STEERING",
+    "LADDER_TRAVEL",
+    "NEAR_GOALS",
+    "PAPER_GOAL",
+    "RANDOM_GOALS",
+    "SUITES",
+    "SUITE_GROUPS",
+    "Suite",
+    "draw_problems",
+    "suite_named",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -46,7 +59,35 @@ NEAR_GOALS = Suite("near goals", "Underactuated2R-v0", {"goal_range": 0.3, "init
 SUITES = (RANDOM_GOALS, PAPER_GOAL, NEAR_GOALS)
 """The benchmark's suites, in table order."""
 
-BASELINES = ("reference", "optimal", "arcs", "paper", "zero", "random")
+LADDER_TRAVEL = 0.2
+"""[rad]: the base's largest travel on rungs L0-L3 of the difficulty ladder."""
+LADDER_STEERING = (0.0, 0.1, 0.3, 1.0)
+"""[rad]: the elbow goal's largest offset from the first-order line on rungs L0-L3."""
+DIFFICULTY_LADDER = (
+    *(
+        Suite(
+            f"ladder L{k}",
+            "Underactuated2R-v0",
+            {"goal_range": LADDER_TRAVEL, "steering_range": steering, "init_velocity_range": 0.0},
+        )
+        for k, steering in enumerate(LADDER_STEERING)
+    ),
+    Suite("ladder L4", "Underactuated2R-v0", {"init_velocity_range": 0.0}),
+)
+"""The difficulty ladder: starts at rest, graded by how much of the elbow's travel only steering can produce.
+
+At rest the linearization moves the joints only along ``dq2 = -(1 + K cos q2) dq1`` (its controllability
+matrix has rank 2): a base travel ``a`` drags the elbow by ``-(1 + K cos q2) a`` at first order, so a goal on
+that line asks for first-order control only, and every radian off it must come from the base's cycles
+(second order, the Lie bracket; eq. 9 of the paper). Rungs L0-L3 draw the base's travel within
+:data:`LADDER_TRAVEL` and the elbow goal within 0, 0.1, 0.3 and 1 rad of the line (the env's
+``steering_range``); L4 draws goals anywhere. "Goal elbow = start's elbow" would not be the easy end: it
+is ``(1 + K cos q2) a`` off the line. A smooth feedback on the base alone (``pd``) reaches most L0 goals
+(what is left is the second-order drift of the travel) and no goal farther off the line than the tolerance."""
+SUITE_GROUPS = {"benchmark": SUITES, "ladder": DIFFICULTY_LADDER}
+"""The leaderboard's tables (``--suites``): the benchmark's suites and the difficulty ladder."""
+
+BASELINES = ("reference", "optimal", "arcs", "mpc", "paper", "pd", "zero", "random")
 """The registered policies every suite runs (table order), beside the committed agents."""
 
 _RANDOM_SPEED = 0.5
@@ -59,10 +100,11 @@ def suite_named(name: str) -> Suite:
     Raises:
         ValueError: naming the suites there are.
     """
-    for suite in SUITES:
+    every = SUITES + DIFFICULTY_LADDER
+    for suite in every:
         if name in (suite.name, suite.slug):
             return suite
-    raise ValueError(f"unknown suite {name!r}: expected one of {', '.join(s.slug for s in SUITES)}")
+    raise ValueError(f"unknown suite {name!r}: expected one of {', '.join(s.slug for s in every)}")
 
 
 def draw_problems(rng: np.random.Generator, n: int, near_fraction: float = 0.0) -> tuple[FloatArray, FloatArray]:

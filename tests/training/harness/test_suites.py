@@ -10,7 +10,18 @@ import pytest
 from scipy import stats
 
 import underactuated_env  # noqa: F401
-from training.harness.suites import NEAR_GOALS, RANDOM_GOALS, SUITES, draw_problems, suite_named
+from training.harness.baselines import BasePD
+from training.harness.suites import (
+    DIFFICULTY_LADDER,
+    LADDER_STEERING,
+    LADDER_TRAVEL,
+    NEAR_GOALS,
+    RANDOM_GOALS,
+    SUITE_GROUPS,
+    SUITES,
+    draw_problems,
+    suite_named,
+)
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.task import obs_to_state
 
@@ -53,3 +64,54 @@ def test_suites_are_found_by_name_or_slug() -> None:
     assert [s.slug for s in SUITES] == ["random-goals", "paper-goal", "near-goals"]
     with pytest.raises(ValueError, match=r"unknown suite 'far'.*near-goals"):
         suite_named("far")
+
+
+def test_ladder_goals_lie_their_steering_range_off_the_first_order_line() -> None:
+    """L0-L3: the base travels at most LADDER_TRAVEL and the elbow goal lies within the rung's steering range of
+    q2 - (1 + K cos q2) a (on it for L0); the offsets fill the range; every rung starts at rest."""
+    for k, steering in enumerate(LADDER_STEERING):
+        env = gym.make(DIFFICULTY_LADDER[k].env_id, **DIFFICULTY_LADDER[k].env_kwargs)
+        offsets = []
+        for seed in range(200):
+            env.reset(seed=seed)
+            base = env.unwrapped
+            q1, q2, dq1, dq2 = base.state
+            travel = wrap_angle(base.goal[0] - q1)
+            offsets.append(wrap_angle(base.goal[1] - (q2 - (1.0 + base.K * np.cos(q2)) * travel)))
+            assert abs(travel) <= LADDER_TRAVEL and dq1 == dq2 == 0.0
+        offsets_a = np.abs(np.array(offsets))
+        if steering == 0.0:
+            assert offsets_a.max() < 1e-12
+        else:
+            assert offsets_a.max() <= steering + 1e-12 and offsets_a.max() > 0.9 * steering
+    assert DIFFICULTY_LADDER[-1].env_kwargs == {"init_velocity_range": 0.0}  # L4: goals anywhere
+    assert [s.slug for s in SUITE_GROUPS["ladder"]] == [f"ladder-L{k}" for k in range(5)]
+    assert suite_named("ladder-L2") is DIFFICULTY_LADDER[2]
+
+
+@pytest.mark.parametrize(("steering", "drift"), [(0.0, False), (0.2, True)])
+def test_a_base_feedback_reaches_the_line_and_never_leaves_it(steering: float, drift: bool) -> None:
+    """The physics the ladder rests on: a smooth feedback on the base alone (``pd``) moves the arm along the
+    first-order line. With a short travel (0.05 rad, second-order drift ~1e-3) it lands on an L0 goal within
+    0.01 rad in the elbow, and misses a goal 0.2 rad off the line by about that offset (it cannot steer)."""
+    env = gym.make("Underactuated2R-v0", goal_range=0.05, steering_range=steering, init_velocity_range=0.0)
+    policy = BasePD(env.unwrapped.u_max)
+    misses, offsets = [], []
+    for seed in range(8):
+        obs, _ = env.reset(seed=seed)
+        base = env.unwrapped
+        q1, q2 = base.state[:2]
+        travel = wrap_angle(base.goal[0] - q1)
+        offsets.append(abs(wrap_angle(base.goal[1] - (q2 - (1.0 + base.K * np.cos(q2)) * travel))))
+        for _ in range(600):  # 15 s: the PD (wn = 1 rad/s, critically damped) has long settled
+            action, _ = policy.predict(obs)
+            obs, _, terminated, truncated, info = env.step(action)
+            if terminated or truncated:
+                break
+        misses.append(abs(info["errors"][1]))
+    misses_a, offsets_a = np.array(misses), np.array(offsets)
+    if drift:
+        np.testing.assert_allclose(misses_a, offsets_a, atol=0.01)
+        assert offsets_a.max() > 0.1
+    else:
+        assert misses_a.max() < 0.01
