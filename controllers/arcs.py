@@ -262,9 +262,10 @@ def solve(
 ) -> Arcs:
     """Short bang-bang maneuvers from ``state (B, 4)`` (goal's frame) to elbow goals ``goal2 (B,)``.
 
-    ``cfg.restarts`` random starts per problem; the shortest maneuver that lands within ``cfg.tolerance``
-    with a peak speed below ``cfg.speed_limit`` is kept. Deterministic for a given ``seed``. ``fit`` replaces
-    the numpy fit of the starts (:data:`Fit`).
+    ``cfg.restarts`` random starts per problem, the same for every row; the shortest maneuver that lands
+    within ``cfg.tolerance`` with a peak speed below ``cfg.speed_limit`` is kept. Deterministic for a given
+    ``seed``, and a row's maneuver does not depend on the other rows of the batch (a stateless labeller's
+    label is a function of its state alone). ``fit`` replaces the numpy fit of the starts (:data:`Fit`).
     """
     cfg = cfg or ArcConfig()
     s = np.asarray(state, dtype=np.float64).reshape(-1, 4)
@@ -276,7 +277,7 @@ def solve(
     b, r = len(s), cfg.restarts
     rng = np.random.default_rng(seed)
     signs = np.tile(np.where(np.arange(r) % 2 == 0, 1.0, -1.0), b)
-    d0 = rng.uniform(0.05, cfg.max_initial, (b * r, cfg.arcs))
+    d0 = np.tile(rng.uniform(0.05, cfg.max_initial, (r, cfg.arcs)), (b, 1))
     if fit is None:
         residual = _continuous(np.repeat(s, r, 0), np.repeat(g, r), signs, K, cfg)
         d, err, peak = _levenberg_marquardt(residual, d0, cfg.iterations, cfg.polish, cfg.time_weight)

@@ -144,6 +144,8 @@ def test_label_is_a_function_of_the_observation() -> None:
     first = expert.label(obs)
     expert.predict(obs[::-1], episode_start=np.ones(3, dtype=bool))  # a stateful call in between
     assert np.array_equal(expert.label(obs), first)
+    # and of that row alone: the random starts are the same for every row, so the batch changes no label
+    assert np.array_equal(np.concatenate([expert.label(o[None]) for o in obs]), first)
     assert np.abs(first).max() <= 1.0
     state, goal2 = goal_frame(obs[-1])
     base: Any = env.unwrapped  # last reset: seed 2
