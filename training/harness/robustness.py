@@ -38,6 +38,7 @@ from training.common.fanout import Pool, add_arguments, in_process, open_pool, o
 from training.harness.evaluate import EvalConfig, episode_tasks, make_env, summarize
 from training.harness.leaderboard import committed_agents, policy_name
 from training.harness.registry import make_policy
+from training.harness.suites import suite_named
 from underactuated_env import DEFAULT_K
 from underactuated_env.io import atomic_path, atomic_write_text
 
@@ -121,22 +122,25 @@ def run(
     horizon: float = 120.0,
     hold: float = 10.0,
     pool: Pool | None = None,
+    suite_kwargs: dict[str, Any] | None = None,
 ) -> tuple[dict[str, Any], dict[str, str]]:
     """Results ``{"nominal": {policy: summary}, "categories": {name: {policy: [summary per level]}}}`` and
     ``{policy: error}`` for the policies left out because some of their episodes failed.
 
     ``policies`` are ``(spec, env_id)`` pairs; the episode blocks of every (policy, level) go to ``pool``
-    together (this process if None).
+    together (this process if None). ``suite_kwargs`` (a suite's env kwargs, e.g. a rung of the difficulty
+    ladder) shape every level's starts and goals; the disturbance's kwargs go on top.
     """
+    base = dict(suite_kwargs or {})
     jobs: list[tuple[str, str, int, EvalConfig]] = []
     for spec, env_id in policies:
 
         def cfg(kwargs: dict[str, Any], spec: str = spec, env_id: str = env_id) -> EvalConfig:
             return EvalConfig(spec, env_id, episodes, seed, horizon, hold, env_kwargs=kwargs)
 
-        jobs.append((spec, "nominal", 0, cfg({})))
+        jobs.append((spec, "nominal", 0, cfg(base)))
         for cat in categories:
-            jobs.extend((spec, cat.name, i, cfg(cat.kwargs(level))) for i, level in enumerate(cat.levels))
+            jobs.extend((spec, cat.name, i, cfg(base | cat.kwargs(level))) for i, level in enumerate(cat.levels))
     groups = (pool or in_process()).run_groups([episode_tasks(j[3]) for j in jobs], "robustness")
     out: dict[str, Any] = {"nominal": {}, "categories": {c.name: {} for c in categories}}
     errors: dict[str, list[str]] = {}
@@ -204,7 +208,8 @@ def table(
         "# Robustness benchmark",
         "",
         f"Made by {made_by}: {meta['episodes']} episodes per level from seed {meta['seed']}, "
-        f"{meta['horizon']:.0f} s each, the same episodes for every policy and level.",
+        f"{meta['horizon']:.0f} s each, the same episodes for every policy and level, on "
+        f"{meta.get('suite', 'random goals')}.",
         "",
         "Score: mean success rate at the coarse tolerance (0.05 rad, rad/s, settled and held for the last "
         f"{meta['hold']:.0f} s) over the disturbed levels of a category; 1 is best. Cells below: success at "
@@ -301,6 +306,12 @@ def main(argv: list[str] | None = None) -> int:
         default=Path("results/robustness_benchmark"),
         help="output folder (results.json, table.md, plots)",
     )
+    parser.add_argument(
+        "--suite",
+        default="random-goals",
+        help="the suite whose starts and goals every level draws (a slug of training.harness.suites, e.g. "
+        "ladder-L0 to measure learned policies where they succeed undisturbed)",
+    )
     add_arguments(parser, workers=2)
     args = parser.parse_args(argv)
     try:
@@ -314,6 +325,11 @@ def main(argv: list[str] | None = None) -> int:
         args.agents = Path("agents") if args.agents is None else args.agents
         if args.categories == []:
             raise ValueError("--categories needs at least one name when given")
+        suite = suite_named(args.suite)
+        if suite.env_id != "Underactuated2R-v0":
+            raise ValueError(
+                f"--suite must be a suite of Underactuated2R-v0 (its kwargs shape the levels), got {args.suite}"
+            )
         cli.writable_folder("--out", args.out)
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
@@ -341,13 +357,17 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     try:
         with open_pool(options) as pool:
-            results, failed = run(policies, categories, args.episodes, args.seed, args.horizon, args.hold, pool)
+            results, failed = run(
+                policies, categories, args.episodes, args.seed, args.horizon, args.hold, pool, suite.env_kwargs
+            )
     except ValueError as err:  # no Dask, or no scheduler at --scheduler
         print(f"error: {err}", file=sys.stderr)
         return 2
     for spec, error in failed.items():
         print(f"error: {policy_name(spec)} not written ({error})", file=sys.stderr)
-    meta = {"episodes": args.episodes, "seed": args.seed, "horizon": args.horizon, "hold": args.hold}
+    meta: dict[str, Any] = {"episodes": args.episodes, "seed": args.seed, "horizon": args.horizon, "hold": args.hold}
+    if suite.slug != "random-goals":  # (files made before the option have no suite: random goals)
+        meta["suite"] = suite.slug
     command = " ".join(shlex.quote(a) for a in ["python", "-m", "training.harness.robustness", *sys.argv[1:]])
     for spec, env_id in [p for p in policies if p[0] not in failed]:
         record = {

@@ -57,3 +57,21 @@ def test_runs_are_stored_per_policy_and_tables_merge_them(tmp_path: Path) -> Non
 def test_bad_policy_fails_before_running(tmp_path: Path) -> None:
     assert main(["--policies", "ppo:/no/such/model.zip", "--out", str(tmp_path), "--episodes", "1"]) == 2
     assert not (tmp_path / "policies").exists()
+
+
+def test_a_suite_shapes_every_levels_episodes(tmp_path: Path) -> None:
+    """``--suite ladder-L0``: every level draws the rung's starts and goals, where the base's PD law (which moves
+    the arm along the first-order line only) settles at 0.1, as it never does on random goals; the file records
+    the suite."""
+    common = ["--episodes", "3", "--horizon", "12", "--hold", "2", "--categories", "action_delay", "--workers", "1"]
+    assert main(["--policies", "pd", "--suite", "ladder-L0", "--out", str(tmp_path), *common]) == 0
+    record = json.loads((tmp_path / "policies" / "pd.json").read_text())
+    assert record["meta"]["suite"] == "ladder-L0"
+    assert "on ladder-L0" in (tmp_path / "table.md").read_text()
+    other = tmp_path / "other"
+    assert main(["--policies", "pd", "--out", str(other), *common]) == 0
+    ladder, random_goals = (json.loads((p / "policies" / "pd.json").read_text()) for p in (tmp_path, other))
+    for run, rate in ((ladder, 1.0), (random_goals, 0.0)):
+        for summary in [run["nominal"], *run["categories"]["action_delay"]]:
+            assert summary["success_rate_at"]["0.1"] == rate
+    assert main(["--policies", "pd", "--suite", "paper-goal", "--out", str(tmp_path), *common]) == 2
