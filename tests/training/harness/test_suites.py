@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 from scipy import stats
 
-import underactuated_env  # noqa: F401
 from training.harness.baselines import BasePD
 from training.harness.suites import (
     DIFFICULTY_LADDER,
@@ -22,6 +21,7 @@ from training.harness.suites import (
     draw_problems,
     suite_named,
 )
+from underactuated_env import Underactuated2REnv
 from underactuated_env.dynamics import wrap_angle
 from underactuated_env.task import obs_to_state
 
@@ -75,6 +75,7 @@ def test_ladder_goals_lie_their_steering_range_off_the_first_order_line() -> Non
         for seed in range(200):
             env.reset(seed=seed)
             base = env.unwrapped
+            assert isinstance(base, Underactuated2REnv)
             q1, q2, dq1, dq2 = base.state
             travel = wrap_angle(base.goal[0] - q1)
             offsets.append(wrap_angle(base.goal[1] - (q2 - (1.0 + base.K * np.cos(q2)) * travel)))
@@ -95,11 +96,13 @@ def test_a_base_feedback_reaches_the_line_and_never_leaves_it(steering: float, d
     first-order line. With a short travel (0.05 rad, second-order drift ~1e-3) it lands on an L0 goal within
     0.01 rad in the elbow, and misses a goal 0.2 rad off the line by about that offset (it cannot steer)."""
     env = gym.make("Underactuated2R-v0", goal_range=0.05, steering_range=steering, init_velocity_range=0.0)
+    assert isinstance(env.unwrapped, Underactuated2REnv)
     policy = BasePD(env.unwrapped.u_max)
     misses, offsets = [], []
     for seed in range(8):
         obs, _ = env.reset(seed=seed)
         base = env.unwrapped
+        assert isinstance(base, Underactuated2REnv)
         q1, q2 = base.state[:2]
         travel = wrap_angle(base.goal[0] - q1)
         offsets.append(abs(wrap_angle(base.goal[1] - (q2 - (1.0 + base.K * np.cos(q2)) * travel))))
