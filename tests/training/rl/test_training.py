@@ -143,7 +143,7 @@ def test_benchmark_suites_pick_up_committed_agents(tmp_path: Path) -> None:
     assert single_runs(tmp_path) == [tmp_path / "ppo" / "curriculum", tmp_path / "ppo" / "pair"]
     by_suite = {suite.name: suite_policies(suite, tmp_path) for suite in SUITES}
     random_goals = dict(by_suite["random goals"])
-    assert list(random_goals)[:6] == ["reference", "optimal", "arcs", "paper", "zero", "random"]
+    assert list(random_goals)[:8] == ["reference", "optimal", "arcs", "mpc", "paper", "pd", "zero", "random"]
     assert random_goals[f"ppo:{tmp_path}/ppo/random/seed-2/model.zip"] == "Underactuated2R-v0"
     assert random_goals[f"sac:{tmp_path}/sac/her/seed-0/model.zip"] == "Underactuated2RGoal-v0"
     assert not any("curriculum" in spec or "pair" in spec for spec in random_goals)
