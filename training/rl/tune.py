@@ -17,6 +17,9 @@ episodes (seeds from 100000, disjoint from the leaderboard's): the success rate 
 The same score is reported every ``--eval-freq`` steps, and the pruner may stop a trial there.
 A trial that raises is recorded as failed and the study goes on. ``--out`` writes the best trial
 as an entry of the hyperparams YAML (``training/rl/hyperparams/<algo>.yml`` format).
+
+``--env-kwargs`` and ``--env-wrapper`` set the task the trials train and are scored on (a rung of the
+difficulty ladder, say: ``goal_range=0.2 steering_range=0.1``), and go into the ``--out`` entry with them.
 """
 
 from __future__ import annotations
@@ -117,14 +120,14 @@ def objective(trial: Any, args: argparse.Namespace, fixed: dict[str, Any]) -> fl
                 seed=args.seed + trial.number,
                 out=run,
                 n_envs=args.n_envs,
-                env_kwargs=[],
+                env_kwargs=args.env_kwargs,
                 hyperparams=args.hyperparams,
-                env_wrapper=None,
+                env_wrapper=args.env_wrapper,
                 goal_curriculum=None,
                 eval_freq=10**10,  # the tuner's own evaluations replace the run's
                 eval_episodes=1,
                 checkpoint_freq=10**10,
-                vec_env="dummy",
+                vec_env=args.vec_env,
                 residual=None,
                 init_from=None,
                 disturbance_mix=None,
@@ -192,6 +195,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--hold", type=float, default=10.0, help="a success holds this long before the end [s]")
     parser.add_argument("--n-envs", type=int, default=None, help="parallel training envs (default from the YAML)")
     parser.add_argument("--hyperparams", nargs="*", default=[], metavar="KEY=VALUE", help="fixed values (not searched)")
+    parser.add_argument(
+        "--env-kwargs",
+        nargs="*",
+        default=[],
+        metavar="KEY=VALUE",
+        help="the task (over the YAML's): trained and scored on",
+    )
+    parser.add_argument(
+        "--env-wrapper", default=None, help="module.Class of an observation wrapper (as training.rl.train's flag)"
+    )
+    parser.add_argument(
+        "--vec-env", choices=("dummy", "native"), default="dummy", help="the trials' vector env (as training.rl.train)"
+    )
     parser.add_argument("--out", type=Path, default=None, help="write the best trial as a hyperparams YAML entry")
     progress.add_flag(parser)
     args = parser.parse_args(argv)
@@ -254,6 +270,11 @@ def main(argv: list[str] | None = None) -> int:
     print(f"best: trial {best.number}, score {best.value:.4f}, {best.params}")
     if args.out is not None:
         entry = {**defaults, **({"n_envs": args.n_envs} if args.n_envs else {}), **fixed, **best.params}
+        task = parse_key_values(args.env_kwargs)
+        if task:
+            entry["env_kwargs"] = {**entry.get("env_kwargs", {}), **task}
+        if args.env_wrapper is not None:
+            entry["env_wrapper"] = args.env_wrapper
         head = f"# study {args.study_name}: trial {best.number}, score {best.value:.6g} at tolerance {args.tolerance}\n"
         atomic_write_text(args.out, head + yaml.safe_dump({args.env_id: entry}, sort_keys=False))
         print(f"wrote {args.out}")

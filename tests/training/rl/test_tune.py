@@ -62,6 +62,33 @@ def test_a_trial_that_raises_is_recorded_as_failed_and_the_study_goes_on(tmp_pat
     assert states == [optuna.trial.TrialState.FAIL, optuna.trial.TrialState.COMPLETE]
 
 
+def test_the_task_flags_reach_the_trials_and_the_best_entry(tmp_path: Path, monkeypatch: Any) -> None:
+    """--env-kwargs, --env-wrapper and --vec-env set what each trial trains on (and is scored on), and the
+    written entry carries the task, so that training from it reproduces the tuned setting."""
+    from training.rl import tune
+    from training.rl.train import TrainConfig
+
+    seen: list[TrainConfig] = []
+    real_train = tune.train
+
+    def spy(cfg: TrainConfig, *args: Any, **kwargs: Any) -> Any:
+        seen.append(cfg)
+        return real_train(cfg, *args, **kwargs)
+
+    monkeypatch.setattr(tune, "train", spy)
+    out = tmp_path / "best.yml"
+    task = ["--env-kwargs", "goal_range=0.2", "steering_range=0.1", "init_velocity_range=0.0"]
+    task += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeObservation", "--vec-env", "native"]
+    argv = [*TINY, *task, "--storage", str(tmp_path / "s.log"), "--n-trials", "1", "--out", str(out)]
+    assert tune.main(argv) == 0
+    (cfg,) = seen
+    assert cfg.env_kwargs["steering_range"] == 0.1 and cfg.env_kwargs["goal_range"] == 0.2
+    assert cfg.env_wrapper == "underactuated_env.wrappers.GoalRelativeObservation" and cfg.vec_env == "native"
+    entry = yaml.safe_load(out.read_text())["Underactuated2R-v0"]
+    assert entry["env_kwargs"] == {"goal_range": 0.2, "steering_range": 0.1, "init_velocity_range": 0.0}
+    assert entry["env_wrapper"] == "underactuated_env.wrappers.GoalRelativeObservation"
+
+
 @pytest.mark.parametrize(
     ("flags", "match"),
     [
