@@ -27,6 +27,13 @@ register("mpc", f"{_BASELINES}:mpc", "model-based", "bang-bang maneuvers re-fitt
 register("zero", f"{_BASELINES}:zero", "baseline", "u = 0")
 register("random", f"{_BASELINES}:random", "baseline", "uniform actions")
 register("pd", f"{_BASELINES}:pd", "baseline", "a PD law on the base alone (first-order control, no steering)")
+register(
+    "layered:",
+    f"{_BASELINES}:layered",
+    "end-to-end",
+    "another policy behind the delay predictor and the Kalman filter the env declares (layered:ppo:PATH)",
+    kind_entry_point=f"{_BASELINES}:layered_kind",
+)
 for _algo in ("ppo", "sac", "td3", "a2c", "ddpg", "tqc", "crossq", "recurrentppo"):
     register(
         f"{_algo}:",

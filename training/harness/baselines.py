@@ -19,6 +19,8 @@ __all__ = [
     "ConstantPolicy",
     "RandomPolicy",
     "arcs",
+    "layered",
+    "layered_kind",
     "mpc",
     "optimal",
     "paper",
@@ -131,3 +133,35 @@ def random(argument: str, env: Any, seed: int | None = None) -> RandomPolicy:
 def pd(argument: str, env: Any, seed: int | None = None) -> BasePD:
     """The base's PD law (:class:`BasePD`, ``wn`` = 1 rad/s) for the env's ``u_max``."""
     return BasePD(env.unwrapped.u_max)
+
+
+def layered(argument: str, env: Any, seed: int | None = None) -> Any:
+    """``layered:SPEC``: the policy ``SPEC`` names (a learned agent, say) behind the delay predictor and the
+    Kalman filter the env declares a reason for (:func:`controllers.latency.compensate`,
+    :func:`controllers.estimation.estimate`), the layers of the model-based controllers but the identification
+    of K, which retunes a controller on its estimate and has nothing to retune in a network.
+
+    Raises:
+        ValueError: no ``SPEC``, a ``SPEC`` that is itself layered, or whatever ``SPEC``'s loader refuses.
+    """
+    from controllers.estimation import estimate
+    from controllers.latency import compensate
+    from training.harness.registry import make_policy
+
+    _check_layered(argument)
+    return estimate(compensate(make_policy(argument, env, seed), env), env)
+
+
+def layered_kind(argument: str) -> str:
+    """The kind of ``layered:SPEC`` is ``SPEC``'s: the layers are the harness's, not the method's."""
+    from training.harness.registry import kind_of
+
+    _check_layered(argument)
+    return kind_of(argument)
+
+
+def _check_layered(argument: str) -> None:
+    if not argument:
+        raise ValueError("layered: needs the policy to put behind the layers, e.g. layered:ppo:PATH/model.zip")
+    if argument.lower().startswith("layered:"):
+        raise ValueError(f"layered:{argument}: the policy is already behind the layers")

@@ -108,10 +108,13 @@ def _has_casadi() -> bool:
 
 def policy_name(spec: str) -> str:
     """``reference`` -> ``reference``; ``ppo:agents/ppo/curriculum/model.zip`` -> ``ppo-curriculum``;
-    one seed of a multi-seed run, ``ppo:agents/ppo/curriculum/seed-1/model.zip`` -> ``ppo-curriculum-seed-1``."""
+    one seed of a multi-seed run, ``ppo:agents/ppo/curriculum/seed-1/model.zip`` -> ``ppo-curriculum-seed-1``;
+    ``layered:SPEC`` -> ``layered-`` and ``SPEC``'s name."""
     algo, sep, path = spec.partition(":")
     if not sep:
         return spec
+    if algo == "layered":
+        return f"layered-{policy_name(path)}"
     folder = Path(path).parent
     if folder.name.startswith("seed-"):
         return f"{algo}-{folder.parent.name}-{folder.name}"

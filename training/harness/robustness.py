@@ -215,6 +215,11 @@ def table(
         f"{meta['hold']:.0f} s) over the disturbed levels of a category; 1 is best. Cells below: success at "
         "1e-3 / success at 0.05, median settling time (1e-3) of the successes.",
         "",
+        "Information: the model-based controllers run behind the layers for what the env declares (K identified "
+        "in a declared range, the delay predictor, the Kalman filter); a learned agent (`ALGO:PATH`) runs bare, "
+        "as trained, on undisturbed episodes; `layered:SPEC` runs SPEC behind the delay predictor and the filter "
+        "(no identification: a network has nothing to retune on a K estimate).",
+        "",
         "| policy | nominal | " + " | ".join(c.name for c in categories) + " |",
         "|---|---:|" + "---:|" * len(categories),
     ]

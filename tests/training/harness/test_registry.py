@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -10,9 +11,10 @@ import pytest
 
 import underactuated_env  # noqa: F401
 from controllers import ThreePhaseController
+from controllers.estimation import KalmanFiltered
 from controllers.latency import LatencyCompensated
 from training.harness import registry
-from training.harness.baselines import ConstantPolicy
+from training.harness.baselines import BasePD, ConstantPolicy
 from training.harness.leaderboard import committed_agents
 
 AGENTS = Path(__file__).resolve().parents[3] / "agents"
@@ -82,3 +84,38 @@ def test_kinds_of_the_committed_agents() -> None:
     assert registry.kind_of("cycleclone:anything") == "structured"
     assert {registry.kind_of(s) for s in ("reference", "paper", "optimal", "arcs")} == {"model-based"}
     assert {registry.kind_of(s) for s in ("zero", "random")} == {"baseline"}
+
+
+def _fly(spec: str, steps: int = 200, **disturbances: Any) -> np.ndarray:
+    """The true states (steps, 4) of one L0-like episode (seed 3) flown by ``spec`` on a disturbed env."""
+    env = gym.make("Underactuated2R-v0", goal_range=0.2, init_velocity_range=0.0, **disturbances)
+    policy = registry.make_policy(spec, env)
+    obs, _ = env.reset(seed=3)
+    states = []
+    for k in range(steps):
+        action, _ = policy.predict(obs, episode_start=np.array([k == 0]))
+        obs, *_ = env.step(action)
+        states.append(env.unwrapped.state.copy())  # type: ignore[attr-defined]
+    return np.array(states)
+
+
+def test_a_layered_policy_flies_through_a_delay_as_if_there_were_none() -> None:
+    """``layered:SPEC`` puts SPEC behind the declared layers: under a 2-step observation delay the predictor
+    rebuilds the present state from the stale one and the inputs issued since, so the layered PD flies the
+    undelayed PD's trajectory (to float32 actions), where the bare PD, acting on stale states, departs."""
+    undelayed = _fly("pd")
+    np.testing.assert_allclose(_fly("layered:pd", observation_delay=2), undelayed, atol=1e-7)
+    assert np.abs(_fly("pd", observation_delay=2) - undelayed).max() > 1e-3
+
+
+def test_layered_builds_the_declared_layers_around_the_named_policy_and_keeps_its_kind() -> None:
+    plain = registry.make_policy("layered:pd", gym.make("Underactuated2R-v0"))
+    assert isinstance(plain, BasePD)  # nothing declared: no layer
+    noisy = registry.make_policy("layered:pd", gym.make("Underactuated2R-v0", observation_noise=1e-3, action_delay=1))
+    assert isinstance(noisy, KalmanFiltered) and isinstance(noisy.policy, LatencyCompensated)
+    assert isinstance(noisy.policy.policy, BasePD)
+    assert registry.kind_of("layered:pd") == "baseline"
+    assert registry.kind_of("layered:ppo:agents/td3/random-goals/seed-0/model.zip") == "end-to-end"
+    for spec, match in (("layered:", "unknown policy .layered:."), ("layered:layered:pd", "already behind")):
+        with pytest.raises(ValueError, match=match):
+            registry.make_policy(spec, gym.make("Underactuated2R-v0"))
