@@ -37,8 +37,8 @@ import jax.numpy as jnp
 import numpy as np
 
 import underactuated_env
+from benchmarks.report import emit
 from underactuated_env.gymnax_env import Underactuated2RGymnax
-from underactuated_env.io import atomic_write_text
 
 T_SCAN = 200
 SIZES = (1024, 16_384, 65_536)
@@ -239,11 +239,7 @@ def main(argv: list[str] | None = None) -> int:
         *training_rows,
         "",
     ]
-    report = "\n".join(lines)
-    print(report)
-    if args.out is not None:
-        atomic_write_text(args.out, report)
-    return 0
+    return emit(lines, args.out)
 
 
 if __name__ == "__main__":

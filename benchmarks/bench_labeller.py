@@ -33,9 +33,9 @@ import gymnasium as gym
 import numpy as np
 
 import underactuated_env  # noqa: F401  (registers the envs)
+from benchmarks.report import emit
 from controllers.arc_expert import ArcExpert, goal_frame
 from controllers.mpc import MPCController
-from underactuated_env.io import atomic_write_text
 
 DIFFERS = 0.1
 """A label differs from the action played when they are farther apart than this (normalized action)."""
@@ -157,11 +157,7 @@ def main(argv: list[str] | None = None) -> int:
         "(largest of the four errors, rad and rad/s).",
         "",
     ]
-    report = "\n".join(lines)
-    print(report)
-    if args.out is not None:
-        atomic_write_text(args.out, report)
-    return 0
+    return emit(lines, args.out)
 
 
 if __name__ == "__main__":

@@ -27,8 +27,8 @@ import gymnasium as gym
 import numpy as np
 
 import underactuated_env  # noqa: F401  (registers the envs)
+from benchmarks.report import emit
 from training.harness.registry import make_policy
-from underactuated_env.io import atomic_write_text
 
 CONDITIONS: tuple[tuple[str, dict[str, Any]], ...] = (
     ("nominal", {}),
@@ -120,11 +120,7 @@ def main(argv: list[str] | None = None) -> int:
         f"max {every.max() * 1e3:.1f} ms, {int((every > dt).sum())} calls above 25 ms.",
         "",
     ]
-    report = "\n".join(lines)
-    print(report)
-    if args.out is not None:
-        atomic_write_text(args.out, report)
-    return 0
+    return emit(lines, args.out)
 
 
 if __name__ == "__main__":
