@@ -11,6 +11,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from training.harness.aggregate import aggregate_report
 from training.harness.intervals import iqm_interval, wilson
 from training.harness.registry import kind_of
@@ -44,12 +46,50 @@ def seed_groups(names: list[str]) -> dict[str, list[str]]:
     return {base: sorted(runs) for base, runs in groups.items() if len(runs) >= 2}
 
 
+def training_cost(spec: str) -> str:
+    """What one run of a learned ``ALGO:PATH`` cost, from what its run folder recorded: ``5.0M steps, 4.9 min``
+    (``training.json`` of ``training.rl.train``, ``meta.json`` or ``history.json`` of the JAX trainers, the
+    ``wall_time_s`` of a cycle clone's ``config.yaml``), ``5.0M steps`` where only the asked-for steps are known
+    (``total_timesteps`` of an older SB3 run's ``config.yaml``), else ``-``."""
+    _, sep, path = spec.partition(":")
+    folder = Path(path).parent
+    steps: float | None = None
+    seconds: float | None = None
+    for name in ("training.json", "meta.json", "history.json"):
+        if (folder / name).is_file():
+            record = json.loads((folder / name).read_text())
+            record = record.get("meta", record)
+            steps, seconds = record.get("env_steps"), record.get("seconds")
+            break
+    else:
+        if sep and (folder / "config.yaml").is_file():
+            config = yaml.safe_load((folder / "config.yaml").read_text()) or {}
+            steps, seconds = config.get("total_timesteps"), config.get("wall_time_s")
+    parts = ([f"{_count(steps)} steps"] if steps else []) + ([_duration(seconds)] if seconds else [])
+    return ", ".join(parts) or "-"
+
+
+def _count(n: float) -> str:
+    return f"{n / 1e6:.3g}M" if n >= 1e6 else f"{n / 1e3:.3g}k" if n >= 1e3 else f"{n:.0f}"
+
+
+def _duration(seconds: float) -> str:
+    return (
+        f"{seconds / 3600:.1f} h"
+        if seconds >= 3600
+        else f"{seconds / 60:.1f} min"
+        if seconds >= 60
+        else f"{seconds:.0f} s"
+    )
+
+
 def grouped_rows(
     stored: list[tuple[Suite, str, dict[str, Any], dict[str, Any]]], suites: Sequence[Suite] = SUITES
 ) -> list[str]:
     """Markdown rows, per suite and multi-seed configuration: at each tolerance of the ladder
     (``summary["success_rate_at"]``), the IQM over seeds of the success rate with its 95% bootstrap
-    interval over seeds (``training.harness.intervals``)."""
+    interval over seeds (``training.harness.intervals``), and what the first seed's training cost
+    (:func:`training_cost`)."""
     rows = []
     for suite in suites:
         here = {name: summary for s, name, _, summary in stored if s == suite}
@@ -60,7 +100,8 @@ def grouped_rows(
                 point, low, high = iqm_interval([[here[r]["success_rate_at"][rung] for r in runs]])
                 cells.append(f"{point:.0%} [{low:.0%}, {high:.0%}]")
             kind = entry_kind(specs[runs[0]])
-            rows.append(f"| {suite.name} | `{base}` | {kind} | {len(runs)} | " + " | ".join(cells) + " |")
+            cost = training_cost(specs[runs[0]])
+            rows.append(f"| {suite.name} | `{base}` | {kind} | {len(runs)} | {cost} | " + " | ".join(cells) + " |")
     return rows
 
 
@@ -279,11 +320,13 @@ def write_report(
             *(
                 [
                     "Learned agents by configuration (`agents/<algo>/<run>/seed-<k>/`, at least "
-                    f"{MIN_SEEDS} training seeds): the IQM over seeds of the success rate at each tolerance, "
+                    f"{MIN_SEEDS} training seeds): what a seed's training cost (env steps, and wall time where the run "
+                    "recorded it), and the IQM over seeds of the success rate at each tolerance, "
                     "with its 95% stratified-bootstrap interval over seeds.",
                     "",
-                    "| suite | configuration | kind | seeds | IQM at 0.1 [95% CI] | at 0.05 | at 0.01 | at 0.001 |",
-                    "|-----|--------|-----|---:|---:|---:|---:|---:|",
+                    "| suite | configuration | kind | seeds | training (a seed) | IQM at 0.1 [95% CI] | at 0.05 "
+                    "| at 0.01 | at 0.001 |",
+                    "|-----|--------|-----|---:|---:|---:|---:|---:|---:|",
                     *groups,
                     "",
                 ]

@@ -8,18 +8,21 @@ Default hyperparameters come from ``training/rl/hyperparams/<algo>.yml`` (rl-bas
 format, one entry per env id); ``--hyperparams`` overrides them. Writes into ``--out``:
 ``model.zip``, ``config.yaml`` (the resolved configuration and the command),
 ``vecnormalize.pkl`` (when observations are normalized), TensorBoard logs in ``tb/``,
-checkpoints in ``checkpoints/`` and periodic evaluations (mean return and success rate) in
-``eval/``. ``--vec-env subproc`` runs several envs in subprocesses (``SubprocVecEnv``); ``--vec-env
-native`` steps them all in one call of the native vector env (``Underactuated2R-v0``, no disturbances).
+checkpoints in ``checkpoints/``, periodic evaluations (mean return and success rate) in
+``eval/`` and, once the run has finished, ``training.json`` (env steps taken and wall time [s]).
+``--vec-env subproc`` runs several envs in subprocesses (``SubprocVecEnv``); ``--vec-env native``
+steps them all in one call of the native vector env (``Underactuated2R-v0``, no disturbances).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import shlex
 import signal
 import sys
+import time
 from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
@@ -291,13 +294,17 @@ def train(cfg: TrainConfig, progress_bar: bool = True, callbacks: Sequence[BaseC
         # that many, so that the progress bar's total is the number of steps taken
         rollout = cfg.n_envs * int(getattr(model, "n_steps", 1))
         steps = -(-cfg.total_timesteps // rollout) * rollout
+        started = time.perf_counter()
         model.learn(total_timesteps=steps, callback=everything, progress_bar=progress_bar)
+        cost = {"env_steps": int(model.num_timesteps), "seconds": time.perf_counter() - started}
         with atomic_path(out / "model.zip", suffix=".zip") as tmp:
             model.save(tmp)
         if cfg.normalize:
             assert isinstance(venv, VecNormalize)
             with atomic_path(out / "vecnormalize.pkl", suffix=".pkl") as tmp:
                 venv.save(tmp)
+        # what the run cost (wall time of learn(), evaluations and checkpoints included), for the leaderboard
+        atomic_write_text(out / "training.json", json.dumps(cost, indent=1) + "\n")
     finally:
         venv.close()
         eval_env.close()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
@@ -211,6 +212,8 @@ def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_p
     assert main([*args, "--seeds", "4", "7", "--hyperparams", "n_steps=64", "batch_size=32", "n_epochs=1"]) == 0
     for k in (4, 7):
         assert yaml.safe_load((out / f"seed-{k}" / "config.yaml").read_text())["seed"] == k
+        cost = json.loads((out / f"seed-{k}" / "training.json").read_text())
+        assert cost["env_steps"] == 64 and 0 < cost["seconds"] < 600  # one rollout of 64 steps
     found = committed_agents(tmp_path / "agents", min_seeds=2)
     assert committed_agents(tmp_path / "agents") == []  # two seeds are not enough for the leaderboard
     assert [(algo, path.parent.name) for algo, _, path in found] == [("ppo", "seed-4"), ("ppo", "seed-7")]
@@ -223,10 +226,10 @@ def test_several_seeds_train_into_seed_folders_that_the_leaderboard_groups(tmp_p
     summaries = [{"success_rate_at": dict(zip(("0.1", "0.05", "0.01", "0.001"), r, strict=True))} for r in rates]
     stored: list[Any] = [
         (SUITES[0], f"ppo-tiny-seed-{k}", {"policy": f"ppo:{out}/seed-{k}/model.zip"}, s)
-        for k, s in enumerate(summaries)
+        for k, s in zip((4, 7, 9), summaries, strict=True)
     ]
     (row,) = grouped_rows(stored)
-    assert row.startswith(f"| {SUITES[0].name} | `ppo-tiny` | end-to-end | 3 | ")
+    assert row.startswith(f"| {SUITES[0].name} | `ppo-tiny` | end-to-end | 3 | 64 steps, ")  # seed 4's cost
     assert row.endswith("| 90% [70%, 100%] | 70% [50%, 90%] | 50% [40%, 70%] | 50% [20%, 90%] |")
     assert main([*args, "--seeds", "1", "1"]) == 2  # repeated seeds are refused
 
