@@ -78,6 +78,7 @@ def test_the_task_flags_reach_the_trials_and_the_best_entry(tmp_path: Path, monk
     monkeypatch.setattr(tune, "train", spy)
     out = tmp_path / "best.yml"
     task = ["--env-kwargs", "goal_range=0.2", "steering_range=0.1", "init_velocity_range=0.0"]
+    task += ["terminate_on_success=false", "max_episode_steps=400"]  # training episodes; the scoring sets its own
     task += ["--env-wrapper", "underactuated_env.wrappers.GoalRelativeObservation", "--vec-env", "native"]
     argv = [*TINY, *task, "--storage", str(tmp_path / "s.log"), "--n-trials", "1", "--out", str(out)]
     assert tune.main(argv) == 0
@@ -85,7 +86,15 @@ def test_the_task_flags_reach_the_trials_and_the_best_entry(tmp_path: Path, monk
     assert cfg.env_kwargs["steering_range"] == 0.1 and cfg.env_kwargs["goal_range"] == 0.2
     assert cfg.env_wrapper == "underactuated_env.wrappers.GoalRelativeObservation" and cfg.vec_env == "native"
     entry = yaml.safe_load(out.read_text())["Underactuated2R-v0"]
-    assert entry["env_kwargs"] == {"goal_range": 0.2, "steering_range": 0.1, "init_velocity_range": 0.0}
+    assert entry["env_kwargs"] == {
+        "goal_range": 0.2,
+        "steering_range": 0.1,
+        "init_velocity_range": 0.0,
+        "terminate_on_success": False,
+        "max_episode_steps": 400,
+    }
+    (trial,) = _trials(tmp_path / "s.log")
+    assert trial.state == optuna.trial.TrialState.COMPLETE  # scored, not failed on the episode arguments
     assert entry["env_wrapper"] == "underactuated_env.wrappers.GoalRelativeObservation"
 
 
