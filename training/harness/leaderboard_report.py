@@ -218,7 +218,7 @@ def difficulty_figure(
     grouped = {r for runs in groups.values() for r in runs}
     lines = {name: [name] for name in rates if name not in grouped} | groups
     x = list(range(len(suites)))
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    fig, ax = plt.subplots(figsize=(7.2, 4.8))
     drawn = 0
     for k, (name, runs) in enumerate(sorted(lines.items())):
         points, lows, highs, xs = [], [], [], []
@@ -236,7 +236,9 @@ def difficulty_figure(
             xs.append(i + 0.03 * (k - len(lines) / 2))
         if points:
             label = name if len(runs) == 1 else f"{name} (IQM of {len(runs)} seeds)"
-            ax.errorbar(xs, points, yerr=[lows, highs], marker="o", capsize=3, label=label)
+            # tab20's dark shades first, then its light ones, and a marker cycle: 20 lines apart by colour alone
+            color = plt.get_cmap("tab20")((2 * k) % 20 + (2 * k // 20) % 2)
+            ax.errorbar(xs, points, yerr=[lows, highs], capsize=3, label=label, color=color, marker="osD^v"[k % 5])
             drawn += 1
     if not drawn:
         plt.close(fig)
