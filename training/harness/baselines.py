@@ -13,6 +13,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from controllers.three_phase import PAPER_CONFIG, ThreePhaseController
+from underactuated_env.dynamics import wrap_angle
+from underactuated_env.task import OBS_DIM, obs_to_state
 
 __all__ = [
     "BasePD",
@@ -75,15 +77,11 @@ class BasePD:
     def predict(
         self, observation: Any, state: Any = None, episode_start: Any = None, deterministic: bool = False
     ) -> tuple[NDArray[np.float32], Any]:
-        obs = np.asarray(observation, dtype=np.float64)
-        rows = obs.reshape(-1, obs.shape[-1])
-        # wrapped q1 - q1_goal from the (cos, sin) columns: sin and cos of the difference
-        sin_e = rows[:, 1] * rows[:, 6] - rows[:, 0] * rows[:, 7]
-        cos_e = rows[:, 0] * rows[:, 6] + rows[:, 1] * rows[:, 7]
-        e1 = np.arctan2(sin_e, cos_e)
-        u = -(self.wn**2 * e1 + 2.0 * self.wn * rows[:, 4])
+        state_rows, goal_rows = obs_to_state(np.reshape(observation, (-1, OBS_DIM)))
+        e1 = wrap_angle(state_rows[:, 0] - goal_rows[:, 0])
+        u = -(self.wn**2 * e1 + 2.0 * self.wn * state_rows[:, 2])
         a = np.clip(u / self.u_max, -1.0, 1.0).astype(np.float32).reshape(-1, 1)
-        return (a[0] if obs.ndim == 1 else a), state
+        return (a[0] if np.ndim(observation) == 1 else a), state
 
 
 def reference(argument: str, env: Any, seed: int | None = None) -> Any:

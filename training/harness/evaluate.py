@@ -85,9 +85,12 @@ class EvalConfig:
 
 
 def episode_env(env_id: str, horizon: float, env_kwargs: dict[str, Any]) -> gym.Env[Any, Any]:
-    """``env_id`` with ``env_kwargs``, running ``horizon`` seconds [s] without stopping at success."""
+    """``env_id`` with ``env_kwargs``, running ``horizon`` seconds [s] without stopping at success: the
+    harness's episodes are its own, so a training run's ``terminate_on_success`` or ``max_episode_steps`` in
+    ``env_kwargs`` gives way to them."""
     dt = float(env_kwargs.get("dt", underactuated_env.DEFAULT_DT))
-    return gym.make(env_id, terminate_on_success=False, max_episode_steps=round(horizon / dt), **env_kwargs)
+    episode = {"terminate_on_success": False, "max_episode_steps": round(horizon / dt)}
+    return gym.make(env_id, **{**env_kwargs, **episode})
 
 
 def make_env(cfg: EvalConfig) -> gym.Env[Any, Any]:

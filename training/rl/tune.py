@@ -45,9 +45,6 @@ __all__ = ["SEARCH_SPACES", "main", "objective", "sample", "storage_for"]
 
 EVAL_SEED = 100_000
 """First seed of the trials' evaluation episodes."""
-EPISODE_KEYS = ("terminate_on_success", "max_episode_steps")
-"""Env arguments that shape the training episodes and that the harness sets itself when it scores (its
-episodes run ``--horizon`` seconds and do not end at success): not passed to the scoring."""
 
 _OFF_POLICY: dict[str, tuple[str, Any]] = {
     "learning_rate": ("log", (1e-5, 1e-3)),
@@ -145,7 +142,7 @@ def objective(trial: Any, args: argparse.Namespace, fixed: dict[str, Any]) -> fl
             seed=EVAL_SEED,
             horizon=args.horizon,
             hold=args.hold,
-            env_kwargs={k: v for k, v in cfg.env_kwargs.items() if k not in EPISODE_KEYS},
+            env_kwargs=cfg.env_kwargs,
         )
 
         def score_now(model: Any) -> float:
