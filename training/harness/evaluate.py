@@ -30,7 +30,7 @@ import math
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -52,13 +52,16 @@ __all__ = [
     "check",
     "episode_env",
     "episode_tasks",
+    "episodes_of",
     "evaluate",
     "finish",
     "main",
     "make_env",
     "parse_key_values",
+    "read_json",
     "run_episodes",
     "summarize",
+    "with_t_star",
     "write_json",
     "write_results",
 ]
@@ -145,11 +148,7 @@ def finish(cfg: EvalConfig, parts: Sequence[list[EpisodeRecord]]) -> tuple[dict[
     """The summary and records of :func:`episode_tasks`' results ``parts`` (with ``T*`` if ``cfg`` names a file)."""
     records = [r for part in parts for r in part]
     if cfg.t_star_file is not None:
-        t_star = load_t_star(Path(cfg.t_star_file), cfg)
-        for r in records:
-            r.t_star = t_star.get(r.seed)
-            if r.t_star is not None and r.settling_time is not None:
-                r.settle_over_t_star = r.settling_time / r.t_star
+        _, records = with_t_star(cfg, records, Path(cfg.t_star_file))
     return summarize(records), records
 
 
@@ -161,6 +160,30 @@ def evaluate(cfg: EvalConfig, pool: Pool | None = None) -> tuple[dict[str, Any],
     """
     check(cfg)
     return finish(cfg, (pool or in_process()).run(episode_tasks(cfg), desc=cfg.policy))
+
+
+def episodes_of(env_id: Any) -> Any:
+    """The env id whose seeded episodes ``env_id`` runs: ``Underactuated2RGoal-v0`` (HER's dict observations)
+    resets to the same starts and goals as ``Underactuated2R-v0``; every other id is its own."""
+    return "Underactuated2R-v0" if env_id == underactuated_env.GOAL_ENV_ID else env_id
+
+
+def with_t_star(
+    cfg: EvalConfig, records: Sequence[EpisodeRecord], path: Path
+) -> tuple[EvalConfig, list[EpisodeRecord]]:
+    """``cfg`` naming the T* file ``path`` and its ``records`` each with the episode's ``T*`` and ``settle / T*``.
+
+    Raises:
+        ValueError: as :func:`load_t_star` (nothing is changed then).
+    """
+    cfg = replace(cfg, t_star_file=str(path))
+    t_star = load_t_star(path, cfg)
+    out = []
+    for r in records:
+        t = t_star.get(r.seed)
+        ratio = None if t is None or r.settling_time is None else r.settling_time / t
+        out.append(replace(r, t_star=t, settle_over_t_star=ratio))
+    return cfg, out
 
 
 def load_t_star(path: Path, cfg: EvalConfig) -> dict[int, float]:
@@ -175,7 +198,7 @@ def load_t_star(path: Path, cfg: EvalConfig) -> dict[int, float]:
         table = {int(e["seed"]): e["t_star"] for e in episodes}
     except (OSError, ValueError, KeyError, TypeError) as err:
         raise ValueError(f"--t-star {path}: not a training.harness.min_time results file ({err})") from None
-    if config.get("env_id") != cfg.env_id or config.get("env_kwargs", {}) != cfg.env_kwargs:
+    if episodes_of(config.get("env_id")) != episodes_of(cfg.env_id) or config.get("env_kwargs", {}) != cfg.env_kwargs:
         raise ValueError(
             f"--t-star {path} was made for {config.get('env_id')} {config.get('env_kwargs')}, "
             f"not {cfg.env_id} {cfg.env_kwargs}"
@@ -184,6 +207,24 @@ def load_t_star(path: Path, cfg: EvalConfig) -> dict[int, float]:
     if missing:
         raise ValueError(f"--t-star {path} has no episode for seeds {missing[:5]}{' ...' if len(missing) > 5 else ''}")
     return {seed: float(t) for seed, t in table.items() if t is not None}
+
+
+def read_json(path: Path) -> tuple[EvalConfig, list[EpisodeRecord]]:
+    """The config and records of an evaluation file written by :func:`write_json` (fields a newer version added
+    take their defaults; fields this version does not know are dropped).
+
+    Raises:
+        ValueError: if ``path`` is not such a file.
+    """
+    try:
+        data = json.loads(path.read_text())
+        known_cfg = {f.name for f in fields(EvalConfig)}
+        known_rec = {f.name for f in fields(EpisodeRecord)}
+        cfg = EvalConfig(**{k: v for k, v in data["config"].items() if k in known_cfg})
+        records = [EpisodeRecord(**{k: v for k, v in e.items() if k in known_rec}) for e in data["episodes"]]
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise ValueError(f"{path}: not an evaluation file ({err})") from None
+    return cfg, records
 
 
 def write_json(path: Path, cfg: EvalConfig, summary: dict[str, Any], records: Sequence[EpisodeRecord]) -> None:

@@ -19,7 +19,9 @@ time to the end of a 200 s episode, settled at least 10 s before the end; the "c
 column applies the same test at 0.05 (from the same rollouts). ``--policies`` runs only the
 named policies (baseline names, ``<algo>-<run>`` names or specs); the table then shows every stored
 evaluation in ``--out`` made with the same episodes, seed and horizon, so adding one policy does
-not rerun the others.
+not rerun the others. ``--t-star FOLDER`` adds ``settle / T*`` to every evaluation of a suite whose
+``FOLDER/<suite>.json`` (``training.harness.min_time`` on the suite's env, arguments, seed and episodes) exists,
+stored evaluations included (their records re-scored, not re-run).
 """
 
 from __future__ import annotations
@@ -28,15 +30,37 @@ import argparse
 import math
 import shlex
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 from training.common import cli
 from training.common.fanout import Options, add_arguments, open_pool, options_from
-from training.harness.evaluate import EvalConfig, check, episode_tasks, finish, write_json
+from training.harness.evaluate import (
+    EvalConfig,
+    check,
+    episode_tasks,
+    finish,
+    load_t_star,
+    read_json,
+    with_t_star,
+    write_json,
+)
 from training.harness.leaderboard_report import MIN_SEEDS, write_report
+from training.harness.scoring import summarize
 from training.harness.suites import BASELINES, SUITE_GROUPS, SUITES, Suite
 
-__all__ = ["MIN_SEEDS", "SUITES", "Suite", "committed_agents", "main", "policy_name", "single_runs", "suite_policies"]
+__all__ = [
+    "MIN_SEEDS",
+    "SUITES",
+    "Suite",
+    "attach_t_star",
+    "committed_agents",
+    "main",
+    "policy_name",
+    "single_runs",
+    "suite_policies",
+    "t_star_files",
+]
 
 ARM_AGENTS = {"cycleclone": "model.pt", "es": "model.npz", "jaxppo": "model.npz", "jaxsac": "model.npz"}
 """Learned policies trained for the default arm rather than on one env id (``<algo>/<run>/seed-<k>/<file>``,
@@ -148,6 +172,47 @@ def _run_all(
     return failed
 
 
+def t_star_files(folder: Path, suites: Sequence[Suite], episodes: int, seed: int) -> dict[str, Path]:
+    """``suite slug -> FOLDER/<slug>.json`` for the suites that have one, each checked to be
+    ``training.harness.min_time``'s results for that suite's env, arguments and these episodes.
+
+    Raises:
+        ValueError: naming the first file that is not (nothing is run or written then).
+    """
+    found = {}
+    for suite in suites:
+        path = folder / f"{suite.slug}.json"
+        if path.is_file():
+            probe = EvalConfig("zero", suite.env_id, episodes, seed, env_kwargs=dict(suite.env_kwargs))
+            load_t_star(path, probe)
+            found[suite.slug] = path
+    return found
+
+
+def attach_t_star(
+    out: Path, suites: Sequence[Suite], files: dict[str, Path], episodes: int, seed: int, horizon: float
+) -> int:
+    """Re-score every stored evaluation ``out/<suite>/<policy>.json`` of these episodes, seed and horizon that
+    does not yet name its suite's T* file in ``files``: its records get ``T*`` and ``settle / T*``, its summary
+    their median and p90 (no episode is re-run). Returns how many files were rewritten."""
+    rewritten = 0
+    for suite in suites:
+        path_t = files.get(suite.slug)
+        if path_t is None:
+            continue
+        for path in sorted((out / suite.slug).glob("*.json")):
+            try:
+                cfg, records = read_json(path)
+            except ValueError:
+                continue  # not an evaluation file
+            if (cfg.episodes, cfg.seed, cfg.horizon) != (episodes, seed, horizon) or cfg.t_star_file == str(path_t):
+                continue
+            cfg, records = with_t_star(cfg, records, path_t)
+            write_json(path, cfg, summarize(records), records)
+            rewritten += 1
+    return rewritten
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         prog="python -m training.harness.leaderboard",
@@ -177,6 +242,13 @@ def main(argv: list[str] | None = None) -> int:
         default="benchmark",
         help="the table: the benchmark's suites (random, paper and near goals) or the difficulty ladder (L0-L4)",
     )
+    parser.add_argument(
+        "--t-star",
+        type=Path,
+        default=None,
+        metavar="FOLDER",
+        help="T* per suite, FOLDER/<suite>.json (training.harness.min_time): settle / T* for every evaluation",
+    )
     add_arguments(parser, workers=2)
     args = parser.parse_args(argv)
     try:
@@ -192,6 +264,12 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as err:
         parser.error(str(err))
     suites = SUITE_GROUPS[args.suites]
+    try:
+        if args.t_star is not None:
+            cli.existing_folder("--t-star", args.t_star)
+        t_star = {} if args.t_star is None else t_star_files(args.t_star, suites, args.episodes, args.seed)
+    except ValueError as err:
+        parser.error(str(err))
     runs = [(suite, spec, env_id) for suite in suites for spec, env_id in suite_policies(suite, args.agents)]
     if args.policies is not None:
         wanted = set(args.policies)
@@ -207,17 +285,29 @@ def main(argv: list[str] | None = None) -> int:
         (
             suite,
             spec,
-            EvalConfig(spec, env_id, args.episodes, args.seed, args.horizon, env_kwargs=dict(suite.env_kwargs)),
+            EvalConfig(
+                spec,
+                env_id,
+                args.episodes,
+                args.seed,
+                args.horizon,
+                env_kwargs=dict(suite.env_kwargs),
+                t_star_file=None if suite.slug not in t_star else str(t_star[suite.slug]),
+            ),
         )
         for suite, spec, env_id in ([] if args.no_run else runs)
     ]
     failed = _run_all(configs, args.out, options, parser)  # the others are written and on the table
+    if t_star:
+        rescored = attach_t_star(args.out, suites, t_star, args.episodes, args.seed, args.horizon)
+        print(f"settle / T* from {args.t_star}: {len(t_star)} suites, {rescored} stored evaluations re-scored")
     # the command that makes every stored evaluation of the table again (a --policies or --no-run run makes part)
     command = shlex.join(
         ["python", "-m", "training.harness.leaderboard", "--episodes", str(args.episodes), "--seed", str(args.seed)]
         + ([] if args.horizon == 200.0 else ["--horizon", f"{args.horizon:g}"])
         + ([] if args.out == Path("results/leaderboard") else ["--out", str(args.out)])
         + ([] if args.suites == "benchmark" else ["--suites", args.suites])
+        + ([] if args.t_star is None else ["--t-star", str(args.t_star)])
     )
     off_board = single_runs(args.agents) if args.agents.is_dir() else []
     write_report(

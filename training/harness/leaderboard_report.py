@@ -118,6 +118,7 @@ COLUMNS = (
     "success_rate_coarse",
     "control_effort_median",
     "return_mean",
+    "settle_over_t_star_median",
 )
 """The tidy CSV's columns: one row per suite and policy; times [s], success rates in [0, 1]."""
 
@@ -263,6 +264,10 @@ def _ladder(summary: dict[str, Any]) -> str:
     return " / ".join(f"{float(rates[r]):.0%}" for r in sorted(LADDER, key=float, reverse=True))
 
 
+def _ratio(value: Any) -> str:
+    return "-" if value is None else f"{value:.2f}"
+
+
 def _fmt(value: Any, unit: str = "") -> str:
     return "-" if value is None else f"{value:.1f}{unit}"
 
@@ -289,14 +294,15 @@ def write_report(
     for suite, name, cfg_stored, summary in stored:
         writer.writerow(
             [suite.name, name, cfg_stored["policy"], cfg_stored["env_id"], episodes, seed]
-            + [summary[k] for k in COLUMNS[6:]]
+            + [summary.get(k) for k in COLUMNS[6:]]
         )
         low, high = wilson(summary["successes"], summary["episodes"])
         rows.append(
             f"| {suite.name} | `{name}` | {entry_kind(cfg_stored['policy'])} "
             f"| {summary['success_rate']:.0%} [{low:.0%}, {high:.0%}] "
             f"| {_fmt(summary['settling_time_median'], ' s')} "
-            f"| {_fmt(summary['settling_time_p90'], ' s')} | {summary['success_rate_coarse']:.0%} "
+            f"| {_fmt(summary['settling_time_p90'], ' s')} | {_ratio(summary.get('settle_over_t_star_median'))} "
+            f"| {summary['success_rate_coarse']:.0%} "
             f"| {_ladder(summary)} | {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
         )
     groups = grouped_rows(stored, suites)
@@ -311,12 +317,14 @@ def write_report(
             "Kind: *model-based* (a controller built from the env's model), "
             "*end-to-end* (one network, observation to action at every step), "
             "*structured* (a network inside hand-written segments or primitives), *baseline* (trivial). "
+            "settle / T*: the median over the successes (1e-3) of the settling time over the episode's minimum time "
+            "(`training.harness.min_time`, an upper bound), where the suite has a T* file (`--t-star`). "
             "Per-policy evaluations: "
             "`<suite>/<policy>.json`; the whole table: `leaderboard.csv`.",
             "",
-            "| suite | policy | kind | success (1e-3) [95% Wilson] | settling median | p90 | success (0.05) "
-            "| ladder 0.1 / 0.05 / 0.01 / 0.001 | median int u^2 dt | mean return |",
-            "|-----|--------|-----|---:|---:|---:|---:|---:|---:|---:|",
+            "| suite | policy | kind | success (1e-3) [95% Wilson] | settling median | p90 | settle / T* "
+            "| success (0.05) | ladder 0.1 / 0.05 / 0.01 / 0.001 | median int u^2 dt | mean return |",
+            "|-----|--------|-----|---:|---:|---:|---:|---:|---:|---:|---:|",
             *rows,
             "",
             *(
