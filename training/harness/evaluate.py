@@ -41,7 +41,7 @@ from training.common import cli
 from training.common.cli import parse_key_values
 from training.common.fanout import Pool, Task, TaskFailures, add_arguments, in_process, open_pool, options_from
 from training.harness.registry import make_policy
-from training.harness.scoring import LADDER, EpisodeRecord, record_episode, summarize
+from training.harness.scoring import LADDER, EpisodeRecord, against_t_star, record_episode, summarize
 from underactuated_env.evaluation import rollout_batch
 from underactuated_env.io import atomic_write_text
 
@@ -178,12 +178,7 @@ def with_t_star(
     """
     cfg = replace(cfg, t_star_file=str(path))
     t_star = load_t_star(path, cfg)
-    out = []
-    for r in records:
-        t = t_star.get(r.seed)
-        ratio = None if t is None or r.settling_time is None else r.settling_time / t
-        out.append(replace(r, t_star=t, settle_over_t_star=ratio))
-    return cfg, out
+    return cfg, [against_t_star(r, t_star.get(r.seed)) for r in records]
 
 
 def load_t_star(path: Path, cfg: EvalConfig) -> dict[int, float]:

@@ -35,9 +35,10 @@ from typing import Any
 
 from training.common import cli
 from training.common.fanout import Pool, add_arguments, in_process, open_pool, options_from
-from training.harness.evaluate import EvalConfig, episode_tasks, make_env, summarize
+from training.harness.evaluate import EvalConfig, episode_tasks, load_t_star, make_env, summarize
 from training.harness.leaderboard import committed_agents, policy_name
 from training.harness.registry import make_policy
+from training.harness.scoring import against_t_star
 from training.harness.suites import suite_named
 from underactuated_env import DEFAULT_K
 from underactuated_env.io import atomic_path, atomic_write_text
@@ -123,13 +124,16 @@ def run(
     hold: float = 10.0,
     pool: Pool | None = None,
     suite_kwargs: dict[str, Any] | None = None,
+    t_star: dict[int, float] | None = None,
 ) -> tuple[dict[str, Any], dict[str, str]]:
     """Results ``{"nominal": {policy: summary}, "categories": {name: {policy: [summary per level]}}}`` and
     ``{policy: error}`` for the policies left out because some of their episodes failed.
 
     ``policies`` are ``(spec, env_id)`` pairs; the episode blocks of every (policy, level) go to ``pool``
     together (this process if None). ``suite_kwargs`` (a suite's env kwargs, e.g. a rung of the difficulty
-    ladder) shape every level's starts and goals; the disturbance's kwargs go on top.
+    ladder) shape every level's starts and goals; the disturbance's kwargs go on top. ``t_star`` (seed -> T* [s]
+    of the suite's episodes, which every level shares: the disturbances are drawn after the start and goal)
+    adds ``settle / T*`` to every summary.
     """
     base = dict(suite_kwargs or {})
     jobs: list[tuple[str, str, int, EvalConfig]] = []
@@ -148,7 +152,10 @@ def run(
         if group.failures:
             errors.setdefault(spec, []).append(f"{name} level {i}, {group.errors}")
             continue
-        summary = summarize([r for part in group.results for r in part])
+        records = [r for part in group.results for r in part]
+        if t_star is not None:
+            records = [against_t_star(r, t_star.get(r.seed)) for r in records]
+        summary = summarize(records)
         if name == "nominal":
             out["nominal"][spec] = summary
         else:
@@ -193,9 +200,10 @@ def collect(out: Path, meta: dict[str, Any], categories: Sequence[Category]) -> 
 
 
 def _fmt_rate(summary: dict[str, Any]) -> str:
-    t = summary["settling_time_median"]
+    t, ratio = summary["settling_time_median"], summary.get("settle_over_t_star_median")
     time_part = "" if t is None else f", {t:.0f} s"
-    return f"{summary['success_rate']:.0%} / {summary['success_rate_coarse']:.0%}{time_part}"
+    ratio_part = "" if ratio is None else f" ({ratio:.1f} T*)"
+    return f"{summary['success_rate']:.0%} / {summary['success_rate_coarse']:.0%}{time_part}{ratio_part}"
 
 
 def table(
@@ -213,7 +221,8 @@ def table(
         "",
         "Score: mean success rate at the coarse tolerance (0.05 rad, rad/s, settled and held for the last "
         f"{meta['hold']:.0f} s) over the disturbed levels of a category; 1 is best. Cells below: success at "
-        "1e-3 / success at 0.05, median settling time (1e-3) of the successes.",
+        "1e-3 / success at 0.05, median settling time (1e-3) of the successes and, where the run had a T* file "
+        "(`--t-star`), the median of settle / T* (the episode's minimum time, `training.harness.min_time`).",
         "",
         "Information: the model-based controllers run behind the layers for what the env declares (K identified "
         "in a declared range, the delay predictor, the Kalman filter); a learned agent (`ALGO:PATH`) runs bare, "
@@ -317,6 +326,13 @@ def main(argv: list[str] | None = None) -> int:
         help="the suite whose starts and goals every level draws (a slug of training.harness.suites, e.g. "
         "ladder-L0 to measure learned policies where they succeed undisturbed)",
     )
+    parser.add_argument(
+        "--t-star",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="training.harness.min_time results for the suite's episodes (every level shares them): settle / T*",
+    )
     add_arguments(parser, workers=2)
     args = parser.parse_args(argv)
     try:
@@ -336,6 +352,8 @@ def main(argv: list[str] | None = None) -> int:
                 f"--suite must be a suite of Underactuated2R-v0 (its kwargs shape the levels), got {args.suite}"
             )
         cli.writable_folder("--out", args.out)
+        probe = EvalConfig("zero", suite.env_id, args.episodes, args.seed, env_kwargs=dict(suite.env_kwargs))
+        t_star = None if args.t_star is None else load_t_star(args.t_star, probe)
     except ValueError as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
@@ -363,7 +381,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         with open_pool(options) as pool:
             results, failed = run(
-                policies, categories, args.episodes, args.seed, args.horizon, args.hold, pool, suite.env_kwargs
+                policies, categories, args.episodes, args.seed, args.horizon, args.hold, pool, suite.env_kwargs, t_star
             )
     except ValueError as err:  # no Dask, or no scheduler at --scheduler
         print(f"error: {err}", file=sys.stderr)

@@ -7,14 +7,14 @@ success) uses :func:`record_episode` and :func:`summarize`, so a success means t
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Protocol
 
 import numpy as np
 
 from underactuated_env.evaluation import Trajectory, settling_time
 
-__all__ = ["LADDER", "EpisodeRecord", "ScoringRule", "record_episode", "summarize"]
+__all__ = ["LADDER", "EpisodeRecord", "ScoringRule", "against_t_star", "record_episode", "summarize"]
 
 LADDER = ("0.1", "0.05", "0.01", "0.001")
 """The tolerance ladder every episode is scored at (rad and rad/s alike), from one rollout."""
@@ -47,6 +47,12 @@ class EpisodeRecord:
     (angles in rad and velocities in rad/s alike), or None where the episode did not settle and hold there."""
     closest_approach: float | None = None
     """The smallest, over the episode, of the largest of the four absolute errors (rad, rad/s)."""
+
+
+def against_t_star(record: EpisodeRecord, t_star: float | None) -> EpisodeRecord:
+    """``record`` with its episode's minimum time ``t_star`` [s] and ``settle / T*`` (None where either is)."""
+    ratio = None if t_star is None or record.settling_time is None else record.settling_time / t_star
+    return replace(record, t_star=t_star, settle_over_t_star=ratio)
 
 
 class ScoringRule(Protocol):

@@ -75,3 +75,32 @@ def test_a_suite_shapes_every_levels_episodes(tmp_path: Path) -> None:
         for summary in [run["nominal"], *run["categories"]["action_delay"]]:
             assert summary["success_rate_at"]["0.1"] == rate
     assert main(["--policies", "pd", "--suite", "paper-goal", "--out", str(tmp_path), *common]) == 2
+
+
+def test_t_star_gives_every_level_settle_over_t_star_and_a_wrong_file_is_refused(tmp_path: Path) -> None:
+    # a stand-in for training.harness.min_time's file, one T* for both episodes: median(s_i / T) = median(s_i) / T
+    t_star = {2000: 2.5, 2001: 2.5}
+    path = tmp_path / "t_star.json"
+    config = {"env_id": "Underactuated2R-v0", "env_kwargs": {}, "episodes": 2, "seed": 2000}
+    path.write_text(json.dumps({"config": config, "episodes": [{"seed": s, "t_star": t} for s, t in t_star.items()]}))
+    common = ["--episodes", "2", "--horizon", "20", "--hold", "2", "--categories", "action_delay", "--workers", "1"]
+    out, plain = tmp_path / "board", tmp_path / "plain"
+    assert main(["--policies", "mpc", *common, "--out", str(out), "--t-star", str(path)]) == 0
+    assert main(["--policies", "mpc", *common, "--out", str(plain)]) == 0
+    stored = json.loads((out / "policies" / "mpc.json").read_text())
+    without = json.loads((plain / "policies" / "mpc.json").read_text())
+    pairs = zip([stored["nominal"], *stored["categories"]["action_delay"]],
+                [without["nominal"], *without["categories"]["action_delay"]], strict=True)  # fmt: skip
+    for summary, bare in pairs:
+        assert summary["successes"] >= 1
+        assert summary["settle_over_t_star_median"] == pytest.approx(summary["settling_time_median"] / 2.5, rel=1e-12)
+        assert bare["settle_over_t_star_median"] is None  # no file, no ratio; otherwise the same rollouts
+        assert {k: v for k, v in summary.items() if "t_star" not in k} == {
+            k: v for k, v in bare.items() if "t_star" not in k
+        }
+    assert f"({stored['nominal']['settle_over_t_star_median']:.1f} T*)" in (out / "table.md").read_text()
+    # made for near goals: refused before anything runs, nothing written
+    config["env_kwargs"] = {"goal_range": 0.3, "init_velocity_range": 0.0}
+    path.write_text(json.dumps({"config": config, "episodes": [{"seed": s, "t_star": t} for s, t in t_star.items()]}))
+    assert main(["--policies", "mpc", *common, "--out", str(tmp_path / "other"), "--t-star", str(path)]) == 2
+    assert not (tmp_path / "other").exists()
