@@ -16,11 +16,12 @@ terminal-control problem for it alone:
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["bang_bang_alignment", "continuous_minimum_time", "hold_input", "paper_terminal_law"]
+__all__ = ["balanced_base_error", "bang_bang_alignment", "continuous_minimum_time", "hold_input", "paper_terminal_law"]
 
 
 def paper_terminal_law(error: float, velocity: float, gamma: float) -> float:
@@ -44,6 +45,16 @@ def hold_input(error: float, velocity: float, dt: float, u_bound: float, gain: f
     """
     u = -gain / dt * (velocity + error / settle_time)
     return -u_bound if u < -u_bound else (u_bound if u > u_bound else u)
+
+
+def balanced_base_error(e1: Any, z: Any, c: Any) -> Any:
+    """The base's error [rad] from where the two joints' errors are equal, for the hold under a drifting elbow.
+
+    ``e1`` the base's error, ``z = e2 + c e1`` the elbow's error once the base is back on its goal (to first
+    order, ``c = 1 + K cos q2``; ``z`` drifts at the elbow momentum ``p`` whatever the base does), so holding
+    the base at ``e1 = z / (1 + c)`` leaves both errors at ``z / (1 + c)``: the drift leaves the tolerance
+    ``1 + c`` times later than with the base held on its goal. Scalars or arrays."""
+    return e1 - z / (1.0 + c)
 
 
 def continuous_minimum_time(error: float, velocity: float, u_max: float) -> float:

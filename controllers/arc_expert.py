@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.alignment import hold_input
+from controllers.alignment import balanced_base_error, hold_input
 from controllers.arcs import ArcConfig, advance, first_input, polish, solve
 from controllers.robust import declared_layers
 from underactuated_env.dynamics import wrap_angle
@@ -50,6 +50,10 @@ class ExpertConfig:
     max_refly: int = 2
     """Maneuvers flown in a row from inside the radius for the momentum alone; then it holds anyway (an input
     error it is not told of would otherwise keep it flying)."""
+    balanced_hold: bool = False
+    """Hold the base where the joints' errors are equal (:func:`controllers.alignment.balanced_base_error`)
+    instead of on its goal: an elbow left drifting (a landing with momentum under input noise) then takes
+    ``2 + K cos q2`` times as long to leave the hold radius."""
     hold_gain: float = 0.4
     hold_settle_time: float = 0.25
     polish_iterations: int = 4
@@ -114,10 +118,15 @@ class ArcExpert:
         d_fit, err, _ = polish(state, goal2, sign, d, self.K, c.arcs, c.polish_iterations, dt=self.dt)
         return np.where((err < c.replan_error)[:, None], d_fit, 0.0)
 
-    def _hold(self, state: FloatArray) -> FloatArray:
-        """:func:`controllers.alignment.hold_input` on every row ``(B,)`` [rad/s^2]."""
+    def _hold(self, state: FloatArray, goal2: FloatArray) -> FloatArray:
+        """:func:`controllers.alignment.hold_input` on every row ``(B,)`` [rad/s^2], on the base's error or, with
+        ``balanced_hold``, on its error from where the joints' errors are equal."""
         c = self.config
-        rows = zip(state[:, 0], state[:, 2], strict=True)
+        e1 = state[:, 0]
+        if c.balanced_hold:
+            k = 1.0 + self.K * np.cos(state[:, 1])
+            e1 = balanced_base_error(e1, wrap_angle(state[:, 1] - goal2) + k * e1, k)
+        rows = zip(e1, state[:, 2], strict=True)
         return np.array([hold_input(e, v, self.dt, self.u_max, c.hold_gain, c.hold_settle_time) for e, v in rows])
 
     def _inside(self, state: FloatArray, goal2: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
@@ -165,7 +174,7 @@ class ArcExpert:
         # counts maneuvers begun from inside the radius; one begun from outside starts the count again
         self._refly = self._reflies(self._refly, need, inside)
         active = d.sum(-1) > 0
-        u = self._hold(state)
+        u = self._hold(state, goal2)
         self.plan = (sign, d)  # the maneuvers this period's inputs came from (empty rows: holding)
         if active.any():  # (an empty plan's input would be the hold's and its rest empty: skipped while all hold)
             u = np.where(active, first_input(sign, d, self.config.arcs.level, self.dt), u)
@@ -177,7 +186,7 @@ class ArcExpert:
         """Stateless actions ``(B, 1)`` (normalized by ``u_max``) at env observations ``(B, 10)``."""
         state, goal2 = goal_frame(observations)
         near = self._near(state, goal2)
-        u = self._hold(state)
+        u = self._hold(state, goal2)
         if (~near).any():
             sign, d = self._fresh(state[~near], goal2[~near])
             u[~near] = first_input(sign, d, self.config.arcs.level, self.dt)

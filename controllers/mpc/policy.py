@@ -68,7 +68,9 @@ def mpc_config(
     of the nominal radius within steps: the controller holds inside :data:`NOISY_HOLD_RADIUS` and flies again
     from there only for an elbow momentum above :data:`NOISY_HOLD_DRIFT`. Under actuator noise the hold's gain
     is 1 (the least base speed variance, which is what pumps the elbow's momentum,
-    :func:`controllers.alignment.hold_input`); under measurement noise it stays low (a noisy speed estimate)."""
+    :func:`controllers.alignment.hold_input`) and the base holds where the joints' errors are equal (the elbow's
+    drift then leaves the radius later, :func:`controllers.alignment.balanced_base_error`); under measurement
+    noise the gain stays low (a noisy speed estimate)."""
     arcs = ArcConfig(
         level=0.98 * u_max,
         speed_bound=0.85 * max_velocity,
@@ -80,7 +82,7 @@ def mpc_config(
     if actuator_noise or observation_noise:
         config = replace(config, hold_radius=NOISY_HOLD_RADIUS, hold_drift=NOISY_HOLD_DRIFT)
     if actuator_noise:
-        config = replace(config, hold_gain=1.0)
+        config = replace(config, hold_gain=1.0, balanced_hold=True)
     return config
 
 

@@ -12,7 +12,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from controllers.alignment import bang_bang_alignment, hold_input, paper_terminal_law
+from controllers.alignment import balanced_base_error, bang_bang_alignment, hold_input, paper_terminal_law
 from controllers.three_phase.contraction import Contraction
 from controllers.three_phase.geometry import approach_side, region_depth
 from controllers.three_phase.slide import substitute_goal
@@ -105,7 +105,7 @@ class Steering(Contraction):
         )
         if not memory.holding:
             return None
-        return "hold", "practical band", np.array([self._hold_input(e1 - e2 / (1.0 + c), w)])
+        return "hold", "practical band", np.array([self._hold_input(balanced_base_error(e1, e2, c), w)])
 
     def _alignment(self, e1: float, w: float, q2: float, v: float) -> NDArray[np.float64]:
         if self.config.alignment == "bang_bang":

@@ -182,3 +182,30 @@ def test_bad_settings_are_refused() -> None:
         MPCController(K, DT, 10.0, friction=-1.0)
     with pytest.raises(ValueError, match="exceeds u_max"):
         MPCController(K, DT, 5.0, mpc_config(10.0, 10.0))
+
+
+@pytest.mark.parametrize("balanced", [False, True])
+def test_the_hold_under_declared_actuator_noise_shares_the_elbows_drift_with_the_base(balanced: bool) -> None:
+    """A landing with elbow momentum ``p`` drifts ``z = e2 + c e1`` at ``p`` whatever the base does. Held on its
+    goal the base leaves the whole drift to the elbow; the noisy config's balanced hold takes the base to where
+    both errors are equal, ``z / (1 + c)`` each (``c = 1 + K cos q2``), so the drift leaves the radius later."""
+    from dataclasses import replace
+
+    from underactuated_env.task import state_to_obs
+
+    config = replace(mpc_config(10.0, 10.0, actuator_noise=True), hold_drift=1.0)  # hold whatever the momentum
+    assert config.balanced_hold
+    ctrl = MPCController(K, DT, 10.0, replace(config, balanced_hold=balanced))
+    goal, p = np.array([0.3, 1.2]), 4e-4
+    state = np.array([0.3, 1.2, 0.0, p])  # on the goal, the elbow drifting
+    for k in range(1200):  # 30 s
+        a, _ = ctrl.predict(state_to_obs(state, goal), episode_start=np.array([k == 0]))
+        state = np.array(integrator.step_scalar(*state, float(a[0]) * 10.0, K, DT))
+    e1, e2 = state[0] - goal[0], state[1] - goal[1]
+    c = 1.0 + K * math.cos(state[1])
+    z = e2 + c * e1
+    assert z == pytest.approx(p * 30.0, rel=0.05)  # the drift itself: not something a hold can change
+    if balanced:
+        assert e1 == pytest.approx(z / (1.0 + c), rel=0.05) and e2 == pytest.approx(e1, rel=0.05)
+    else:
+        assert abs(e1) < 1e-4 and e2 == pytest.approx(z, rel=0.01)
