@@ -192,9 +192,9 @@ def t_star_files(folder: Path, suites: Sequence[Suite], episodes: int, seed: int
 def attach_t_star(
     out: Path, suites: Sequence[Suite], files: dict[str, Path], episodes: int, seed: int, horizon: float
 ) -> int:
-    """Re-score every stored evaluation ``out/<suite>/<policy>.json`` of these episodes, seed and horizon that
-    does not yet name its suite's T* file in ``files``: its records get ``T*`` and ``settle / T*``, its summary
-    their median and p90 (no episode is re-run). Returns how many files were rewritten."""
+    """Re-score every stored evaluation ``out/<suite>/<policy>.json`` of these episodes, seed and horizon of a
+    suite in ``files``: its records get the suite's ``T*`` and ``settle / T*``, its summary is made again from
+    them (no episode is re-run). Returns how many files were rewritten."""
     rewritten = 0
     for suite in suites:
         path_t = files.get(suite.slug)
@@ -205,7 +205,7 @@ def attach_t_star(
                 cfg, records = read_json(path)
             except ValueError:
                 continue  # not an evaluation file
-            if (cfg.episodes, cfg.seed, cfg.horizon) != (episodes, seed, horizon) or cfg.t_star_file == str(path_t):
+            if (cfg.episodes, cfg.seed, cfg.horizon) != (episodes, seed, horizon):
                 continue
             cfg, records = with_t_star(cfg, records, path_t)
             write_json(path, cfg, summarize(records), records)

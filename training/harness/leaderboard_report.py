@@ -301,7 +301,8 @@ def write_report(
             f"| {suite.name} | `{name}` | {entry_kind(cfg_stored['policy'])} "
             f"| {summary['success_rate']:.0%} [{low:.0%}, {high:.0%}] "
             f"| {_fmt(summary['settling_time_median'], ' s')} "
-            f"| {_fmt(summary['settling_time_p90'], ' s')} | {_ratio(summary.get('settle_over_t_star_median'))} "
+            f"| {_fmt(summary['settling_time_p90'], ' s')} | {_ratio(summary.get('settle_over_t_star_median'))} / "
+            f"{_ratio((summary.get('settle_over_t_star_median_at') or {}).get('0.05'))} "
             f"| {summary['success_rate_coarse']:.0%} "
             f"| {_ladder(summary)} | {_fmt(summary['control_effort_median'])} | {summary['return_mean']:.0f} |"
         )
@@ -317,12 +318,13 @@ def write_report(
             "Kind: *model-based* (a controller built from the env's model), "
             "*end-to-end* (one network, observation to action at every step), "
             "*structured* (a network inside hand-written segments or primitives), *baseline* (trivial). "
-            "settle / T*: the median over the successes (1e-3) of the settling time over the episode's minimum time "
-            "(`training.harness.min_time`, an upper bound), where the suite has a T* file (`--t-star`). "
+            "settle / T*: the median, over the episodes that settle at that tolerance, of the settling time over the "
+            "episode's minimum time (`training.harness.min_time`, an upper bound), where the suite has a T* file "
+            "(`--t-star`). "
             "Per-policy evaluations: "
             "`<suite>/<policy>.json`; the whole table: `leaderboard.csv`.",
             "",
-            "| suite | policy | kind | success (1e-3) [95% Wilson] | settling median | p90 | settle / T* "
+            "| suite | policy | kind | success (1e-3) [95% Wilson] | settling median | p90 | settle / T* (1e-3 / 0.05) "
             "| success (0.05) | ladder 0.1 / 0.05 / 0.01 / 0.001 | median int u^2 dt | mean return |",
             "|-----|--------|-----|---:|---:|---:|---:|---:|---:|---:|---:|",
             *rows,

@@ -138,6 +138,16 @@ def summarize(records: Sequence[EpisodeRecord]) -> dict[str, Any]:
             k: stat(np.array([t for r in records if (t := r.settling_time_at.get(k)) is not None], dtype=float), 50)
             for k in LADDER
         },
+        "settle_over_t_star_median_at": {
+            k: stat(
+                np.array(
+                    [t / r.t_star for r in records if (t := r.settling_time_at.get(k)) is not None and r.t_star],
+                    dtype=float,
+                ),
+                50,
+            )
+            for k in LADDER
+        },
         "closest_approach_median": stat(
             np.array([r.closest_approach for r in records if r.closest_approach is not None], dtype=float), 50
         ),

@@ -49,12 +49,21 @@ def test_stored_evaluations_get_settle_over_t_star_without_a_rerun(board: tuple[
         assert new["settle_over_t_star"] == pytest.approx(new["settling_time"] / T_STAR[new["seed"]], rel=1e-12)
         ratios.append(new["settle_over_t_star"])
     assert data["summary"]["settle_over_t_star_median"] == pytest.approx(sum(ratios) / 2, rel=1e-12)
+    coarse = [e["settling_time_at"]["0.05"] / T_STAR[e["seed"]] for e in data["episodes"]]
+    assert data["summary"]["settle_over_t_star_median_at"]["0.05"] == pytest.approx(sum(coarse) / 2, rel=1e-12)
+    assert {k: v for k, v in data["summary"].items() if "t_star" not in k} == {
+        k: v for k, v in old["summary"].items() if "t_star" not in k
+    }  # the rest of the summary is the stored one
     for suite in ("near-goals", "paper-goal"):  # no T* file for them: untouched
         assert (plain / suite / "mpc.json").read_bytes() == before[plain / suite / "mpc.json"]
     line = next(
         x for x in (plain / "leaderboard.md").read_text().splitlines() if x.startswith("| random goals | `mpc`")
     )
-    assert f"| {data['summary']['settle_over_t_star_median']:.2f} |" in line
+    summary = data["summary"]
+    assert (
+        f"| {summary['settle_over_t_star_median']:.2f} / {summary['settle_over_t_star_median_at']['0.05']:.2f} |"
+        in line
+    )
     assert "--t-star" in (plain / "leaderboard.md").read_text()  # the command that makes the table again
 
 
