@@ -200,7 +200,8 @@ def test_the_hold_under_declared_actuator_noise_shares_the_elbows_drift_with_the
     state = np.array([0.3, 1.2, 0.0, p])  # on the goal, the elbow drifting
     for k in range(1200):  # 30 s
         a, _ = ctrl.predict(state_to_obs(state, goal), episode_start=np.array([k == 0]))
-        state = np.array(integrator.step_scalar(*state, float(a[0]) * 10.0, K, DT))
+        q1, q2, dq1, dq2 = (float(x) for x in state)
+        state = np.array(integrator.step_scalar(q1, q2, dq1, dq2, float(a[0]) * 10.0, K, DT), dtype=float)
     e1, e2 = state[0] - goal[0], state[1] - goal[1]
     c = 1.0 + K * math.cos(state[1])
     z = e2 + c * e1
