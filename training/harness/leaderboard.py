@@ -292,15 +292,14 @@ def main(argv: list[str] | None = None) -> int:
                 args.seed,
                 args.horizon,
                 env_kwargs=dict(suite.env_kwargs),
-                t_star_file=None if suite.slug not in t_star else str(t_star[suite.slug]),
             ),
         )
         for suite, spec, env_id in ([] if args.no_run else runs)
     ]
     failed = _run_all(configs, args.out, options, parser)  # the others are written and on the table
-    if t_star:
+    if t_star:  # one path for all: what this run wrote and what was stored get T* from their records
         rescored = attach_t_star(args.out, suites, t_star, args.episodes, args.seed, args.horizon)
-        print(f"settle / T* from {args.t_star}: {len(t_star)} suites, {rescored} stored evaluations re-scored")
+        print(f"settle / T* from {args.t_star}: {len(t_star)} suites, {rescored} evaluations re-scored")
     # the command that makes every stored evaluation of the table again (a --policies or --no-run run makes part)
     command = shlex.join(
         ["python", "-m", "training.harness.leaderboard", "--episodes", str(args.episodes), "--seed", str(args.seed)]
