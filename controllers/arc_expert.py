@@ -47,6 +47,9 @@ class ExpertConfig:
     """The expert holds only while the elbow's momentum ``|(1 + K cos q2) dq1 + dq2|`` [rad/s], which the
     hold cannot change (:func:`controllers.alignment.hold_input`), is below this: it then drifts less than
     2e-4 rad in 200 s. A landing with more flies another maneuver."""
+    hold_elbow_error: float = float("inf")
+    """[rad]: a landing inside the radius whose elbow error exceeds this flies again (as one with momentum
+    does, counted by ``max_refly``): the hold cannot move the elbow, so it would stay off by that much."""
     max_refly: int = 2
     """Maneuvers flown in a row from inside the radius for the momentum alone; then it holds anyway (an input
     error it is not told of would otherwise keep it flying)."""
@@ -86,6 +89,8 @@ class ArcExpert:
         self._refly = np.zeros(0, dtype=np.int64)
         self.plan: tuple[FloatArray, FloatArray] | None = None
         """``(sign (B,), durations (B, arcs))`` behind the last :meth:`inputs` call."""
+        self.unplanned = np.zeros(0, dtype=bool)
+        """Rows of the last :meth:`inputs` call whose fresh plan found no maneuver (they held)."""
 
     @classmethod
     def from_env(cls, env: Any, K: float | None = None, seed: int = 0, *, robust: bool = True) -> Any:
@@ -130,10 +135,12 @@ class ArcExpert:
         return np.array([hold_input(e, v, self.dt, self.u_max, c.hold_gain, c.hold_settle_time) for e, v in rows])
 
     def _inside(self, state: FloatArray, goal2: FloatArray) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
-        """Rows with every error inside ``hold_radius``, and rows whose elbow momentum is below ``hold_drift``."""
+        """Rows with every error inside ``hold_radius``, and rows whose elbow momentum is below ``hold_drift`` and
+        elbow error at most ``hold_elbow_error``."""
         e = np.abs(np.stack([state[:, 0], wrap_angle(state[:, 1] - goal2), state[:, 2], state[:, 3]], -1))
         momentum = np.abs((1.0 + self.K * np.cos(state[:, 1])) * state[:, 2] + state[:, 3])
-        return e.max(-1) < self.config.hold_radius, self._settled(momentum)
+        still = self._settled(momentum) & (e[:, 1] <= self.config.hold_elbow_error)
+        return e.max(-1) < self.config.hold_radius, still
 
     def _settled(self, momentum: FloatArray) -> NDArray[np.bool_]:
         """Rows whose elbow momentum ``(B,)`` [rad/s] lets the expert hold: below ``hold_drift``."""
@@ -151,8 +158,12 @@ class ArcExpert:
         inside, still = self._inside(state, goal2)
         return inside & still
 
-    def inputs(self, state: FloatArray, goal2: FloatArray, start: NDArray[np.bool_]) -> FloatArray:
-        """This period's input ``(B,)`` [rad/s^2] from ``state (B, 4)``; ``start`` rows forget their plan."""
+    def inputs(
+        self, state: FloatArray, goal2: FloatArray, start: NDArray[np.bool_], skip: NDArray[np.bool_] | None = None
+    ) -> FloatArray:
+        """This period's input ``(B,)`` [rad/s^2] from ``state (B, 4)``; ``start`` rows forget their plan, and
+        ``skip`` rows (another controller's this period) are neither planned nor flown (their input is the
+        hold's). Afterwards :attr:`unplanned` marks the rows whose fresh plan found no maneuver."""
         b = len(state)
         if self._sign is None or len(self._sign) != b:
             self._sign, self._durations = np.ones(b), np.zeros((b, self.config.arcs.arcs))
@@ -161,6 +172,8 @@ class ArcExpert:
         assert self._durations is not None
         sign, d = self._sign.copy(), self._durations.copy()
         d[start] = 0.0
+        if skip is not None:
+            d[skip] = 0.0
         self._refly[start] = 0
         inside, still = self._inside(state, goal2)
         # inside the radius it holds unless the elbow still moves; then it flies again, at most max_refly times
@@ -169,8 +182,11 @@ class ArcExpert:
         if flying.any():
             d[flying] = self._track(state[flying], goal2[flying], sign[flying], d[flying])
         need = (d.sum(-1) <= 0) & ~near
+        if skip is not None:
+            need &= ~skip
         if need.any():
             sign[need], d[need] = self._fresh(state[need], goal2[need])
+        self.unplanned = need & (d.sum(-1) <= 0)
         # counts maneuvers begun from inside the radius; one begun from outside starts the count again
         self._refly = self._reflies(self._refly, need, inside)
         active = d.sum(-1) > 0

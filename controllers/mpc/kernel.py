@@ -146,8 +146,9 @@ def rollout_sampled(
 ) -> tuple[np.ndarray, float, float]:
     """:func:`rollout_continuous` for the maneuver as the env applies it: ``steps`` periods of ``dt`` [s], each
     holding the maneuver's average input, on the env's integrator (:func:`period`). Only the base's speed
-    enters the excess (exact from the inputs); the peak is the base's over the periods and the elbow's at
-    the end, as in :mod:`controllers.arcs`."""
+    enters the excess (exact from the inputs); the peak is the larger joint speed over the periods' ends (the
+    base's exact; the elbow's as the env's integrator gives it, so a re-fit that takes a stiff arm's elbow
+    through the limit is seen)."""
     q1, q2, w1, w2 = x[0], x[1], x[2], x[3]
     base = w1
     peak = 0.0
@@ -156,9 +157,8 @@ def rollout_sampled(
         u = _period_input(sign, d, level, p * dt, dt)
         q1, q2, w1, w2 = period(q1, q2, w1, w2, u, K, dt, friction)
         base = base + u * dt
-        peak = max(peak, abs(base))
+        peak = max(peak, abs(base), abs(w2))
         excess += max(abs(base) - bound, 0.0) ** 2
-    peak = max(peak, abs(w2))
     errors = np.empty(4)
     errors[0], errors[1], errors[2], errors[3] = _wrap(q1), _wrap(q2 - goal2), w1, w2
     return errors, peak, excess

@@ -82,14 +82,16 @@ def test_sampled_rollout_is_the_env_applying_the_maneuver(problems: tuple[np.nda
     steps = int(np.ceil(d.sum(-1).max() / DT)) + 2
     u = sampled_inputs(s, d, 9.8, DT, steps)
     y = x.copy()
+    elbow = np.zeros(len(x))  # the elbow's largest speed at the periods' ends
     for p in range(steps):
         y = integrator.step(y, u[:, p], K, DT, friction=friction)
+        elbow = np.maximum(elbow, np.abs(y[:, 3]))
     for i in range(len(x)):
         errors, peak, _ = kernel.rollout_sampled(x[i], g[i], s[i], d[i], K, 9.8, DT, steps, 8.5, friction)
         expected = [wrap_angle(y[i, 0]), wrap_angle(y[i, 1] - g[i]), y[i, 2], y[i, 3]]
         assert np.allclose(errors, expected, rtol=0, atol=1e-9)
         base = np.abs(x[i, 2] + np.cumsum(u[i]) * DT)
-        assert peak == pytest.approx(max(base.max(), abs(y[i, 3])), abs=1e-9)
+        assert peak == pytest.approx(max(base.max(), elbow[i]), abs=1e-9)
 
 
 def test_compiled_fit_finds_the_numpy_planners_maneuvers(problems: tuple[np.ndarray, ...]) -> None:
