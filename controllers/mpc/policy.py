@@ -10,7 +10,8 @@ it), and a few re-fit iterations a period. The planning and re-fit models carry 
 layers identify; a new estimate of K or friction retunes the controller without dropping its plan
 (:meth:`MPCController.retuned`). Where it departs from ArcExpert: a fresh plan is re-fitted at once as the env
 applies it, a plan near its end is flown out (:data:`FINISH_TIME`), re-flies for the elbow's momentum are
-counted per episode, and declared noise widens the hold (:func:`mpc_config`). ``python -m
+counted per episode, declared noise widens the hold (:func:`mpc_config`), and where no maneuver is found the
+reference steers until one is (:mod:`controllers.mpc.guide`). ``python -m
 benchmarks.bench_mpc`` measures its compute per period.
 
 State in the goal's frame: ``(e1, q2, dq1, dq2)`` [rad, rad, rad/s, rad/s]; ``goal2`` the elbow's goal.
